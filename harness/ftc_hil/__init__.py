@@ -1,0 +1,1 @@
+"""ftc_hil: JSBSim plant, MAVLink lockstep link, scenarios and judge for the PIDFTPPC controller."""
