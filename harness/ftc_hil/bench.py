@@ -1,0 +1,42 @@
+"""`make bench`: run every benchmark part, print `NAME VALUE UNIT` lines, save JSON under build/bench/.
+
+Each part is a module `ftc_hil.bench_<part>` with `run(build_dir: Path) -> list[tuple[str, float, str]]`.
+"""
+from __future__ import annotations
+
+import argparse
+import importlib
+import json
+import sys
+from pathlib import Path
+
+from ftc_hil import paths
+
+PARTS = ("plant", "core", "hil")
+
+
+def _run_part(part: str, build_dir: Path) -> list[tuple[str, float, str]]:
+    module = importlib.import_module(f"ftc_hil.bench_{part}")
+    return list(module.run(build_dir))
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="ftc_hil.bench", description=__doc__)
+    parser.add_argument("--build", type=Path, default=paths.CPP_BUILD_DIR, help="C++ build directory")
+    parser.add_argument("--only", choices=PARTS, action="append", help="run only these parts")
+    args = parser.parse_args(argv)
+    paths.BENCH_DIR.mkdir(parents=True, exist_ok=True)
+    everything: dict[str, dict[str, float | str]] = {}
+    for part in args.only or PARTS:
+        rows = _run_part(part, args.build)
+        for name, value, unit in rows:
+            print(f"{name} {value:.6g} {unit}", flush=True)
+            everything[name] = {"value": value, "unit": unit}
+        (paths.BENCH_DIR / f"{part}.json").write_text(
+            json.dumps({n: {"value": v, "unit": u} for n, v, u in rows}, indent=2) + "\n")
+    (paths.BENCH_DIR / "all.json").write_text(json.dumps(everything, indent=2) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,118 @@
+// CONTRACT between the core and its two shells (the PX4 module and ftppc_sitl).
+// The core helper implements it; the shells use only what is declared here.
+// Extend freely; change a signature only together with every user of it.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "math3.hpp"  // Vec3f, Mat3f, Quatf: fixed-size, header-only, no heap
+
+namespace ftppc {
+
+enum class ControllerType : int32_t {
+	Pidftppc = 0,         // the paper's law with control-law.md section 4 corrections
+	PidftppcLiteral = 1,  // the law exactly as the paper writes it (reference only)
+	Bsc = 2,              // backstepping, K1 = K2 = 20 (paper's comparison, fair gains)
+	BscSoft = 3,          // backstepping, K = 5
+	Cascade = 4,          // PX4-style attitude P -> rate PI + FF with airspeed scaling
+	Count = 5
+};
+
+const char *controllerName(ControllerType t);              // "pidftppc", "bsc", ...
+bool controllerFromName(const char *name, ControllerType &out);
+
+// What any autopilot measures (PX4: vehicle_attitude, vehicle_angular_velocity,
+// vehicle_local_position, airspeed_validated, wind).
+struct Measurement {
+	Quatf q_body_to_ned;        // Hamilton, w first (PX4 vehicle_attitude.q)
+	Vec3f rates_body_radps;     // p, q, r
+	Vec3f vel_ned_mps;          // ground velocity
+	Vec3f accel_ned_mps2;       // kinematic acceleration (d/dt of vel_ned)
+	Vec3f wind_ned_mps;         // wind estimate (zero if none)
+	float airspeed_mps;         // true airspeed
+	float air_density_kgpm3;    // from baro/temperature, or standard atmosphere
+};
+
+// What the pilot / mission / harness asks for.
+struct Setpoint {
+	float mu_rad;       // bank about the velocity vector
+	float alpha_rad;    // angle of attack
+	float beta_rad;     // sideslip
+	float airspeed_mps; // for the throttle's airspeed hold
+};
+
+struct StackOutput {
+	Vec3f surfaces_rad;   // aileron, elevator, rudder after saturation, before any fault
+	Vec3f surfaces_norm;  // surfaces_rad / surface limit, in [-1, 1]
+	float throttle;       // [0, 1]
+	bool saturated[3];
+};
+
+// Everything the logs and the judge want from one step.
+struct ControllerStatus {
+	float time_s;             // time since engage (the prescribed bounds' clock)
+	Vec3f x1_rad;             // measured mu, alpha, beta
+	Vec3f x1d_rad;            // shaped reference
+	Vec3f error_rad;          // x1 - x1d
+	Vec3f bound_lower_rad;    // -kl eps(t)  (negative)
+	Vec3f bound_upper_rad;    //  ku eps(t)
+	Vec3f s;                  // transformed error
+	Vec3f e;                  // PID-type filtered error
+	Vec3f d_hat;              // disturbance-observer output
+	Vec3f nn_out;             // W^T phi
+	float w_norm;             // Frobenius norm of W^
+	Vec3f u_unclipped_rad;    // before saturation
+	bool bound_reached[3];    // transform clamp active this step
+	float chi_dot_radps;
+	float gamma_dot_radps;
+};
+
+// Parameter table: one row per user-settable value, names <= 16 chars (PX4 limit),
+// descriptions <= 70 chars. Shared by the MAVLink parameter protocol of ftppc_sitl
+// and checked against the PX4 module's module.yaml.
+enum class ParamType : uint8_t { Float, Int32 };
+struct ParamInfo {
+	const char *name;
+	const char *description;
+	ParamType type;
+	float default_value;
+	float min_value;
+	float max_value;
+	const char *unit;   // "", "rad", "deg", "s", "1/s", ...
+};
+
+// All parameters of the stack (controller selection, gains, prescribed performance,
+// airframe model, surface limits, airspeed hold). Plain data; defaults = paper's values.
+struct StackParams;  // defined in stack_params.hpp
+
+size_t paramCount();
+const ParamInfo &paramInfo(size_t index);
+int paramIndex(const char *name);                       // -1 if unknown
+float getParam(const StackParams &p, size_t index);
+bool setParam(StackParams &p, size_t index, float value); // false if out of range
+
+class ControlStack {
+public:
+	ControlStack();
+	void setParams(const StackParams &p);   // takes effect next update; may reset states
+	const StackParams &params() const;
+	void reset();                           // re-engage: prescribed-bound clock to zero
+	// One control step. dt_s > 0. Never returns non-finite output.
+	void update(const Measurement &m, const Setpoint &sp, float dt_s, StackOutput &out);
+	const ControllerStatus &status() const;
+};
+
+// Output stage fault injection, applied AFTER the controller (the controller never reads it).
+enum class SurfaceFault : uint8_t { Ok = 0, Off = 1, Stuck = 2, Wrong = 4 };  // MAVLink FAILURE_TYPE values
+struct SurfaceFaultState { SurfaceFault type; float effectiveness; float bias_rad; float stuck_rad; };
+class SurfaceFaultStage {
+public:
+	// surface: 0 aileron, 1 elevator, 2 rudder (MAVLink servo instance minus 1)
+	void set(int surface, SurfaceFault type, float effectiveness, float bias_rad);
+	// u = rho u0 + b (Wrong), held value (Stuck), 0 (Off); then clipped to +-limit_rad
+	void apply(const Vec3f &commanded_rad, float limit_rad, Vec3f &applied_rad);
+	const SurfaceFaultState &state(int surface) const;
+};
+
+}  // namespace ftppc
