@@ -1,0 +1,316 @@
+"""The simulator side of the PX4 simulator link: MAVLink 2 framing straight on a byte stream.
+
+Transports: a TCP server (the autopilot connects, as PX4 SITL does, default port 4560) and a
+serial port (a Pixhawk in HITL; plain POSIX termios, so no extra package is needed).
+
+Speed matters here (>= 50x real time at 250 Hz leaves ~80 us per step for everything), so the
+codec does not build pymavlink message objects: each message type gets a pre-compiled
+struct.Struct from the dialect module's own wire format and CRC extra, frames are assembled
+by hand and checked with pymavlink's CRC-16/MCRF4XX (native fastcrc when installed).
+"""
+from __future__ import annotations
+
+import errno
+import os
+import select
+import socket
+import struct
+import termios
+import time
+from dataclasses import dataclass
+from types import ModuleType
+from typing import Callable, Protocol
+
+from pymavlink.generator import mavcrc
+
+MAGIC_V2 = 0xFD
+MAGIC_V1 = 0xFE
+HEADER_V2 = struct.Struct("<BBBBBBBHB")  # magic len incompat compat seq sys comp msgid(lo16) msgid(hi8)
+SIGNATURE_LEN = 13
+
+
+class LinkError(Exception):
+    """The run cannot go on: the autopilot did not connect, went silent or closed the link."""
+
+
+def _crc_function() -> Callable[[bytes], int]:
+    fast = mavcrc.mcrf4xx
+    if fast is not None:
+        return lambda data: fast(data, 0xFFFF)
+    return lambda data: mavcrc.x25crc(data).crc
+
+
+_crc16 = _crc_function()
+
+
+@dataclass(frozen=True)
+class MessageSpec:
+    """What the codec needs of one message type, taken from the generated dialect."""
+    msg_id: int
+    crc_extra: int
+    payload: struct.Struct
+
+
+def message_spec(dialect: ModuleType, name: str) -> MessageSpec:
+    cls = getattr(dialect, f"MAVLink_{name.lower()}_message")
+    return MessageSpec(cls.id, cls.crc_extra, struct.Struct(cls.unpacker.format))
+
+
+class Encoder:
+    """Frames payloads as MAVLink 2 messages from one system/component, with its own sequence."""
+
+    def __init__(self, system_id: int, component_id: int) -> None:
+        self._sys = system_id
+        self._comp = component_id
+        self._seq = 0
+
+    def frame(self, spec: MessageSpec, *values: float | int) -> bytes:
+        payload = spec.payload.pack(*values)
+        header = HEADER_V2.pack(MAGIC_V2, len(payload), 0, 0, self._seq, self._sys, self._comp,
+                                spec.msg_id & 0xFFFF, spec.msg_id >> 16)
+        self._seq = (self._seq + 1) & 0xFF
+        crc = _crc16(header[1:] + payload + bytes((spec.crc_extra,)))
+        return header + payload + struct.pack("<H", crc)
+
+
+class Decoder:
+    """Splits a byte stream into (msg_id, payload) frames; CRC-checked for the ids it knows.
+
+    Payloads come back zero-extended to their full length (MAVLink 2 trims trailing zeros).
+    """
+
+    def __init__(self, specs: list[MessageSpec]) -> None:
+        self._known = {s.msg_id: (s.crc_extra, s.payload.size) for s in specs}
+        self._buf = bytearray()
+        self.crc_errors = 0
+
+    def feed(self, data: bytes) -> list[tuple[int, bytes]]:
+        buf = self._buf
+        buf += data
+        out: list[tuple[int, bytes]] = []
+        i = 0
+        n = len(buf)
+        while i < n:
+            magic = buf[i]
+            if magic == MAGIC_V2:
+                if n - i < 10:
+                    break
+                plen = buf[i + 1]
+                total = 12 + plen + (SIGNATURE_LEN if buf[i + 2] & 0x01 else 0)
+                if n - i < total:
+                    break
+                msg_id = buf[i + 7] | (buf[i + 8] << 8) | (buf[i + 9] << 16)
+                known = self._known.get(msg_id)
+                if known is not None:
+                    crc_extra, full_len = known
+                    crc = buf[i + 10 + plen] | (buf[i + 11 + plen] << 8)
+                    if _crc16(bytes(buf[i + 1:i + 10 + plen]) + bytes((crc_extra,))) != crc:
+                        self.crc_errors += 1
+                        i += 1  # resynchronise on the next magic byte
+                        continue
+                    payload = bytes(buf[i + 10:i + 10 + plen])
+                    if plen < full_len:
+                        payload += bytes(full_len - plen)
+                    out.append((msg_id, payload))
+                i += total
+            elif magic == MAGIC_V1:
+                if n - i < 2:
+                    break
+                total = 8 + buf[i + 1]
+                if n - i < total:
+                    break
+                i += total  # MAVLink 1 frames are not part of the simulator protocol: skipped
+            else:
+                i += 1
+        del buf[:i]
+        return out
+
+
+class Transport(Protocol):
+    def send(self, data: bytes) -> None: ...
+    def recv(self, timeout_s: float) -> bytes: ...
+    def close(self) -> None: ...
+
+
+class TcpServerTransport:
+    """Listens on host:port; accept() waits (with a timeout) for the autopilot to connect."""
+
+    def __init__(self, host: str = "127.0.0.1", port: int = 4560) -> None:
+        self._server = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+        self._server.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        try:
+            self._server.bind((host, port))
+        except OSError as err:
+            self._server.close()
+            raise LinkError(f"cannot listen on {host}:{port}: {err.strerror}") from None
+        self._server.listen(1)
+        self.port = self._server.getsockname()[1]
+        self._conn: socket.socket | None = None
+
+    def accept(self, timeout_s: float, alive: Callable[[], bool] = lambda: True) -> None:
+        """Wait for the autopilot; alive() is polled so a dead autopilot ends the wait early."""
+        deadline = time.monotonic() + timeout_s
+        while True:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                raise LinkError(f"the autopilot did not connect to TCP port {self.port} within {timeout_s:g} s")
+            if not alive():
+                raise LinkError("the autopilot exited before connecting to the simulator link")
+            ready, _, _ = select.select([self._server], [], [], min(left, 0.1))
+            if ready:
+                conn, _ = self._server.accept()
+                conn.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+                conn.setblocking(False)
+                self._conn = conn
+                return
+
+    def send(self, data: bytes) -> None:
+        assert self._conn is not None
+        try:
+            self._send_nonblocking(data)
+        except OSError as err:
+            raise LinkError(f"simulator link lost while sending: {err.strerror or err}") from None
+
+    def _send_nonblocking(self, data: bytes) -> None:
+        assert self._conn is not None
+        view = memoryview(data)
+        while view:
+            try:
+                sent = self._conn.send(view)
+                view = view[sent:]
+            except BlockingIOError:
+                select.select([], [self._conn], [], 1.0)
+
+    def recv(self, timeout_s: float) -> bytes:
+        assert self._conn is not None
+        try:
+            data = self._conn.recv(65536)
+        except BlockingIOError:
+            ready, _, _ = select.select([self._conn], [], [], timeout_s)
+            if not ready:
+                raise LinkError(f"no answer from the autopilot within {timeout_s:g} s (link silent)") from None
+            try:
+                data = self._conn.recv(65536)
+            except OSError as err:
+                raise LinkError(f"simulator link lost: {err.strerror or err}") from None
+        except OSError as err:
+            raise LinkError(f"simulator link lost: {err.strerror or err}") from None
+        if not data:
+            raise LinkError("the autopilot closed the simulator link")
+        return data
+
+    def close(self) -> None:
+        if self._conn is not None:
+            self._conn.close()
+            self._conn = None
+        self._server.close()
+
+
+_BAUD = {57600: termios.B57600, 115200: termios.B115200, 230400: termios.B230400,
+         460800: getattr(termios, "B460800", termios.B230400), 921600: getattr(termios, "B921600", termios.B230400)}
+
+
+class SerialTransport:
+    """A serial port in raw mode (Pixhawk HITL over USB/UART), POSIX termios only."""
+
+    def __init__(self, device: str, baud: int = 921600) -> None:
+        if baud not in _BAUD:
+            raise LinkError(f"unsupported baud rate {baud} (one of {', '.join(map(str, _BAUD))})")
+        try:
+            self._fd = os.open(device, os.O_RDWR | os.O_NOCTTY | os.O_NONBLOCK)
+        except OSError as err:
+            raise LinkError(f"cannot open serial port {device}: {err.strerror}") from None
+        attrs = termios.tcgetattr(self._fd)
+        attrs[0] = 0                                   # iflag: no translation, no flow control
+        attrs[1] = 0                                   # oflag: raw output
+        attrs[2] = termios.CS8 | termios.CREAD | termios.CLOCAL
+        attrs[3] = 0                                   # lflag: no echo, no canonical mode
+        attrs[4] = attrs[5] = _BAUD[baud]
+        attrs[6][termios.VMIN] = 0
+        attrs[6][termios.VTIME] = 0
+        termios.tcsetattr(self._fd, termios.TCSANOW, attrs)
+        self.device = device
+
+    def send(self, data: bytes) -> None:
+        view = memoryview(data)
+        while view:
+            try:
+                view = view[os.write(self._fd, view):]
+            except BlockingIOError:
+                select.select([], [self._fd], [], 1.0)
+            except OSError as err:
+                raise LinkError(f"serial link {self.device} lost: {err.strerror}") from None
+
+    def recv(self, timeout_s: float) -> bytes:
+        ready, _, _ = select.select([self._fd], [], [], timeout_s)
+        if not ready:
+            raise LinkError(f"no answer on {self.device} within {timeout_s:g} s (link silent)")
+        try:
+            data = os.read(self._fd, 65536)
+        except OSError as err:
+            if err.errno == errno.EAGAIN:
+                return b""
+            raise LinkError(f"serial link {self.device} lost: {err.strerror}") from None
+        if not data:
+            raise LinkError(f"serial link {self.device} closed")
+        return data
+
+    def close(self) -> None:
+        if self._fd >= 0:
+            os.close(self._fd)
+            self._fd = -1
+
+
+@dataclass(frozen=True)
+class Specs:
+    """Every message of the simulator link, pre-resolved from the dialect."""
+    hil_sensor: MessageSpec
+    hil_gps: MessageSpec
+    hil_state_quaternion: MessageSpec
+    wind_cov: MessageSpec
+    reference: MessageSpec
+    status: MessageSpec
+    actuator_controls: MessageSpec
+    heartbeat: MessageSpec
+
+    @staticmethod
+    def from_dialect(dialect: ModuleType) -> "Specs":
+        return Specs(*(message_spec(dialect, n) for n in (
+            "HIL_SENSOR", "HIL_GPS", "HIL_STATE_QUATERNION", "WIND_COV", "FTPPC_REFERENCE",
+            "FTPPC_STATUS", "HIL_ACTUATOR_CONTROLS", "HEARTBEAT")))
+
+
+class SimLink:
+    """One lockstep exchange per controller step: send the step's messages, wait for the answer."""
+
+    def __init__(self, transport: Transport, specs: Specs, step_timeout_s: float) -> None:
+        self._t = transport
+        self._specs = specs
+        self._timeout_s = step_timeout_s
+        self._decoder = Decoder([specs.status, specs.actuator_controls])
+        self._status_id = specs.status.msg_id
+        self._actuator_id = specs.actuator_controls.msg_id
+        self._pending: list[tuple[int, bytes]] = []
+
+    def exchange(self, outgoing: bytes) -> tuple[bytes | None, bytes]:
+        """Send, then wait for HIL_ACTUATOR_CONTROLS; returns (last FTPPC_STATUS payload before it, its payload)."""
+        self._t.send(outgoing)
+        status: bytes | None = None
+        pending = self._pending
+        deadline = 0.0
+        while True:
+            while pending:
+                msg_id, payload = pending.pop(0)
+                if msg_id == self._status_id:
+                    status = payload
+                elif msg_id == self._actuator_id:
+                    return status, payload
+            if deadline == 0.0:
+                deadline = time.monotonic() + self._timeout_s
+            left = deadline - time.monotonic()
+            if left <= 0.0:
+                raise LinkError(f"no HIL_ACTUATOR_CONTROLS from the autopilot within {self._timeout_s:g} s")
+            pending.extend(self._decoder.feed(self._t.recv(left)))
+
+    def close(self) -> None:
+        self._t.close()
