@@ -1,0 +1,224 @@
+"""The JSBSim plant the lockstep loop drives: trim, controls, fault points, fast state reads.
+
+Units at this interface are SI (m, m/s, rad, Pa, K, kg/m^3); JSBSim's slug-ft-s stays inside.
+Every property the loop touches is resolved once to a node (reading one costs ~0.06 us).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import jsbsim
+
+from ftc_hil import paths
+from ftc_hil.airframe import AEROSONDE, AirframeParams
+from ftc_hil.trim import FlightCondition, TrimResult, set_flight_condition, trim_jsbsim
+
+FT_M = 0.3048
+SLUGFT3_KGPM3 = 515.378818
+PSF_PA = 47.88025898
+LBS_N = 4.4482216152605
+SLUG_KG = 14.59390294
+RANKINE_K = 5.0 / 9.0
+SURFACES = ("aileron", "elevator", "rudder")
+TURBULENCE_TUSTIN = 4  # JSBSim atmosphere/turb-type: 3 = Milspec Dryden, 4 = Milspec Tustin
+
+
+class PlantError(RuntimeError):
+    """The plant could not be built or run (bad airframe path, diverged state)."""
+
+
+@dataclass(frozen=True)
+class PlantConfig:
+    jsbsim_root: Path = paths.JSBSIM_ROOT
+    aircraft: str = "ftc_aerosonde"
+    rate_hz: float = 1000.0
+    turbulence_severity: int = 0  # JSBSim Milspec/Tustin severity 0..7 (0 = off)
+    wind_ned_mps: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    airframe: AirframeParams = AEROSONDE  # the numbers the XML carries (for trim and limits)
+
+
+@dataclass(frozen=True)
+class InitialCondition:
+    airspeed_mps: float = 25.0
+    altitude_m: float = 300.0
+    gamma_rad: float = 0.0
+    heading_rad: float = 0.0
+    lat_deg: float = 47.397742  # PX4 SITL home
+    lon_deg: float = 8.545594
+    mu_offset_rad: float = 0.0  # start off trim by these (air-relative, velocity vector kept)
+    alpha_offset_rad: float = 0.0
+    beta_offset_rad: float = 0.0
+
+
+@dataclass(frozen=True)
+class PlantState:
+    time_s: float
+    q_body_to_ned: tuple[float, float, float, float]  # (w, x, y, z)
+    rates_body_radps: tuple[float, float, float]  # (p, q, r), relative to the Earth
+    vel_ned_mps: tuple[float, float, float]  # ground velocity
+    accel_ned_mps2: tuple[float, float, float]  # kinematic: R_nb f + g (Earth-rotation terms left out)
+    specific_force_body_mps2: tuple[float, float, float]  # what an accelerometer at the CG reads
+    lat_deg: float
+    lon_deg: float
+    alt_msl_m: float
+    airspeed_mps: float  # true airspeed
+    alpha_rad: float
+    beta_rad: float
+    gamma_rad: float  # JSBSim's flight-path angle (ground-relative)
+    euler_rad: tuple[float, float, float]  # (phi, theta, psi)
+    surfaces_rad: tuple[float, float, float]  # applied (aileron, elevator, rudder)
+    throttle: float
+    pressure_pa: float
+    temperature_k: float
+    density_kgpm3: float
+    qbar_pa: float
+    wind_ned_mps: tuple[float, float, float]  # mean wind + turbulence
+
+
+_STATE_PROPS = (
+    "simulation/sim-time-sec",
+    "attitude/phi-rad", "attitude/theta-rad", "attitude/psi-rad",
+    "velocities/p-rad_sec", "velocities/q-rad_sec", "velocities/r-rad_sec",
+    "velocities/v-north-fps", "velocities/v-east-fps", "velocities/v-down-fps",
+    "forces/fbx-total-lbs", "forces/fby-total-lbs", "forces/fbz-total-lbs",  # all but weight
+    "inertia/mass-slugs", "accelerations/gravity-ft_sec2",
+    "position/lat-geod-deg", "position/long-gc-deg", "position/h-sl-meters",
+    "velocities/vt-fps", "aero/alpha-rad", "aero/beta-rad", "flight-path/gamma-rad",
+    "fcs/aileron-pos-rad", "fcs/elevator-pos-rad", "fcs/rudder-pos-rad", "fcs/throttle-pos-norm",
+    "atmosphere/P-psf", "atmosphere/T-R", "atmosphere/rho-slugs_ft3", "aero/qbar-psf",
+    "atmosphere/total-wind-north-fps", "atmosphere/total-wind-east-fps", "atmosphere/total-wind-down-fps",
+)
+_CONTROL_PROPS = ("fcs/aileron-cmd-norm", "fcs/elevator-cmd-norm", "fcs/rudder-cmd-norm", "fcs/throttle-cmd-norm")
+
+
+def _check_surface(surface: str) -> None:
+    if surface not in SURFACES:
+        raise ValueError(f"unknown surface {surface!r}: expected one of {', '.join(SURFACES)}")
+
+
+class JsbsimPlant:
+    def __init__(self, config: PlantConfig) -> None:
+        if not (config.rate_hz > 0 and math.isfinite(config.rate_hz)):
+            raise ValueError(f"PlantConfig.rate_hz = {config.rate_hz!r}: must be a positive number")
+        if not 0 <= int(config.turbulence_severity) <= 7 or int(config.turbulence_severity) != config.turbulence_severity:
+            raise ValueError(f"PlantConfig.turbulence_severity = {config.turbulence_severity!r}: must be an integer 0..7")
+        model = Path(config.jsbsim_root) / "aircraft" / config.aircraft / f"{config.aircraft}.xml"
+        if not model.is_file():
+            raise PlantError(f"JSBSim airframe not found: {model}")
+        self._config = config
+        jsbsim.FGJSBBase().debug_lvl = 0  # keep JSBSim quiet
+        self._fdm = jsbsim.FGFDMExec(str(config.jsbsim_root), None)
+        self._fdm.set_debug_level(0)
+        self._fdm.disable_output()  # no output directives: nothing written to the cwd
+        if not self._fdm.load_model(config.aircraft):
+            raise PlantError(f"JSBSim could not load {model}")
+        self._fdm.set_dt(1.0 / config.rate_hz)
+        pm = self._fdm.get_property_manager()
+        self._get = tuple(pm.get_node(p).get_double_value for p in _STATE_PROPS)
+        self._set_controls = tuple(pm.get_node(p).set_double_value for p in _CONTROL_PROPS)
+        self._run = self._fdm.run
+        self._vt_node = pm.get_node("velocities/vt-fps")
+        self._started = False
+
+    @property
+    def fdm(self) -> jsbsim.FGFDMExec:
+        """The JSBSim executive, for tests and tools that need a property this class does not carry."""
+        return self._fdm
+
+    @property
+    def config(self) -> PlantConfig:
+        return self._config
+
+    def start(self, ic: InitialCondition) -> TrimResult:
+        """Trim at ic (turbulence off), then start there, off trim by ic's offsets."""
+        fdm, ap = self._fdm, self._config.airframe
+        fdm["atmosphere/turb-type"] = 0
+        for s in SURFACES:
+            self.set_surface_fault(s, 1.0, 0.0)
+            self.set_surface_stuck(s, False)
+            self.set_surface_off(s, False)
+        result = trim_jsbsim(fdm, ap, ic.airspeed_mps, ic.altitude_m, ic.gamma_rad, ic.lat_deg, ic.lon_deg,
+                             ic.heading_rad, self._config.wind_ned_mps)
+        if ic.mu_offset_rad or ic.alpha_offset_rad or ic.beta_offset_rad:
+            set_flight_condition(fdm, FlightCondition(
+                airspeed_mps=ic.airspeed_mps, altitude_m=ic.altitude_m, lat_deg=ic.lat_deg, lon_deg=ic.lon_deg,
+                heading_rad=ic.heading_rad, gamma_rad=ic.gamma_rad, mu_rad=ic.mu_offset_rad,
+                alpha_rad=result.alpha_rad + ic.alpha_offset_rad, beta_rad=ic.beta_offset_rad,
+                wind_ned_mps=self._config.wind_ned_mps))
+        if self._config.turbulence_severity:
+            fdm["atmosphere/turb-type"] = TURBULENCE_TUSTIN
+            fdm["atmosphere/turbulence/milspec/severity"] = self._config.turbulence_severity
+            fdm["atmosphere/turbulence/milspec/windspeed_at_20ft_AGL-fps"] = (
+                math.hypot(*self._config.wind_ned_mps[:2]) / FT_M)
+        self._started = True
+        return result
+
+    def set_controls(self, aileron_norm: float, elevator_norm: float, rudder_norm: float, throttle: float) -> None:
+        """Commands u0: surfaces in [-1, 1] (1 = 25 deg, clipped there), throttle in [0, 1]."""
+        sa, se, sr, st = self._set_controls
+        sa(aileron_norm)
+        se(elevator_norm)
+        sr(rudder_norm)
+        st(throttle)
+
+    def set_surface_fault(self, surface: str, effectiveness: float, bias_rad: float) -> None:
+        """Plant-side fault point (paper eq. 13): applied = effectiveness * commanded + bias."""
+        _check_surface(surface)
+        if not (0.0 <= effectiveness <= 1.0):
+            raise ValueError(f"{surface} effectiveness = {effectiveness!r}: must be in [0, 1]")
+        if not math.isfinite(bias_rad):
+            raise ValueError(f"{surface} bias_rad = {bias_rad!r}: must be finite")
+        self._fdm[f"fcs/{surface}-effectiveness"] = effectiveness
+        self._fdm[f"fcs/{surface}-bias-rad"] = bias_rad
+
+    def set_surface_stuck(self, surface: str, stuck: bool) -> None:
+        """JSBSim's own malfunction: the surface holds its present position."""
+        _check_surface(surface)
+        self._fdm[f"fcs/{surface}-actuator/malfunction/fail_stuck"] = 1.0 if stuck else 0.0
+
+    def set_surface_off(self, surface: str, off: bool) -> None:
+        """JSBSim's own malfunction: the surface goes to neutral (fail_zero)."""
+        _check_surface(surface)
+        self._fdm[f"fcs/{surface}-actuator/malfunction/fail_zero"] = 1.0 if off else 0.0
+
+    def step(self, n: int = 1) -> None:
+        if not self._started:
+            raise PlantError("JsbsimPlant.step before start(): trim first")
+        run = self._run
+        for _ in range(n):
+            run()
+        if not math.isfinite(self._vt_node.get_double_value()):
+            raise PlantError(f"JSBSim state diverged (airspeed not finite) at t = {self.time_s:.3f} s")
+
+    @property
+    def time_s(self) -> float:
+        return self._get[0]()
+
+    def state(self) -> PlantState:
+        v = [g() for g in self._get]
+        phi, theta, psi = v[1], v[2], v[3]
+        hp, ht, hs = 0.5 * phi, 0.5 * theta, 0.5 * psi
+        cp, sp, ct, st, cs, ss = math.cos(hp), math.sin(hp), math.cos(ht), math.sin(ht), math.cos(hs), math.sin(hs)
+        q = (cp * ct * cs + sp * st * ss, sp * ct * cs - cp * st * ss,
+             cp * st * cs + sp * ct * ss, cp * ct * ss - sp * st * cs)
+        if q[0] < 0.0:  # psi comes in 0..2 pi; keep the quaternion in the w >= 0 hemisphere
+            q = (-q[0], -q[1], -q[2], -q[3])
+        # JSBSim's total body force leaves weight out (gravity enters in FGAccelerations): it is
+        # exactly what an accelerometer at the CG measures. lbf / slug = ft/s^2.
+        k = FT_M / v[13]
+        fx, fy, fz = v[10] * k, v[11] * k, v[12] * k
+        # R_nb f + gravity (down); rows of R_nb from the Euler angles
+        cph, sph, cth, sth, cps, sps = math.cos(phi), math.sin(phi), math.cos(theta), math.sin(theta), math.cos(psi), math.sin(psi)
+        an = cth * cps * fx + (sph * sth * cps - cph * sps) * fy + (cph * sth * cps + sph * sps) * fz
+        ae = cth * sps * fx + (sph * sth * sps + cph * cps) * fy + (cph * sth * sps - sph * cps) * fz
+        ad = -sth * fx + sph * cth * fy + cph * cth * fz + v[14] * FT_M
+        return PlantState(
+            time_s=v[0], q_body_to_ned=q, rates_body_radps=(v[4], v[5], v[6]),
+            vel_ned_mps=(v[7] * FT_M, v[8] * FT_M, v[9] * FT_M), accel_ned_mps2=(an, ae, ad),
+            specific_force_body_mps2=(fx, fy, fz), lat_deg=v[15], lon_deg=v[16], alt_msl_m=v[17],
+            airspeed_mps=v[18] * FT_M, alpha_rad=v[19], beta_rad=v[20], gamma_rad=v[21], euler_rad=(phi, theta, psi),
+            surfaces_rad=(v[22], v[23], v[24]), throttle=v[25], pressure_pa=v[26] * PSF_PA,
+            temperature_k=v[27] * RANKINE_K, density_kgpm3=v[28] * SLUGFT3_KGPM3, qbar_pa=v[29] * PSF_PA,
+            wind_ned_mps=(v[30] * FT_M, v[31] * FT_M, v[32] * FT_M))
