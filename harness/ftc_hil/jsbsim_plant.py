@@ -58,7 +58,7 @@ class PlantState:
     q_body_to_ned: tuple[float, float, float, float]  # (w, x, y, z)
     rates_body_radps: tuple[float, float, float]  # (p, q, r), relative to the Earth
     vel_ned_mps: tuple[float, float, float]  # ground velocity
-    accel_ned_mps2: tuple[float, float, float]  # kinematic: R_nb f + g (Earth-rotation terms left out)
+    accel_ned_mps2: tuple[float, float, float]  # kinematic: d/dt of vel_ned_mps (transport rate ~1e-4 left out)
     specific_force_body_mps2: tuple[float, float, float]  # what an accelerometer at the CG reads
     lat_deg: float
     lon_deg: float
@@ -83,7 +83,8 @@ _STATE_PROPS = (
     "velocities/p-rad_sec", "velocities/q-rad_sec", "velocities/r-rad_sec",
     "velocities/v-north-fps", "velocities/v-east-fps", "velocities/v-down-fps",
     "forces/fbx-total-lbs", "forces/fby-total-lbs", "forces/fbz-total-lbs",  # all but weight
-    "inertia/mass-slugs", "accelerations/gravity-ft_sec2",
+    "inertia/mass-slugs", "accelerations/udot-ft_sec2", "accelerations/vdot-ft_sec2", "accelerations/wdot-ft_sec2",
+    "velocities/u-fps", "velocities/v-fps", "velocities/w-fps",
     "position/lat-geod-deg", "position/long-gc-deg", "position/h-sl-meters",
     "velocities/vt-fps", "aero/alpha-rad", "aero/beta-rad", "flight-path/gamma-rad",
     "fcs/aileron-pos-rad", "fcs/elevator-pos-rad", "fcs/rudder-pos-rad", "fcs/throttle-pos-norm",
@@ -209,16 +210,22 @@ class JsbsimPlant:
         # exactly what an accelerometer at the CG measures. lbf / slug = ft/s^2.
         k = FT_M / v[13]
         fx, fy, fz = v[10] * k, v[11] * k, v[12] * k
-        # R_nb f + gravity (down); rows of R_nb from the Euler angles
+        # d/dt (R_nb v_b) = R_nb (v_b' + w x v_b), with JSBSim's own body-frame v_b' (it holds
+        # gravity, Coriolis and centrifugal terms; the NED frame's transport rate is neglected)
+        p_, q_, r_ = v[4], v[5], v[6]
+        ub, vb, wb = v[17], v[18], v[19]
+        dx = (v[14] + q_ * wb - r_ * vb) * FT_M
+        dy = (v[15] + r_ * ub - p_ * wb) * FT_M
+        dz = (v[16] + p_ * vb - q_ * ub) * FT_M
         cph, sph, cth, sth, cps, sps = math.cos(phi), math.sin(phi), math.cos(theta), math.sin(theta), math.cos(psi), math.sin(psi)
-        an = cth * cps * fx + (sph * sth * cps - cph * sps) * fy + (cph * sth * cps + sph * sps) * fz
-        ae = cth * sps * fx + (sph * sth * sps + cph * cps) * fy + (cph * sth * sps - sph * cps) * fz
-        ad = -sth * fx + sph * cth * fy + cph * cth * fz + v[14] * FT_M
+        an = cth * cps * dx + (sph * sth * cps - cph * sps) * dy + (cph * sth * cps + sph * sps) * dz
+        ae = cth * sps * dx + (sph * sth * sps + cph * cps) * dy + (cph * sth * sps - sph * cps) * dz
+        ad = -sth * dx + sph * cth * dy + cph * cth * dz
         return PlantState(
             time_s=v[0], q_body_to_ned=q, rates_body_radps=(v[4], v[5], v[6]),
             vel_ned_mps=(v[7] * FT_M, v[8] * FT_M, v[9] * FT_M), accel_ned_mps2=(an, ae, ad),
-            specific_force_body_mps2=(fx, fy, fz), lat_deg=v[15], lon_deg=v[16], alt_msl_m=v[17],
-            airspeed_mps=v[18] * FT_M, alpha_rad=v[19], beta_rad=v[20], gamma_rad=v[21], euler_rad=(phi, theta, psi),
-            surfaces_rad=(v[22], v[23], v[24]), throttle=v[25], pressure_pa=v[26] * PSF_PA,
-            temperature_k=v[27] * RANKINE_K, density_kgpm3=v[28] * SLUGFT3_KGPM3, qbar_pa=v[29] * PSF_PA,
-            wind_ned_mps=(v[30] * FT_M, v[31] * FT_M, v[32] * FT_M))
+            specific_force_body_mps2=(fx, fy, fz), lat_deg=v[20], lon_deg=v[21], alt_msl_m=v[22],
+            airspeed_mps=v[23] * FT_M, alpha_rad=v[24], beta_rad=v[25], gamma_rad=v[26], euler_rad=(phi, theta, psi),
+            surfaces_rad=(v[27], v[28], v[29]), throttle=v[30], pressure_pa=v[31] * PSF_PA,
+            temperature_k=v[32] * RANKINE_K, density_kgpm3=v[33] * SLUGFT3_KGPM3, qbar_pa=v[34] * PSF_PA,
+            wind_ned_mps=(v[35] * FT_M, v[36] * FT_M, v[37] * FT_M))

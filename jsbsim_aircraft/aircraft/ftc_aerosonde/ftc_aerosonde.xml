@@ -34,14 +34,17 @@
   </metrics>
 
   <!-- ixz is the plain product of inertia, integral of x z dm (Stevens & Lewis' Jxz);
-       negated_crossproduct_inertia="false" tells JSBSim it is given that way. -->
+       negated_crossproduct_inertia="false" tells JSBSim it is given that way.
+       Given in SLUG*FT2, converted here with exact constants (1 kg m^2 = 0.737562149 slug ft^2),
+       because JSBSim's own KG*M2 factor is 9e-5 off (it uses 1 slug ft^2 = 1.35594 kg m^2).
+       In kg m^2: Jx 0.8244, Jy 1.135, Jz 1.759, Jxz 0.1204. -->
   <mass_balance negated_crossproduct_inertia="false">
-    <ixx unit="KG*M2"> 0.8244 </ixx>
-    <iyy unit="KG*M2"> 1.135 </iyy>
-    <izz unit="KG*M2"> 1.759 </izz>
-    <ixy unit="KG*M2"> 0 </ixy>
-    <ixz unit="KG*M2"> 0.1204 </ixz>
-    <iyz unit="KG*M2"> 0 </iyz>
+    <ixx unit="SLUG*FT2"> 0.608046236 </ixx>
+    <iyy unit="SLUG*FT2"> 0.837133039 </iyy>
+    <izz unit="SLUG*FT2"> 1.297371820 </izz>
+    <ixy unit="SLUG*FT2"> 0 </ixy>
+    <ixz unit="SLUG*FT2"> 0.088802483 </ixz>
+    <iyz unit="SLUG*FT2"> 0 </iyz>
     <emptywt unit="KG"> 13.5 </emptywt>
     <location name="CG" unit="M"> <x> 0 </x> <y> 0 </y> <z> 0 </z> </location>
   </mass_balance>
