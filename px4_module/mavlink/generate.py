@@ -14,6 +14,7 @@ half-written. Exit status 2 on bad input, 1 if mavgen fails.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
 import re
 import shutil
@@ -54,7 +55,9 @@ def run_mavgen(xml: Path, language: str, output: Path) -> bool:
     from pymavlink.generator import mavgen  # noqa: PLC0415
 
     opts = mavgen.Opts(str(output), wire_protocol="2.0", language=language, validate=False)
-    return bool(mavgen.mavgen(opts, [str(xml)]))
+    # mavgen narrates every file it writes; keep build logs to errors (stderr).
+    with open(os.devnull, "w", encoding="utf-8") as sink, contextlib.redirect_stdout(sink):
+        return bool(mavgen.mavgen(opts, [str(xml)]))
 
 
 def generate(language: str, out: Path, dialect_xml: Path = DIALECT_XML) -> None:

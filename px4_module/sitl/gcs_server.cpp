@@ -1,0 +1,252 @@
+#include "gcs_server.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+namespace ftppc_sitl {
+
+namespace {
+
+constexpr uint8_t kFailureUnitServo = FAILURE_UNIT_SYSTEM_SERVO;  // 102
+constexpr uint64_t kCapabilities = MAV_PROTOCOL_CAPABILITY_PARAM_FLOAT | MAV_PROTOCOL_CAPABILITY_MAVLINK2 |
+				   MAV_PROTOCOL_CAPABILITY_PARAM_ENCODE_BYTEWISE;
+// flight_sw_version: major.minor.patch.type (FIRMWARE_VERSION_TYPE_DEV).
+constexpr uint32_t kFlightSwVersion = (0u << 24) | (1u << 16) | (0u << 8) | FIRMWARE_VERSION_TYPE_DEV;
+
+// Int32 parameters travel bytewise in the float field (PX4's encoding; MAVSDK decodes
+// bytewise for every autopilot but ArduPilot, and AUTOPILOT_VERSION says so).
+float encodeWire(float value, bool is_int)
+{
+	if (!is_int) {
+		return value;
+	}
+	const int32_t i = static_cast<int32_t>(std::lround(value));
+	float wire;
+	std::memcpy(&wire, &i, sizeof(wire));
+	return wire;
+}
+
+float decodeWire(float wire, bool is_int)
+{
+	if (!is_int) {
+		return wire;
+	}
+	int32_t i;
+	std::memcpy(&i, &wire, sizeof(i));
+	return static_cast<float>(i);
+}
+
+bool isWholeIn(float v, float lo, float hi) { return std::nearbyint(v) == v && v >= lo && v <= hi; }
+
+}  // namespace
+
+GcsServer::GcsServer(UdpLink &link, ParamTable &params, ftppc::StackParams &working_params, ftppc::ControlStack &stack,
+		     ftppc::SurfaceFaultStage &faults)
+	: _link(link), _params(params), _working(working_params), _stack(stack), _faults(faults)
+{
+}
+
+bool GcsServer::addressedToUs(uint8_t target_system, uint8_t target_component) const
+{
+	return (target_system == kSystemId || target_system == 0) &&
+	       (target_component == kComponentId || target_component == MAV_COMP_ID_ALL);
+}
+
+void GcsServer::sendHeartbeat()
+{
+	mavlink_message_t msg;
+	mavlink_msg_heartbeat_pack_chan(kSystemId, kComponentId, kGcsChannel, &msg, MAV_TYPE_FIXED_WING, MAV_AUTOPILOT_GENERIC,
+					MAV_MODE_FLAG_SAFETY_ARMED | MAV_MODE_FLAG_HIL_ENABLED | MAV_MODE_FLAG_STABILIZE_ENABLED,
+					0, MAV_STATE_ACTIVE);
+	send(msg);
+}
+
+void GcsServer::sendAttitude(const mavlink_hil_state_quaternion_t &state, uint32_t time_boot_ms)
+{
+	const float *q = state.attitude_quaternion;
+	const float roll = std::atan2(2.f * (q[0] * q[1] + q[2] * q[3]), 1.f - 2.f * (q[1] * q[1] + q[2] * q[2]));
+	const float pitch = std::asin(ftppc::clampf(2.f * (q[0] * q[2] - q[3] * q[1]), -1.f, 1.f));
+	const float yaw = std::atan2(2.f * (q[0] * q[3] + q[1] * q[2]), 1.f - 2.f * (q[2] * q[2] + q[3] * q[3]));
+	mavlink_message_t msg;
+	mavlink_msg_attitude_pack_chan(kSystemId, kComponentId, kGcsChannel, &msg, time_boot_ms, roll, pitch, yaw,
+				       state.rollspeed, state.pitchspeed, state.yawspeed);
+	send(msg);
+}
+
+void GcsServer::onMessage(const mavlink_message_t &msg)
+{
+	switch (msg.msgid) {
+	case MAVLINK_MSG_ID_PARAM_REQUEST_LIST: {
+		mavlink_param_request_list_t req;
+		mavlink_msg_param_request_list_decode(&msg, &req);
+		if (addressedToUs(req.target_system, req.target_component)) {
+			for (size_t i = 0; i < _params.count(); ++i) {
+				sendParamValue(i);
+			}
+		}
+		break;
+	}
+	case MAVLINK_MSG_ID_PARAM_REQUEST_READ:
+		onParamRequestRead(msg);
+		break;
+	case MAVLINK_MSG_ID_PARAM_SET:
+		onParamSet(msg);
+		break;
+	case MAVLINK_MSG_ID_COMMAND_LONG:
+		onCommandLong(msg);
+		break;
+	case MAVLINK_MSG_ID_COMMAND_INT: {
+		mavlink_command_int_t cmd;
+		mavlink_msg_command_int_decode(&msg, &cmd);
+		if (addressedToUs(cmd.target_system, cmd.target_component)) {
+			sendAck(cmd.command, MAV_RESULT_UNSUPPORTED, msg);
+		}
+		break;
+	}
+	default:  // HEARTBEAT of the GCS and anything else: nothing to answer
+		break;
+	}
+}
+
+void GcsServer::sendParamValue(size_t index)
+{
+	char id[16] = {};
+	const char *name = _params.info(index).name;
+	std::memcpy(id, name, strnlen(name, sizeof(id)));  // 16 chars need no terminator
+	const bool is_int = _params.isInt(index);
+	mavlink_message_t msg;
+	mavlink_msg_param_value_pack_chan(kSystemId, kComponentId, kGcsChannel, &msg, id,
+					  encodeWire(_params.get(index), is_int),
+					  is_int ? MAV_PARAM_TYPE_INT32 : MAV_PARAM_TYPE_REAL32,
+					  static_cast<uint16_t>(_params.count()), static_cast<uint16_t>(index));
+	send(msg);
+}
+
+void GcsServer::onParamRequestRead(const mavlink_message_t &msg)
+{
+	mavlink_param_request_read_t req;
+	mavlink_msg_param_request_read_decode(&msg, &req);
+	if (!addressedToUs(req.target_system, req.target_component)) {
+		return;
+	}
+	int index = req.param_index;
+	if (index < 0) {
+		char id[17] = {};
+		std::memcpy(id, req.param_id, 16);
+		index = _params.index(id);
+	}
+	if (index >= 0 && static_cast<size_t>(index) < _params.count()) {
+		sendParamValue(static_cast<size_t>(index));
+	}
+	// Unknown names get no answer, as in PX4 (the client times out).
+}
+
+void GcsServer::onParamSet(const mavlink_message_t &msg)
+{
+	mavlink_param_set_t req;
+	mavlink_msg_param_set_decode(&msg, &req);
+	if (!addressedToUs(req.target_system, req.target_component)) {
+		return;
+	}
+	char id[17] = {};
+	std::memcpy(id, req.param_id, 16);
+	const int index = _params.index(id);
+	if (index < 0) {
+		return;
+	}
+	const size_t i = static_cast<size_t>(index);
+	const float value = decodeWire(req.param_value, _params.isInt(i));
+	if (_params.set(i, value)) {
+		if (i < ftppc::paramCount()) {
+			_stack.setParams(_working);
+		}
+	} else {
+		std::fprintf(stderr, "ftppc_sitl: PARAM_SET %s = %g rejected (outside %g..%g); value kept\n", id,
+			     static_cast<double>(value), static_cast<double>(_params.info(i).min_value),
+			     static_cast<double>(_params.info(i).max_value));
+	}
+	// Answer with the value now in force: the new one, or the old one if rejected.
+	sendParamValue(i);
+}
+
+uint8_t GcsServer::injectFailure(float unit, float type, float instance, bool enabled, const ftppc::StackParams &params,
+				 ftppc::SurfaceFaultStage &faults)
+{
+	if (!enabled) {
+		return MAV_RESULT_DENIED;  // as PX4 while SYS_FAILURE_EN is 0
+	}
+	if (unit != static_cast<float>(kFailureUnitServo) || !isWholeIn(instance, 0.f, 3.f)) {
+		return MAV_RESULT_UNSUPPORTED;
+	}
+	ftppc::SurfaceFault fault;
+	if (type == FAILURE_TYPE_OK) {
+		fault = ftppc::SurfaceFault::Ok;
+	} else if (type == FAILURE_TYPE_OFF) {
+		fault = ftppc::SurfaceFault::Off;
+	} else if (type == FAILURE_TYPE_STUCK) {
+		fault = ftppc::SurfaceFault::Stuck;
+	} else if (type == FAILURE_TYPE_WRONG) {
+		fault = ftppc::SurfaceFault::Wrong;
+	} else {
+		return MAV_RESULT_UNSUPPORTED;
+	}
+	// Servo instance 1/2/3 = aileron/elevator/rudder, 0 = all three.
+	const int first = instance == 0.f ? 0 : static_cast<int>(instance) - 1;
+	const int last = instance == 0.f ? 2 : first;
+	for (int s = first; s <= last; ++s) {
+		faults.set(s, fault, params.fault.effectiveness(s), params.fault.bias_deg(s) * ftppc::kDegToRad);
+	}
+	return MAV_RESULT_ACCEPTED;
+}
+
+void GcsServer::onCommandLong(const mavlink_message_t &msg)
+{
+	mavlink_command_long_t cmd;
+	mavlink_msg_command_long_decode(&msg, &cmd);
+	if (!addressedToUs(cmd.target_system, cmd.target_component)) {
+		return;
+	}
+	switch (cmd.command) {
+	case MAV_CMD_INJECT_FAILURE:
+		sendAck(cmd.command,
+			injectFailure(cmd.param1, cmd.param2, cmd.param3, _params.failureInjectionEnabled(), _working, _faults),
+			msg);
+		break;
+	case MAV_CMD_REQUEST_MESSAGE:
+		if (cmd.param1 == static_cast<float>(MAVLINK_MSG_ID_AUTOPILOT_VERSION)) {
+			sendAck(cmd.command, MAV_RESULT_ACCEPTED, msg);
+			sendAutopilotVersion();
+		} else {
+			sendAck(cmd.command, MAV_RESULT_UNSUPPORTED, msg);
+		}
+		break;
+	case MAV_CMD_REQUEST_AUTOPILOT_CAPABILITIES:
+		sendAck(cmd.command, MAV_RESULT_ACCEPTED, msg);
+		sendAutopilotVersion();
+		break;
+	default:
+		sendAck(cmd.command, MAV_RESULT_UNSUPPORTED, msg);
+		break;
+	}
+}
+
+void GcsServer::sendAck(uint16_t command, uint8_t result, const mavlink_message_t &request)
+{
+	mavlink_message_t msg;
+	mavlink_msg_command_ack_pack_chan(kSystemId, kComponentId, kGcsChannel, &msg, command, result, 0, 0, request.sysid,
+					  request.compid);
+	send(msg);
+}
+
+void GcsServer::sendAutopilotVersion()
+{
+	mavlink_autopilot_version_t v{};
+	v.capabilities = kCapabilities;
+	v.flight_sw_version = kFlightSwVersion;
+	mavlink_message_t msg;
+	mavlink_msg_autopilot_version_encode_chan(kSystemId, kComponentId, kGcsChannel, &msg, &v);
+	send(msg);
+}
+
+}  // namespace ftppc_sitl

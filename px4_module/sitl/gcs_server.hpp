@@ -1,0 +1,48 @@
+// GCS/API side of ftppc_sitl (UDP, as PX4 SITL): HEARTBEAT as a fixed-wing autopilot,
+// the parameter protocol over ParamTable, COMMAND_LONG -> COMMAND_ACK with
+// MAV_CMD_INJECT_FAILURE for the control surfaces, AUTOPILOT_VERSION on request, and
+// ATTITUDE telemetry.
+#pragma once
+
+#include <cstdint>
+
+#include "control_stack.hpp"
+#include "links.hpp"
+#include "sitl_mavlink.hpp"
+#include "sitl_params.hpp"
+#include "stack_params.hpp"
+
+namespace ftppc_sitl {
+
+class GcsServer {
+public:
+	GcsServer(UdpLink &link, ParamTable &params, ftppc::StackParams &working_params, ftppc::ControlStack &stack,
+		  ftppc::SurfaceFaultStage &faults);
+
+	void onMessage(const mavlink_message_t &msg);
+	void sendHeartbeat();
+	void sendAttitude(const mavlink_hil_state_quaternion_t &state, uint32_t time_boot_ms);
+
+	// Pure: the COMMAND_ACK result of MAV_CMD_INJECT_FAILURE (params 1..3) given
+	// SYS_FAILURE_EN; applies the fault to `faults` when the result is ACCEPTED.
+	static uint8_t injectFailure(float unit, float type, float instance, bool enabled,
+				     const ftppc::StackParams &params, ftppc::SurfaceFaultStage &faults);
+
+private:
+	bool addressedToUs(uint8_t target_system, uint8_t target_component) const;
+	void sendParamValue(size_t index);
+	void onParamRequestRead(const mavlink_message_t &msg);
+	void onParamSet(const mavlink_message_t &msg);
+	void onCommandLong(const mavlink_message_t &msg);
+	void sendAck(uint16_t command, uint8_t result, const mavlink_message_t &request);
+	void sendAutopilotVersion();
+	void send(const mavlink_message_t &msg) { _link.send(msg); }
+
+	UdpLink &_link;
+	ParamTable &_params;
+	ftppc::StackParams &_working;
+	ftppc::ControlStack &_stack;
+	ftppc::SurfaceFaultStage &_faults;
+};
+
+}  // namespace ftppc_sitl

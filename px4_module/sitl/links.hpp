@@ -1,0 +1,100 @@
+// Sockets of ftppc_sitl: the simulator link (TCP client, as PX4 SITL) and the GCS/API
+// link (UDP, as PX4 SITL), both non-blocking and driven by one poll() loop in main.cpp.
+// A link moves bytes and frames MAVLink; what the messages mean is decided elsewhere.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <netinet/in.h>
+
+#include "sitl_mavlink.hpp"
+
+namespace ftppc_sitl {
+
+// Outgoing bytes of one loop iteration, flushed with a single send() (one TCP segment
+// per control step: FTPPC_STATUS and HIL_ACTUATOR_CONTROLS travel together).
+class TxBuffer {
+public:
+	bool append(const mavlink_message_t &msg);  // false if full (message dropped)
+	const uint8_t *data() const { return _bytes; }
+	size_t size() const { return _size; }
+	void consume(size_t n);                      // drop the first n bytes (sent)
+	void clear() { _size = 0; }
+
+private:
+	static constexpr size_t kCapacity = 64 * 1024;
+	uint8_t _bytes[kCapacity];
+	size_t _size{0};
+};
+
+// Frames MAVLink from a byte stream with its own parser state (no global channel).
+class MavlinkFramer {
+public:
+	// Feeds one byte; true when it completed a message with a good CRC (then message()).
+	bool feed(uint8_t byte)
+	{
+		return mavlink_frame_char_buffer(&_rx, &_status, byte, &_msg, &_msg_status) == MAVLINK_FRAMING_OK;
+	}
+	const mavlink_message_t &message() const { return _msg; }
+
+private:
+	mavlink_message_t _rx{};
+	mavlink_status_t _status{};
+	mavlink_message_t _msg{};
+	mavlink_status_t _msg_status{};
+};
+
+enum class LinkEvent { None, Connected, Data, Closed, Error };
+enum class ConnectStart { Pending, Connected, Failed };
+
+// Receive buffer of one service() call.
+struct RxChunk {
+	static constexpr size_t kCapacity = 16 * 1024;
+	uint8_t bytes[kCapacity];
+	size_t size{0};
+};
+
+// TCP client to the simulator. Connect attempts are retried (the simulator may not
+// listen yet) until the caller's connect deadline; TCP_NODELAY keeps the lockstep
+// round trip short.
+class TcpClientLink {
+public:
+	~TcpClientLink();
+	bool resolve(const char *host, uint16_t port);  // false: not an IPv4 address or host name
+	ConnectStart startConnect();                      // Failed: retry later (lastError())
+	int fd() const { return _fd; }
+	bool connected() const { return _connected; }
+	short pollEvents() const;
+	// Called when poll() reports events on fd(): finishes a pending connect, or reads
+	// what is there into rx (Data), or reports the peer's close / an error.
+	LinkEvent service(short revents, RxChunk &rx);
+	bool sendAll(TxBuffer &tx, int timeout_ms);      // false: error or stalled past timeout_ms
+	void close();
+	const char *lastError() const { return _error; }
+
+private:
+	LinkEvent finishConnect();
+	int _fd{-1};
+	bool _connected{false};
+	sockaddr_in _addr{};
+	char _error[128]{};
+};
+
+// UDP socket bound to a local port, sending to a remote port (PX4 SITL: local 14580,
+// remote 14540 on localhost).
+class UdpLink {
+public:
+	~UdpLink();
+	bool open(uint16_t local_port, const char *remote_host, uint16_t remote_port);
+	int fd() const { return _fd; }
+	bool receive(RxChunk &rx);                  // one datagram; false if none
+	void send(const mavlink_message_t &msg);    // one datagram per message
+	const char *lastError() const { return _error; }
+
+private:
+	int _fd{-1};
+	sockaddr_in _remote{};
+	char _error[128]{};
+};
+
+}  // namespace ftppc_sitl

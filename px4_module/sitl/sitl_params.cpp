@@ -1,0 +1,97 @@
+#include "sitl_params.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+
+namespace ftppc_sitl {
+
+namespace {
+
+// Rows owned by the shell, after the core's. PX4 spells failure injection this way and
+// MAVSDK's failure plugin reads it.
+const ftppc::ParamInfo kShellParams[] = {
+	{"SYS_FAILURE_EN", "Enable failure injection (MAV_CMD_INJECT_FAILURE)", ftppc::ParamType::Int32,
+	 0.f, 0.f, 1.f, ""},
+};
+constexpr size_t kShellParamCount = sizeof(kShellParams) / sizeof(kShellParams[0]);
+constexpr size_t kSysFailureEn = 0;
+
+bool sameName(const char *a, const char *b)
+{
+	return std::strncmp(a, b, 16) == 0;  // MAVLink ids are 16 chars, not always terminated
+}
+
+}  // namespace
+
+size_t ParamTable::count() const
+{
+	return ftppc::paramCount() + kShellParamCount;
+}
+
+const ftppc::ParamInfo &ParamTable::info(size_t index) const
+{
+	const size_t core = ftppc::paramCount();
+	return index < core ? ftppc::paramInfo(index) : kShellParams[index - core];
+}
+
+int ParamTable::index(const char *name) const
+{
+	for (size_t i = 0; i < count(); ++i) {
+		if (sameName(info(i).name, name)) {
+			return static_cast<int>(i);
+		}
+	}
+	return -1;
+}
+
+float ParamTable::get(size_t index) const
+{
+	const size_t core = ftppc::paramCount();
+	if (index < core) {
+		return ftppc::getParam(_stack, index);
+	}
+	return static_cast<float>(_sys_failure_en);  // the only shell row (kSysFailureEn)
+}
+
+bool ParamTable::set(size_t index, float value)
+{
+	if (index >= count() || !std::isfinite(value)) {
+		return false;
+	}
+	const ftppc::ParamInfo &row = info(index);
+	if (row.type == ftppc::ParamType::Int32 && std::nearbyint(value) != value) {
+		return false;
+	}
+	const size_t core = ftppc::paramCount();
+	if (index < core) {
+		return ftppc::setParam(_stack, index, value);
+	}
+	static_assert(kSysFailureEn == 0, "one shell row");
+	if (value < row.min_value || value > row.max_value) {
+		return false;
+	}
+	_sys_failure_en = static_cast<int32_t>(value);
+	return true;
+}
+
+SetResult ParamTable::setFromText(const char *name, const char *value_text)
+{
+	const int i = index(name);
+	if (i < 0 || std::strlen(name) > 16) {
+		return SetResult::UnknownName;
+	}
+	errno = 0;
+	char *end = nullptr;
+	const float value = std::strtof(value_text, &end);
+	if (end == value_text || *end != '\0' || errno == ERANGE || !std::isfinite(value)) {
+		return SetResult::NotANumber;
+	}
+	if (isInt(static_cast<size_t>(i)) && std::nearbyint(value) != value) {
+		return SetResult::NotAnInteger;
+	}
+	return set(static_cast<size_t>(i), value) ? SetResult::Ok : SetResult::OutOfRange;
+}
+
+}  // namespace ftppc_sitl

@@ -1,0 +1,37 @@
+// The parameter table ftppc_sitl serves over MAVLink: every row of the core's table
+// (indices 0..paramCount()-1, same order) followed by the rows the shell itself owns
+// (SYS_FAILURE_EN, as in PX4). Values live in the core's StackParams and here.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "control_stack.hpp"
+#include "stack_params.hpp"
+
+namespace ftppc_sitl {
+
+enum class SetResult { Ok, UnknownName, OutOfRange, NotANumber, NotAnInteger };
+
+class ParamTable {
+public:
+	explicit ParamTable(ftppc::StackParams &stack_params) : _stack(stack_params) {}
+
+	size_t count() const;
+	const ftppc::ParamInfo &info(size_t index) const;
+	int index(const char *name) const;   // -1 if unknown; name need not be 0-terminated at 16
+	float get(size_t index) const;
+	bool set(size_t index, float value); // false if out of range or (Int32) not whole
+	bool isInt(size_t index) const { return info(index).type == ftppc::ParamType::Int32; }
+
+	// Text form, for --param NAME=VALUE.
+	SetResult setFromText(const char *name, const char *value_text);
+
+	bool failureInjectionEnabled() const { return _sys_failure_en != 0; }
+
+private:
+	ftppc::StackParams &_stack;
+	int32_t _sys_failure_en{0};
+};
+
+}  // namespace ftppc_sitl
