@@ -1,0 +1,160 @@
+"""`ftc-hil`: run a scenario in lockstep against the autopilot, or compare controllers.
+
+Exit status (architecture.md): 0 every criterion held; 1 a criterion failed; 2 bad input
+(one line naming the file and the key, nothing run or written); 3 the run could not be
+carried out (the autopilot did not connect, died, or the link was lost).
+`compare` exits 0 when every run was carried out and judged: which controller passed is its
+result (the table), not an error.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import signal
+import sys
+from pathlib import Path
+from typing import NoReturn
+
+os.environ.setdefault("MAVLINK20", "1")
+
+from ftc_hil import paths  # noqa: E402
+from ftc_hil.scenario import CONTROLLERS, Scenario, ScenarioError, load  # noqa: E402
+
+EXIT_PASSED, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_NOT_RUN = 0, 1, 2, 3
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse, but a usage error is one line and exit 2 (bad input)."""
+
+    def error(self, message: str) -> NoReturn:
+        print(f"ftc-hil: error: {message}", file=sys.stderr)
+        raise SystemExit(EXIT_BAD_INPUT)
+
+
+def _common(p: argparse.ArgumentParser) -> None:
+    p.add_argument("scenario", type=Path, help="scenario file (TOML), see scenarios/README.md")
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a scenario key, e.g. scenario.duration_s=10, params.FTC_K1=15, fault[0].time_s=20")
+    p.add_argument("--build", type=Path, default=paths.CPP_BUILD_DIR, help="C++ build dir holding ftppc_sitl")
+    p.add_argument("--no-spawn", action="store_true",
+                   help="do not start ftppc_sitl: wait for an autopilot (e.g. PX4 SITL) to connect")
+    p.add_argument("--sim-port", type=int, default=None,
+                   help="TCP port of the simulator link (default: free port; 4560 with --no-spawn)")
+    p.add_argument("--gcs-port", type=int, default=None,
+                   help="UDP port the harness listens on as GCS (default: free port; 14540 with --no-spawn)")
+    p.add_argument("--serial", default=None, metavar="DEVICE", help="HITL: simulator link on this serial port")
+    p.add_argument("--baud", type=int, default=921600, help="serial baud rate")
+    p.add_argument("--connect-timeout-s", type=float, default=10.0)
+    p.add_argument("--step-timeout-s", type=float, default=2.0)
+    p.add_argument("--no-progress", action="store_true")
+    p.add_argument("--no-figures", action="store_true")
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="ftc-hil", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    run = sub.add_parser("run", help="run one scenario")
+    _common(run)
+    run.add_argument("--controller", choices=CONTROLLERS, default=None)
+    run.add_argument("--out", type=Path, default=None, help="output dir (default out/<scenario>/<controller>)")
+    cmp_ = sub.add_parser("compare", help="run one scenario with several controllers and compare")
+    _common(cmp_)
+    cmp_.add_argument("--controllers", required=True, help="comma-separated, e.g. pidftppc,bsc,bsc_soft,cascade")
+    cmp_.add_argument("--out", type=Path, default=None, help="output dir (default out/<scenario>/compare)")
+    return parser
+
+
+def _load(args: argparse.Namespace, controller: str | None) -> Scenario:
+    overrides = list(args.overrides)
+    if controller is not None:
+        overrides.append(f'scenario.controller="{controller}"')
+    return load(args.scenario, tuple(overrides))
+
+
+def _options(args: argparse.Namespace, out_dir: Path, progress: bool) -> "object":
+    from ftc_hil.runner import RunOptions
+
+    spawn = not args.no_spawn
+    return RunOptions(out_dir=out_dir, build_dir=args.build, spawn=spawn,
+                      sim_port=args.sim_port if args.sim_port is not None else (0 if spawn else 4560),
+                      gcs_port=args.gcs_port if args.gcs_port is not None else (0 if spawn else 14540),
+                      serial_device=args.serial, serial_baud=args.baud,
+                      connect_timeout_s=args.connect_timeout_s, step_timeout_s=args.step_timeout_s,
+                      progress=progress and not args.no_progress, write_figures=not args.no_figures)
+
+
+def _check_out_dir(out_dir: Path) -> None:
+    if out_dir.exists() and not out_dir.is_dir():
+        raise ScenarioError(str(out_dir), "--out", "exists and is not a directory")
+
+
+def _print_result(summary: dict) -> None:
+    axes = ", ".join(f"{a} {summary[a]['max_bound_ratio'] if isinstance(summary[a]['max_bound_ratio'], str) else round(summary[a]['max_bound_ratio'], 3)}"
+                     for a in ("mu", "alpha", "beta"))
+    failed = [c["name"] for c in summary["criteria"] if not c["passed"]]
+    rtf = summary["real_time_factor"]
+    print(f"{summary['scenario']} {summary['controller']}: {'PASSED' if summary['passed'] else 'FAILED'} "
+          f"(max bound ratio {axes}; {'failed: ' + ', '.join(failed) if failed else 'all criteria held'}; "
+          f"{rtf if isinstance(rtf, str) else round(rtf, 1)}x real time)", flush=True)
+
+
+def _cmd_run(args: argparse.Namespace) -> int:
+    from ftc_hil.runner import run
+
+    scenario = _load(args, args.controller)
+    out_dir = args.out or (Path("out") / scenario.run.name / scenario.run.controller)
+    _check_out_dir(out_dir)
+    result = run(scenario, _options(args, out_dir, True))  # type: ignore[arg-type]
+    _print_result(result.summary)
+    return result.exit_code
+
+
+def _cmd_compare(args: argparse.Namespace) -> int:
+    from ftc_hil import compare
+    from ftc_hil.runner import run
+
+    names = [c.strip() for c in args.controllers.split(",") if c.strip()]
+    for c in names:
+        if c not in CONTROLLERS:
+            raise ScenarioError("--controllers", c, f"unknown controller (one of {', '.join(CONTROLLERS)})")
+    if not names:
+        raise ScenarioError("--controllers", args.controllers, "no controller given")
+    scenarios = [_load(args, c) for c in names]   # every one validated before anything runs
+    out_dir = args.out or (Path("out") / scenarios[0].run.name / "compare")
+    _check_out_dir(out_dir)
+    summaries, runs = [], []
+    for sc in scenarios:
+        result = run(sc, _options(args, out_dir / sc.run.controller, True))  # type: ignore[arg-type]
+        _print_result(result.summary)
+        summaries.append(result.summary)
+        runs.append((sc.run.controller, result.columns))
+    compare.write(out_dir, scenarios[0], summaries, runs, not args.no_figures)
+    print(f"comparison: {out_dir / compare.TABLE_NAME}", flush=True)
+    return EXIT_PASSED
+
+
+def _terminate(signum: int, _frame: object) -> NoReturn:
+    # Turn SIGTERM into an exception so every `finally` runs and the autopilot is stopped.
+    raise KeyboardInterrupt
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    signal.signal(signal.SIGTERM, _terminate)
+    try:
+        from ftc_hil.runner import RunNotPossible
+        try:
+            return _cmd_run(args) if args.command == "run" else _cmd_compare(args)
+        except RunNotPossible as err:
+            print(f"ftc-hil: run not possible: {err}", file=sys.stderr)
+            return EXIT_NOT_RUN
+    except ScenarioError as err:
+        print(f"ftc-hil: error: {err}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        print("ftc-hil: interrupted", file=sys.stderr)
+        return EXIT_NOT_RUN
+
+
+if __name__ == "__main__":
+    sys.exit(main())

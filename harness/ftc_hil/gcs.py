@@ -1,0 +1,112 @@
+"""The ground-station side: MAVSDK 4.x (native binding) for parameters and failure injection.
+
+The harness is a GCS on UDP (`udpin://HOST:PORT`, PX4 SITL's autopilot sends to 14540): it
+waits for the autopilot's heartbeat (with a timeout), sets parameters by their real type and
+injects servo failures with MAV_CMD_INJECT_FAILURE, each call blocking until the COMMAND_ACK
+(MAVSDK's own timeouts bound every wait).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from mavsdk import ComponentType, Configuration, Mavsdk
+from mavsdk.plugins.failure import Failure, FailureError, FailureType, FailureUnit
+from mavsdk.plugins.param import Param, ParamError
+
+from ftc_hil.scenario import FAULT_PARAM_PREFIX, FAULT_TYPE_MAVLINK, SURFACES, Fault
+
+SERVO_INSTANCE = {s: i + 1 for i, s in enumerate(SURFACES)}  # MAVLink servo instance 1/2/3
+_FAILURE_TYPE = {v: FailureType(v) for v in FAULT_TYPE_MAVLINK.values()}
+
+
+class GcsError(Exception):
+    """The GCS link could not do its job (no autopilot, a refused or unanswered request)."""
+
+
+class UnknownParamError(GcsError):
+    """The autopilot has no parameter of that name (bad input, not a link failure)."""
+
+    def __init__(self, name: str) -> None:
+        super().__init__(f"the autopilot has no parameter {name}")
+        self.name = name
+
+
+@dataclass(frozen=True)
+class GcsConfig:
+    listen_url: str             # e.g. udpin://127.0.0.1:14540
+    connect_timeout_s: float = 10.0
+
+
+class Gcs:
+    def __init__(self, config: GcsConfig) -> None:
+        self._mavsdk = Mavsdk(Configuration.create_with_component_type(ComponentType.GROUND_STATION))
+        self._param: Param | None = None
+        self._failure: Failure | None = None
+        self._int_params: set[str] = set()
+        self._float_params: set[str] = set()
+        result = self._mavsdk.add_any_connection(config.listen_url)
+        if getattr(result, "name", str(result)) != "SUCCESS":
+            self.close()
+            raise GcsError(f"MAVSDK cannot listen on {config.listen_url}: {result}")
+        self._config = config
+
+    def wait_autopilot(self) -> None:
+        system = self._mavsdk.first_autopilot(self._config.connect_timeout_s)
+        if system is None:
+            raise GcsError(f"no autopilot heartbeat on {self._config.listen_url} within "
+                           f"{self._config.connect_timeout_s:g} s")
+        self._param = Param(system)
+        self._failure = Failure(system)
+        try:
+            every = self._param.get_all_params()
+        except ParamError as err:
+            raise GcsError(f"reading the autopilot's parameter list failed: {err}") from None
+        self._int_params = {p.name for p in every.int_params}
+        self._float_params = {p.name for p in every.float_params}
+        if not self._int_params and not self._float_params:
+            raise GcsError("the autopilot reported no parameters")
+
+    def has_param(self, name: str) -> bool:
+        return name in self._int_params or name in self._float_params
+
+    def set_param(self, name: str, value: float) -> None:
+        assert self._param is not None
+        try:
+            if name in self._int_params:
+                self._param.set_param_int(name, int(round(value)))
+            elif name in self._float_params:
+                self._param.set_param_float(name, float(value))
+            else:
+                raise UnknownParamError(name)
+        except ParamError as err:
+            raise GcsError(f"setting {name} = {value:g} failed: {err}") from None
+
+    def get_param(self, name: str) -> float:
+        assert self._param is not None
+        try:
+            if name in self._int_params:
+                return float(self._param.get_param_int(name))
+            return float(self._param.get_param_float(name))
+        except ParamError as err:
+            raise GcsError(f"reading {name} failed: {err}") from None
+
+    def inject(self, fault: Fault) -> None:
+        """Set the fault's size parameters (for WRONG), then MAV_CMD_INJECT_FAILURE; returns after the ACK."""
+        assert self._failure is not None
+        if fault.type == "wrong":
+            prefix = FAULT_PARAM_PREFIX[fault.surface]
+            self.set_param(f"{prefix}_EFF", fault.effectiveness)
+            self.set_param(f"{prefix}_BIAS", fault.bias_deg)
+        try:
+            self._failure.inject(FailureUnit.SYSTEM_SERVO, _FAILURE_TYPE[FAULT_TYPE_MAVLINK[fault.type]],
+                                 SERVO_INSTANCE[fault.surface])
+        except FailureError as err:
+            raise GcsError(f"injecting {fault.type} on the {fault.surface} at t = {fault.time_s:g} s "
+                           f"was refused or unanswered: {err}") from None
+
+    def close(self) -> None:
+        for plugin in (self._failure, self._param):
+            if plugin is not None:
+                plugin.destroy()
+        self._failure = self._param = None
+        self._mavsdk.destroy()

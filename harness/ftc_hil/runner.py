@@ -1,0 +1,351 @@
+"""One scenario in lockstep: plant -> link -> autopilot -> link -> plant, then judge and report.
+
+Data flow (one way): scenario -> plant and link -> raw log -> judge -> summary.json, log.csv,
+junit.xml, figures. Nothing is written into the output directory before the run has been
+judged, so bad input (exit 2) and an impossible run (exit 3) leave no half-written files.
+
+The hot loop does only what each step needs: read the plant, pack the step's MAVLink frames
+from pre-resolved structs, one send, wait for HIL_ACTUATOR_CONTROLS, apply, step the plant.
+Everything else (truth mu by wind_axes, errors, bounds, status decoding, the CSV) runs once
+on the logged arrays after the run.
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+import struct
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+
+from ftc_hil import paths
+from ftc_hil.scenario import AXES, CONTROLLERS, Scenario, ScenarioError, performance_params, reference_commands
+
+EXIT_PASSED, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_NOT_RUN = 0, 1, 2, 3
+MAV_SYS_ID, MAV_COMP_ID = 1, 51           # the simulator's own ids on the sim link (not the autopilot's)
+SURFACE_LIMIT_PARAM = "FTC_SURF_LIM"
+G0_MPS2 = 9.80665
+
+
+class RunNotPossible(Exception):
+    """Exit 3: the autopilot did not connect, died, or the link went silent."""
+
+
+@dataclass(frozen=True)
+class RunOptions:
+    out_dir: Path
+    build_dir: Path = paths.CPP_BUILD_DIR
+    spawn: bool = True                  # False: wait for an autopilot started by the user (PX4 SITL)
+    sim_port: int = 0                   # 0 = a free port (spawned autopilot); PX4 SITL uses 4560
+    gcs_port: int = 0                   # UDP port the harness listens on as GCS; PX4 SITL sends to 14540
+    serial_device: str | None = None    # HITL: sim link over this serial port instead of TCP
+    serial_baud: int = 921600
+    connect_timeout_s: float = 10.0
+    step_timeout_s: float = 2.0
+    progress: bool = True
+    write_figures: bool = True
+
+
+@dataclass(frozen=True)
+class RunResult:
+    exit_code: int
+    summary: dict[str, Any]
+    columns: dict[str, np.ndarray]
+
+
+# ---------------------------------------------------------------- the raw log layout
+
+PLANT_COLUMNS = ("time_s", "qw", "qx", "qy", "qz", "p_radps", "q_radps", "r_radps",
+                 "vn_mps", "ve_mps", "vd_mps", "alpha_rad", "beta_rad", "gamma_rad", "airspeed_mps", "alt_m",
+                 "da_applied_rad", "de_applied_rad", "dr_applied_rad", "throttle",
+                 "wind_n_mps", "wind_e_mps", "wind_d_mps")
+
+LOG_ORDER = [
+    "time_s",
+    "mu_rad", "alpha_rad", "beta_rad",
+    "mu_ref_rad", "alpha_ref_rad", "beta_ref_rad",
+    "mu_err_rad", "alpha_err_rad", "beta_err_rad",
+    "mu_lower_rad", "mu_upper_rad", "alpha_lower_rad", "alpha_upper_rad", "beta_lower_rad", "beta_upper_rad",
+    "mu_cmd_rad", "alpha_cmd_rad", "beta_cmd_rad", "airspeed_cmd_mps",
+    "p_radps", "q_radps", "r_radps", "airspeed_mps", "alt_m", "gamma_rad",
+    "qw", "qx", "qy", "qz", "vn_mps", "ve_mps", "vd_mps", "wind_n_mps", "wind_e_mps", "wind_d_mps",
+    "da_cmd_rad", "de_cmd_rad", "dr_cmd_rad",
+    "da_autopilot_rad", "de_autopilot_rad", "dr_autopilot_rad",
+    "da_applied_rad", "de_applied_rad", "dr_applied_rad", "throttle",
+    "ctrl_mu_rad", "ctrl_alpha_rad", "ctrl_beta_rad", "ctrl_bound_time_s",
+    "s_mu", "s_alpha", "s_beta", "e_mu", "e_alpha", "e_beta",
+    "d_hat_mu", "d_hat_alpha", "d_hat_beta", "nn_mu", "nn_alpha", "nn_beta", "w_norm",
+    "controller_id", "bound_reached_bits", "saturated_bits",
+]
+
+
+def _status_columns(dialect: Any, payloads: list[bytes | None]) -> dict[str, np.ndarray]:
+    """Decode every FTPPC_STATUS payload at once into named columns (NaN where one was missing)."""
+    cls = dialect.MAVLink_ftppc_status_message
+    unpack = struct.Struct(cls.unpacker.format).unpack
+    width = sum(max(1, n) for n in cls.array_lengths)
+    rows = np.full((len(payloads), width), np.nan)
+    for k, payload in enumerate(payloads):
+        if payload is not None:
+            rows[k] = unpack(payload)
+    col, out = 0, {}
+    for name, n in zip(cls.ordered_fieldnames, cls.array_lengths):
+        out[name] = rows[:, col:col + max(1, n)]
+        col += max(1, n)
+    return out
+
+
+def _assemble(raw_plant: list[tuple[float, ...]], status: dict[str, np.ndarray],
+              commands: list[tuple[float, float, float, float]]) -> dict[str, np.ndarray]:
+    plant = np.asarray(raw_plant, dtype=float).reshape(-1, len(PLANT_COLUMNS))
+    cols = {name: plant[:, i] for i, name in enumerate(PLANT_COLUMNS)}
+    n = plant.shape[0]
+    cmd = np.asarray(commands[:n], dtype=float).reshape(-1, 4)
+    for i, a in enumerate(AXES):
+        cols[f"{a}_ref_rad"] = status["x1d_rad"][:, i]
+        cols[f"{a}_cmd_rad"] = cmd[:, i]
+        cols[f"ctrl_{a}_rad"] = status["x1_rad"][:, i]
+        cols[f"s_{a}"] = status["s"][:, i]
+        cols[f"e_{a}"] = status["e"][:, i]
+        cols[f"d_hat_{a}"] = status["d_hat"][:, i]
+        cols[f"nn_{a}"] = status["nn_out"][:, i]
+    cols["airspeed_cmd_mps"] = cmd[:, 3]
+    for i, s in enumerate(("da", "de", "dr")):
+        cols[f"{s}_cmd_rad"] = status["u_cmd_rad"][:, i]
+        cols[f"{s}_autopilot_rad"] = status["u_applied_rad"][:, i]
+    cols["ctrl_bound_time_s"] = status["bound_time_s"][:, 0]
+    cols["w_norm"] = status["w_norm"][:, 0]
+    for name in ("controller", "bound_reached", "saturated"):
+        v = status[name][:, 0]
+        cols[{"controller": "controller_id"}.get(name, f"{name}_bits")] = np.where(np.isfinite(v), v, -1)
+    return cols
+
+
+# ---------------------------------------------------------------- the lockstep loop
+
+class _Lockstep:
+    """Packs one step's frames from a plant state, pre-resolved (no per-step lookups or numpy)."""
+
+    def __init__(self, dialect: Any, scenario: Scenario) -> None:
+        from ftc_hil import sensors
+        from ftc_hil.sim_link import Encoder, Specs
+
+        self.specs = Specs.from_dialect(dialect)
+        self.enc = Encoder(MAV_SYS_ID, MAV_COMP_ID)
+        self.sensors = sensors
+        self.wind = scenario.environment.wind_ned_mps
+        dt_s = 1.0 / scenario.run.controller_rate_hz
+        self.dt_us = int(round(dt_s * 1e6))
+        self.gps_every = max(1, int(round(scenario.run.controller_rate_hz / scenario.run.gps_rate_hz)))
+
+    def frames(self, k: int, st: Any, cmd: tuple[float, float, float, float]) -> bytes:
+        sp, enc, sensors = self.specs, self.enc, self.sensors
+        # time_usec starts at one step, not zero: PX4 treats a zero timestamp as "no data".
+        t_us = (k + 1) * self.dt_us
+        parts = [
+            enc.frame(sp.hil_state_quaternion, t_us, *sensors.hil_state_quaternion_fields(st)),
+            # The harness's steady wind stands in for an estimator's (turbulence is not known to it).
+            enc.frame(sp.wind_cov, t_us, self.wind[0], self.wind[1], self.wind[2], 0.0, 0.0,
+                      st.alt_msl_m, 0.0, 0.0),
+            enc.frame(sp.reference, t_us, cmd[0], cmd[1], cmd[2], cmd[3]),
+        ]
+        if k % self.gps_every == 0:
+            parts.append(enc.frame(sp.hil_gps, t_us, *sensors.hil_gps_fields(st)))
+        parts.append(enc.frame(sp.hil_sensor, t_us, *sensors.hil_sensor_fields(st)))
+        return b"".join(parts)
+
+
+def _plant_row(st: Any) -> tuple[float, ...]:
+    q, w, v, s, wind = st.q_body_to_ned, st.rates_body_radps, st.vel_ned_mps, st.surfaces_rad, st.wind_ned_mps
+    return (st.time_s, q[0], q[1], q[2], q[3], w[0], w[1], w[2], v[0], v[1], v[2],
+            st.alpha_rad, st.beta_rad, st.gamma_rad, st.airspeed_mps, st.alt_msl_m,
+            s[0], s[1], s[2], st.throttle, wind[0], wind[1], wind[2])
+
+
+def _diverged(st: Any) -> str | None:
+    row = (st.alt_msl_m, st.airspeed_mps, st.alpha_rad, st.beta_rad, *st.rates_body_radps)
+    if not all(math.isfinite(x) for x in row):
+        return "diverged: non-finite plant state"
+    if st.alt_msl_m <= 0.0:
+        return "crashed: altitude reached zero"
+    return None
+
+
+@dataclass
+class _Flight:
+    raw_plant: list[tuple[float, ...]]
+    status: list[bytes | None]
+    sim_time_s: float
+    wall_time_s: float
+    end_reason: str
+
+
+def _fly(scenario: Scenario, plant: Any, link: Any, gcs: Any, lock: _Lockstep,
+         commands: list[tuple[float, float, float, float]], alive: Callable[[], bool],
+         progress: bool) -> _Flight:
+    from ftc_hil.gcs import GcsError
+    from ftc_hil.sim_link import LinkError
+
+    n = scenario.n_steps
+    sub = scenario.plant_steps_per_control
+    dt_s = 1.0 / scenario.run.controller_rate_hz
+    fault_steps = {}
+    for f in scenario.faults:
+        fault_steps.setdefault(int(math.ceil(f.time_s / dt_s - 1e-9)), []).append(f)
+    act = struct.Struct(lock.specs.actuator_controls.payload.format).unpack_from
+    raw_plant: list[tuple[float, ...]] = []
+    status: list[bytes | None] = []
+    bar = None
+    if progress and scenario.run.duration_s > 5.0:
+        from tqdm import tqdm
+        bar = tqdm(total=n, unit="step", file=sys.stderr, leave=False, mininterval=0.5,
+                   desc=f"{scenario.run.name}/{scenario.run.controller}")
+    end_reason = "completed"
+    t0 = time.perf_counter()
+    k = 0
+    try:
+        for k in range(n):
+            faults_now = fault_steps.get(k)
+            if faults_now:
+                # Simulated time is held here until each COMMAND_ACK: the fault acts from this step on.
+                for f in faults_now:
+                    gcs.inject(f)
+            st = plant.state()
+            reason = _diverged(st)
+            if reason is not None:
+                end_reason = reason
+                break
+            status_payload, actuators = link.exchange(lock.frames(k, st, commands[k]))
+            raw_plant.append(_plant_row(st))
+            status.append(status_payload)
+            c = act(actuators)  # time_usec, flags, controls[16], mode
+            plant.set_controls(c[2], c[3], c[4], c[5])
+            plant.step(sub)
+            if bar is not None and (k & 255) == 0:
+                bar.update(256 if k else 1)
+        else:
+            k = n
+    except LinkError as err:
+        detail = "" if alive() else " (the autopilot process has exited)"
+        raise RunNotPossible(f"{err}{detail} at t = {k * dt_s:.3f} s") from None
+    except GcsError as err:
+        raise RunNotPossible(f"{err}") from None
+    finally:
+        if bar is not None:
+            bar.close()
+    wall = time.perf_counter() - t0
+    return _Flight(raw_plant, status, len(raw_plant) * dt_s, wall, end_reason)
+
+
+# ---------------------------------------------------------------- set-up and reports
+
+def _configure_autopilot(scenario: Scenario, gcs: Any) -> None:
+    """Controller, prescribed performance, scenario params, failure injection enable: all by MAVLink."""
+    from ftc_hil.gcs import UnknownParamError
+
+    settings: list[tuple[str, float, str]] = [("FTC_CTRL", float(CONTROLLERS.index(scenario.run.controller)),
+                                               "scenario.controller")]
+    settings += [(n, v, "performance") for n, v in performance_params(scenario.performance)]
+    settings += [(n, v, f"params.{n}") for n, v in scenario.params]
+    if scenario.faults:
+        settings.append(("SYS_FAILURE_EN", 1.0, "fault"))
+    for name, value, key in settings:
+        try:
+            gcs.set_param(name, value)
+        except UnknownParamError:
+            raise ScenarioError(str(scenario.path), key, f"the autopilot has no parameter {name}") from None
+
+
+def _write_outputs(out_dir: Path, scenario: Scenario, columns: dict[str, np.ndarray], summary: dict[str, Any],
+                   judgement: Any, figures: bool) -> None:
+    from ftc_hil import figures as fig
+    from ftc_hil import junit, log_csv
+
+    out_dir.mkdir(parents=True, exist_ok=True)
+    log_csv.write(out_dir / "log.csv", columns, LOG_ORDER)
+    junit.write(out_dir / "junit.xml", f"ftc_hil.{scenario.run.name}.{scenario.run.controller}",
+                judgement, summary["sim_time_s"])
+    if figures:
+        fig.plot(out_dir, scenario, [(scenario.run.controller, columns)])
+    # summary.json last: its presence means the run's outputs are complete.
+    tmp = out_dir / "summary.json.tmp"
+    tmp.write_text(json.dumps(summary, indent=2) + "\n")
+    os.replace(tmp, out_dir / "summary.json")
+
+
+def run(scenario: Scenario, options: RunOptions) -> RunResult:
+    """Fly the scenario; raises ScenarioError (exit 2) or RunNotPossible (exit 3)."""
+    from ftc_hil import judge, mavlink_dialect
+    from ftc_hil.autopilot_process import AutopilotError, AutopilotProcess, find_binary, free_udp_port
+    from ftc_hil.gcs import Gcs, GcsConfig, GcsError
+    from ftc_hil.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig
+    from ftc_hil.sim_link import LinkError, SerialTransport, SimLink, TcpServerTransport
+
+    t_start = time.perf_counter()
+    dialect = mavlink_dialect.load()
+    lock = _Lockstep(dialect, scenario)
+    transport: Any = None
+    autopilot: AutopilotProcess | None = None
+    gcs: Gcs | None = None
+    try:
+        try:
+            if options.serial_device is not None:
+                transport = SerialTransport(options.serial_device, options.serial_baud)
+            else:
+                transport = TcpServerTransport("127.0.0.1" if options.spawn else "0.0.0.0", options.sim_port)
+            gcs_port = options.gcs_port or free_udp_port()
+            gcs = Gcs(GcsConfig(f"udpin://{'127.0.0.1' if options.spawn else '0.0.0.0'}:{gcs_port}",
+                                options.connect_timeout_s))
+            if options.spawn:
+                if options.serial_device is not None:
+                    raise RunNotPossible("a serial (HITL) link needs --no-spawn: the autopilot is the board")
+                autopilot = AutopilotProcess(find_binary(options.build_dir), transport.port, gcs_port,
+                                             scenario.run.controller, options.connect_timeout_s,
+                                             options.step_timeout_s)
+                autopilot.start()
+            alive = autopilot.alive if autopilot is not None else (lambda: True)
+            gcs.wait_autopilot()
+            _configure_autopilot(scenario, gcs)
+            if isinstance(transport, TcpServerTransport):
+                transport.accept(options.connect_timeout_s, alive)
+        except (LinkError, GcsError, AutopilotError) as err:
+            why = f" ({autopilot.exit_description()})" if autopilot is not None and not autopilot.alive() else ""
+            raise RunNotPossible(f"{err}{why}") from None
+        link = SimLink(transport, lock.specs, options.step_timeout_s)
+
+        plant = JsbsimPlant(PlantConfig(rate_hz=scenario.run.plant_rate_hz,
+                                        turbulence_severity=scenario.environment.turbulence_severity,
+                                        wind_ned_mps=scenario.environment.wind_ned_mps))
+        ini = scenario.initial
+        trim = plant.start(InitialCondition(
+            airspeed_mps=ini.airspeed_mps, altitude_m=ini.altitude_m, gamma_rad=math.radians(ini.gamma_deg),
+            heading_rad=math.radians(ini.heading_deg), lat_deg=ini.lat_deg, lon_deg=ini.lon_deg,
+            mu_offset_rad=math.radians(ini.mu_offset_deg), alpha_offset_rad=math.radians(ini.alpha_offset_deg),
+            beta_offset_rad=math.radians(ini.beta_offset_deg)))
+        commands = reference_commands(scenario, trim.alpha_rad)
+        flight = _fly(scenario, plant, link, gcs, lock, commands, alive, options.progress)
+    finally:
+        if gcs is not None:
+            gcs.close()
+        if autopilot is not None:
+            autopilot.stop()
+        if transport is not None:
+            transport.close()
+
+    columns = _assemble(flight.raw_plant, _status_columns(dialect, flight.status), commands)
+    if not flight.raw_plant:
+        raise RunNotPossible(f"no step was flown ({flight.end_reason})")
+    judgement = judge.evaluate(scenario, columns, flight.sim_time_s)
+    columns.update(judgement.derived)
+    summary = judge.summary(scenario, scenario.run.controller, judgement, flight.sim_time_s,
+                            flight.wall_time_s, flight.end_reason)
+    summary["trim"] = {"alpha_deg": math.degrees(trim.alpha_rad)}
+    summary["steps"] = len(flight.raw_plant)
+    summary["setup_and_judge_wall_time_s"] = time.perf_counter() - t_start - flight.wall_time_s
+    _write_outputs(options.out_dir, scenario, columns, summary, judgement, options.write_figures)
+    return RunResult(EXIT_PASSED if judgement.passed else EXIT_FAILED, summary, columns)
