@@ -1,0 +1,125 @@
+"""The simulator-link codec and transports against pymavlink's own encoder/parser, on real fds."""
+from __future__ import annotations
+
+import os
+import socket
+import threading
+
+import pytest
+
+os.environ.setdefault("MAVLINK20", "1")
+
+from ftc_hil import mavlink_dialect  # noqa: E402
+from ftc_hil.sim_link import (Decoder, Encoder, LinkError, SerialTransport, SimLink, Specs,  # noqa: E402
+                              TcpServerTransport)
+
+
+@pytest.fixture(scope="module")
+def dialect():
+    return mavlink_dialect.load()
+
+
+def test_encoder_frames_parse_in_pymavlink(dialect) -> None:
+    specs = Specs.from_dialect(dialect)
+    enc = Encoder(1, 51)
+    data = (enc.frame(specs.hil_sensor, 4000, 0.1, 0.2, -9.8, 0.01, 0.02, 0.03, 0.2, 0.0, 0.4,
+                      970.0, 3.8, 300.0, 13.0, 0x1FFF, 0)
+            + enc.frame(specs.reference, 4000, 0.01, 0.09, -0.002, 25.0))
+    mav = dialect.MAVLink(None)
+    msgs = mav.parse_buffer(data)
+    assert [m.get_type() for m in msgs] == ["HIL_SENSOR", "FTPPC_REFERENCE"]
+    assert msgs[0].time_usec == 4000 and msgs[0].zacc == pytest.approx(-9.8) and msgs[0].fields_updated == 0x1FFF
+    assert msgs[1].alpha_rad == pytest.approx(0.09) and msgs[1].get_seq() == 1
+    assert mav.total_receive_errors == 0
+
+
+def test_decoder_reads_pymavlink_frames_split_anywhere(dialect) -> None:
+    specs = Specs.from_dialect(dialect)
+    mav = dialect.MAVLink(None, srcSystem=1, srcComponent=1)
+    controls = [0.1 * i for i in range(16)]
+    status = dialect.MAVLink_ftppc_status_message(
+        4000, 0.004, [0.01, 0.09, 0.0], [0.0, 0.09, 0.0], [0.01, 0.0, 0.0], [-0.01] * 3, [0.01] * 3,
+        [1.0, 2.0, 3.0], [0.0] * 3, [0.0] * 3, [0.0] * 3, 0.0, [0.0, -0.1, 0.0], [0.0, -0.1, 0.0], 0.33, 0, 0, 2, 0)
+    act = dialect.MAVLink_hil_actuator_controls_message(4000, controls, 0, 1)
+    hb = dialect.MAVLink_heartbeat_message(1, 3, 0, 0, 4, 3)  # unknown to the decoder: skipped
+    stream = b"\x00garbage" + hb.pack(mav) + status.pack(mav) + act.pack(mav)
+    dec = Decoder([specs.status, specs.actuator_controls])
+    out = []
+    for i in range(0, len(stream), 7):
+        out += dec.feed(stream[i:i + 7])
+    assert [m for m, _ in out] == [specs.status.msg_id, specs.actuator_controls.msg_id]
+    values = specs.actuator_controls.payload.unpack(out[1][1])
+    assert values[0] == 4000 and values[2:18] == pytest.approx(controls)
+    st = specs.status.payload.unpack(out[0][1])
+    assert st[-2] == 2  # saturated bits survive MAVLink 2 zero trimming (payload zero-extended)
+    corrupt = bytearray(act.pack(mav))
+    corrupt[20] ^= 0xFF
+    assert dec.feed(bytes(corrupt)) == [] and dec.crc_errors == 1
+
+
+def _fake_autopilot(port: int, dialect, n_steps: int, close_after: bool) -> None:
+    """A socket client that answers each HIL_SENSOR with FTPPC_STATUS + HIL_ACTUATOR_CONTROLS."""
+    mav = dialect.MAVLink(None, srcSystem=1, srcComponent=1)
+    with socket.create_connection(("127.0.0.1", port), timeout=5) as s:
+        answered = 0
+        while answered < n_steps:
+            data = s.recv(4096)
+            if not data:
+                return
+            for m in mav.parse_buffer(data) or []:
+                if m.get_type() == "HIL_SENSOR":
+                    s.sendall(dialect.MAVLink_hil_actuator_controls_message(
+                        m.time_usec, [m.xacc] + [0.0] * 15, 0, 1).pack(mav))
+                    answered += 1
+        if not close_after:
+            threading.Event().wait(3.0)
+
+
+def test_tcp_lockstep_exchange_and_lost_link(dialect) -> None:
+    specs = Specs.from_dialect(dialect)
+    transport = TcpServerTransport("127.0.0.1", 0)
+    th = threading.Thread(target=_fake_autopilot, args=(transport.port, dialect, 3, True), daemon=True)
+    th.start()
+    transport.accept(5.0)
+    link = SimLink(transport, specs, step_timeout_s=2.0)
+    enc = Encoder(1, 51)
+    for k in range(3):
+        frame = enc.frame(specs.hil_sensor, 4000 * (k + 1), float(k), 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0)
+        status, act = link.exchange(frame)
+        values = specs.actuator_controls.payload.unpack(act)
+        assert status is None and values[0] == 4000 * (k + 1) and values[2] == float(k)
+    th.join(5)
+    with pytest.raises(LinkError, match="closed|lost"):
+        link.exchange(enc.frame(specs.hil_sensor, 16000, *([0.0] * 13), 0, 0))
+    link.close()
+
+
+def test_tcp_accept_times_out() -> None:
+    transport = TcpServerTransport("127.0.0.1", 0)
+    with pytest.raises(LinkError, match="did not connect"):
+        transport.accept(0.3)
+    with pytest.raises(LinkError, match="exited"):
+        transport.accept(5.0, alive=lambda: False)
+    transport.close()
+
+
+def test_serial_transport_over_a_pty(dialect) -> None:
+    """The HITL transport on a real tty (a pseudo-terminal pair stands in for the USB serial port)."""
+    specs = Specs.from_dialect(dialect)
+    master, slave = os.openpty()
+    try:
+        port = SerialTransport(os.ttyname(slave), 921600)
+        frame = Encoder(1, 51).frame(specs.reference, 8000, 0.1, 0.2, 0.3, 25.0)
+        port.send(frame)
+        got = os.read(master, 1024)
+        assert dialect.MAVLink(None).parse_buffer(got)[0].mu_rad == pytest.approx(0.1)
+        os.write(master, frame)
+        assert port.recv(1.0) == frame
+        with pytest.raises(LinkError, match="silent"):
+            port.recv(0.1)
+        port.close()
+    finally:
+        os.close(master)
+        os.close(slave)
+    with pytest.raises(LinkError, match="cannot open"):
+        SerialTransport("/dev/does-not-exist", 921600)
