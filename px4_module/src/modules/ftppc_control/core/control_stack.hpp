@@ -7,6 +7,15 @@
 #include <cstdint>
 
 #include "math3.hpp"  // Vec3f, Mat3f, Quatf: fixed-size, header-only, no heap
+#include "airframe_model.hpp"
+#include "airspeed_hold.hpp"
+#include "bsc_controller.hpp"
+#include "cascade_controller.hpp"
+#include "pidftppc_controller.hpp"
+#include "prescribed_performance.hpp"
+#include "reference_shaper.hpp"
+#include "stack_params.hpp"  // StackParams and its parts (FaultParams: FTC_FLT_* sizes)
+#include "wind_axes.hpp"
 
 namespace ftppc {
 
@@ -84,7 +93,8 @@ struct ParamInfo {
 
 // All parameters of the stack (controller selection, gains, prescribed performance,
 // airframe model, surface limits, airspeed hold). Plain data; defaults = paper's values.
-struct StackParams;  // defined in stack_params.hpp
+// StackParams is defined in stack_params.hpp. Values are in the units of their row
+// (degrees for angles the user types); the core converts to radians internally.
 
 size_t paramCount();
 const ParamInfo &paramInfo(size_t index);
@@ -101,6 +111,33 @@ public:
 	// One control step. dt_s > 0. Never returns non-finite output.
 	void update(const Measurement &m, const Setpoint &sp, float dt_s, StackOutput &out);
 	const ControllerStatus &status() const;
+
+	// Extras for logs and tests (not needed by the shells).
+	ControllerType controller() const { return _type; }
+	const PidftppcController &pidftppc() const { return _pid; }
+	const CascadeController &cascade() const { return _cascade; }
+	float surfaceLimitRad() const { return _limit_rad; }
+	bool attitudeValid() const { return _attitude_valid; }  // false: last angles held (V too low)
+
+private:
+	void applyParams();
+	AttitudeController &active();
+
+	StackParams _params{};
+	ControllerType _type{ControllerType::Pidftppc};
+	float _limit_rad{0.436f};
+	AirframeModel _model;
+	PrescribedPerformance _ppf;
+	ReferenceShaper _shaper;
+	PidftppcController _pid;
+	BscController _bsc;
+	CascadeController _cascade;
+	AirspeedHold _speed;
+	ControllerStatus _status{};
+	WindAxesAttitude _wind_axes{};
+	bool _engaged{false};
+	bool _attitude_valid{false};
+	float _time_s{0.f};
 };
 
 // Output stage fault injection, applied AFTER the controller (the controller never reads it).
@@ -113,6 +150,13 @@ public:
 	// u = rho u0 + b (Wrong), held value (Stuck), 0 (Off); then clipped to +-limit_rad
 	void apply(const Vec3f &commanded_rad, float limit_rad, Vec3f &applied_rad);
 	const SurfaceFaultState &state(int surface) const;
+	// Wrong takes its sizes from FaultParams (FTC_FLT_*); Stuck, Off and Ok take none.
+	void setFromParams(int surface, SurfaceFault type, const FaultParams &p);
+
+private:
+	SurfaceFaultState _state[3]{{SurfaceFault::Ok, 1.f, 0.f, 0.f}, {SurfaceFault::Ok, 1.f, 0.f, 0.f},
+				    {SurfaceFault::Ok, 1.f, 0.f, 0.f}};
+	Vec3f _last_applied;
 };
 
 }  // namespace ftppc

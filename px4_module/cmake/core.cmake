@@ -1,0 +1,28 @@
+# The PX4-free controller core: a static library, its GoogleTest suite (one *_test.cpp
+# beside each part) and the bench program. Owned by the core (issue 3).
+include(GoogleTest)
+
+file(GLOB FTPPC_CORE_SOURCES CONFIGURE_DEPENDS ${FTPPC_CORE_DIR}/*.cpp)
+list(FILTER FTPPC_CORE_SOURCES EXCLUDE REGEX "_test\\.cpp$")
+file(GLOB FTPPC_CORE_TESTS CONFIGURE_DEPENDS ${FTPPC_CORE_DIR}/*_test.cpp)
+
+# What the core promises: C++17, float, no exceptions, no RTTI, no warnings.
+set(FTPPC_CORE_WARNINGS -Wall -Wextra -Wpedantic -Wdouble-promotion -Wshadow -Werror)
+
+add_library(ftppc_core STATIC ${FTPPC_CORE_SOURCES})
+target_include_directories(ftppc_core PUBLIC ${FTPPC_CORE_DIR})
+target_compile_options(ftppc_core PRIVATE ${FTPPC_CORE_WARNINGS} -fno-exceptions -fno-rtti)
+set_target_properties(ftppc_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_executable(ftppc_core_tests ${FTPPC_CORE_TESTS})
+target_link_libraries(ftppc_core_tests PRIVATE ftppc_core GTest::gtest GTest::gtest_main)
+target_compile_options(ftppc_core_tests PRIVATE -Wall -Wextra -Wshadow -Werror)
+gtest_discover_tests(ftppc_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
+
+# Bench: runs ControlStack::update over a recorded-like sequence (ftc_hil.bench_core).
+set(FTPPC_BENCH_SOURCE ${CMAKE_CURRENT_LIST_DIR}/../bench/core_bench.cpp)
+if(EXISTS ${FTPPC_BENCH_SOURCE})
+  add_executable(ftppc_core_bench ${FTPPC_BENCH_SOURCE})
+  target_link_libraries(ftppc_core_bench PRIVATE ftppc_core)
+  target_compile_options(ftppc_core_bench PRIVATE ${FTPPC_CORE_WARNINGS} -fno-exceptions -fno-rtti)
+endif()

@@ -1,0 +1,43 @@
+// The paper's model terms (eqs. 1-12, control-law.md section 1): x1' = f1 + g1 x2,
+// x2' = f2 + g2 u with x1 = (mu, alpha, beta), x2 = (p, q, r), u = (da, de, dr).
+#pragma once
+
+#include "math3.hpp"
+#include "stack_params.hpp"
+
+namespace ftppc {
+
+// Where the model is evaluated: what the core reconstructs from a Measurement.
+struct FlightState {
+	Vec3f x1_rad;             // mu, alpha, beta
+	Vec3f x2_radps;           // p, q, r
+	float gamma_rad{0.f};     // flight-path angle
+	float chi_dot_radps{0.f}; // d1
+	float gamma_dot_radps{0.f}; // d2
+	float airspeed_mps{25.f};
+	float air_density_kgpm3{1.2682f};
+};
+
+class AirframeModel {
+public:
+	AirframeModel() { setParams(AirframeParams{}); }
+	void setParams(const AirframeParams &p);
+	const AirframeParams &params() const { return _p; }
+	// Stevens & Lewis inertia terms c1..c9 (index 0..8).
+	float inertiaTerm(int i) const { return _c[i]; }
+
+	Vec3f f1(const FlightState &s) const;
+	static Mat3f g1(const Vec3f &x1_rad);
+	Vec3f f2(const FlightState &s) const;
+	Mat3f g2(const FlightState &s) const;
+	// x1' = f1 + g1 x2 (pure kinematics given chi', gamma').
+	Vec3f x1Dot(const FlightState &s) const { return f1(s) + g1(s.x1_rad) * s.x2_radps; }
+	// x2' = f2 + g2 u
+	Vec3f x2Dot(const FlightState &s, const Vec3f &u_rad) const { return f2(s) + g2(s) * u_rad; }
+
+private:
+	AirframeParams _p{};
+	float _c[9]{};
+};
+
+}  // namespace ftppc

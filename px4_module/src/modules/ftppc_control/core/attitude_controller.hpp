@@ -1,0 +1,55 @@
+// The one small interface every attitude controller of the stack implements, and the
+// input the stack prepares for them (all in SI units, angles in rad).
+#pragma once
+
+#include "airframe_model.hpp"
+#include "math3.hpp"
+#include "prescribed_performance.hpp"
+#include "reference_shaper.hpp"
+
+namespace ftppc {
+
+struct ControlInput {
+	float t_s{0.f};             // since engage (prescribed bounds' clock)
+	float dt_s{0.004f};
+	bool first{true};           // first step after reset(): initialise internal states
+	FlightState state;          // x1, x2, gamma, chi', gamma', V, rho
+	Vec3f x1_dot_radps;         // f1 + g1 x2
+	ReferenceOutput ref;        // x1d, x1d', x1d''
+	PpfEnvelope env;            // eps(t) and its derivatives
+	PpfTransform tr;            // transform of x1 - x1d
+	const AirframeModel *model{nullptr};
+	float limit_rad{0.436f};    // surface saturation
+};
+
+struct ControlOutput {
+	Vec3f u_rad;                // after saturation
+	Vec3f u_unclipped_rad;
+	bool saturated[3]{false, false, false};
+	Vec3f s, e, d_hat, nn_out;  // zero for controllers without them
+	float w_norm{0.f};
+};
+
+class AttitudeController {
+public:
+	virtual void reset() = 0;
+	virtual void update(const ControlInput &in, ControlOutput &out) = 0;
+
+protected:
+	~AttitudeController() = default;
+};
+
+// Clip u to +-limit, flag the saturated surfaces. Non-finite entries become 0 (saturated).
+inline Vec3f saturate(const Vec3f &u, float limit, bool saturated[3])
+{
+	Vec3f r;
+	for (int i = 0; i < 3; i++) {
+		const float v = u(i);
+		if (!std::isfinite(v)) { r(i) = 0.f; saturated[i] = true; continue; }
+		r(i) = clampf(v, -limit, limit);
+		saturated[i] = v > limit || v < -limit;
+	}
+	return r;
+}
+
+}  // namespace ftppc

@@ -1,0 +1,62 @@
+#include "cascade_controller.hpp"
+
+namespace ftppc {
+
+void CascadeController::update(const ControlInput &in, ControlOutput &out)
+{
+	const FlightState &st = in.state;
+	const Vec3f trim = _c.trim_deg * kDegToRad;
+	if (!_started || in.first) {
+		_integrator = Vec3f{};
+		_u_last = trim;
+		_sat_last[0] = _sat_last[1] = _sat_last[2] = false;
+		_started = true;
+	}
+	// Attitude loop: wanted (mu, alpha, beta) rates, then body rates via the kinematics.
+	const Vec3f x1_rate_sp = (in.ref.x1d_rad - st.x1_rad).edivide(_c.att_tc_s) + in.ref.x1d_dot_radps;
+	Mat3f g1_inv;
+	Vec3f rate_sp = _status.rate_sp_radps;
+	if (AirframeModel::g1(st.x1_rad).inverse(g1_inv)) {
+		rate_sp = g1_inv * (x1_rate_sp - in.model->f1(st));
+	}
+	for (int i = 0; i < 3; i++) { rate_sp(i) = clampf(rate_sp(i), -_c.rate_max_radps, _c.rate_max_radps); }
+
+	// Allocation: effectiveness at trim airspeed and the measured density.
+	FlightState trim_state = st;
+	trim_state.airspeed_mps = _c.trim_airspeed_mps;
+	Mat3f alloc;
+	if (!in.model->g2(trim_state).inverse(alloc)) { alloc = Mat3f{}; }
+	const float v = clampf(st.airspeed_mps, 0.5f * _c.trim_airspeed_mps, 2.f * _c.trim_airspeed_mps);
+	const float scaler = _c.trim_airspeed_mps / v;
+
+	const Vec3f rate_err = rate_sp - st.x2_radps;
+	// Integrate unless the step pushes a saturated surface further into its limit.
+	const Vec3f di = _c.rate_i.emult(rate_err) * in.dt_s;
+	for (int i = 0; i < 3; i++) {
+		bool hold = false;
+		for (int j = 0; j < 3; j++) {
+			if (_sat_last[j] && alloc(j, i) * di(i) * _u_last(j) > 0.f) { hold = true; }
+		}
+		if (!hold) {
+			_integrator(i) = clampf(_integrator(i) + di(i), -_c.int_max_radps2, _c.int_max_radps2);
+		}
+	}
+	const Vec3f accel_sp = (_c.rate_p.emult(rate_err) + _integrator) * (scaler * scaler)
+			       + _c.rate_ff.emult(rate_sp) * scaler;
+	const Vec3f u_unclipped = trim + alloc * accel_sp;
+	bool sat[3];
+	const Vec3f u = saturate(u_unclipped, in.limit_rad, sat);
+	_u_last = u;
+	out = ControlOutput{};
+	out.u_rad = u;
+	out.u_unclipped_rad = u_unclipped;
+	for (int i = 0; i < 3; i++) {
+		out.saturated[i] = sat[i];
+		_sat_last[i] = sat[i];
+	}
+	_status.rate_sp_radps = rate_sp;
+	_status.integrator_radps2 = _integrator;
+	_status.airspeed_scaler = scaler;
+}
+
+}  // namespace ftppc

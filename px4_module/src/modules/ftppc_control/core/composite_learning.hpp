@@ -1,0 +1,84 @@
+// The composite learning of control-law.md section 4 (paper eqs. 26-32): the PID-type
+// error filter, the predictor, the disturbance observer and the adaptive law of the
+// RBF weights. Each integrates its own state by forward Euler (adequate at 50-500 Hz,
+// control-law.md 4.8). "known" below is everything of e' the controller can compute:
+// 2 k1 k2 s' + k1^2 k2 s + k2 xi g1 g2 u0 - k2 xi x1d'' (+ the nominal F if fed forward).
+#pragma once
+
+#include "math3.hpp"
+#include "rbf_network.hpp"
+
+namespace ftppc {
+
+// e = 2 k1 k2 s + k1^2 k2 Int(s) + k2 s'   (eq. 26)
+class PidErrorFilter {
+public:
+	void setGains(float k1, float k2) { _k1 = k1; _k2 = k2; }
+	void reset() { _integral = Vec3f{}; }
+	// Choose Int(s)(0) so that e(0) = 0 (control-law.md 4.2).
+	void initialiseForZeroError(const Vec3f &s, const Vec3f &s_dot);
+	Vec3f filtered(const Vec3f &s, const Vec3f &s_dot) const;
+	// Int(s) += s dt on every axis not held (anti-windup).
+	void integrate(const Vec3f &s, float dt_s, const bool hold[3]);
+	const Vec3f &integral() const { return _integral; }
+
+private:
+	float _k1{20.f}, _k2{11.6f};
+	Vec3f _integral;
+};
+
+// e^' = W^T phi + D^ + known + k3 Y,  Y = e - e^   (eq. 30)
+class Predictor {
+public:
+	void reset(const Vec3f &e_hat0) { _e_hat = e_hat0; }
+	Vec3f predictionError(const Vec3f &e) const { return e - _e_hat; }
+	void update(float dt_s, float k3, const Vec3f &nn_out, const Vec3f &d_hat, const Vec3f &known, const Vec3f &y)
+	{
+		_e_hat += (nn_out + d_hat + known + y * k3) * dt_s;
+	}
+	const Vec3f &eHat() const { return _e_hat; }
+
+private:
+	Vec3f _e_hat;
+};
+
+// D^ = zeta + k4 e,
+// zeta' = -k4 zeta - k4 (W^T phi + known + k4 e) + k5 Y + e   (eq. 31)
+// which gives D^' = k4 (D - D^) + k4 W~^T phi + k5 Y + e (eq. 35).
+class DisturbanceObserver {
+public:
+	void reset(const Vec3f &zeta0) { _zeta = zeta0; }
+	Vec3f estimate(const Vec3f &e, float k4) const { return _zeta + e * k4; }
+	void update(float dt_s, float k4, float k5, const Vec3f &nn_out, const Vec3f &known, const Vec3f &e,
+		    const Vec3f &y)
+	{
+		const Vec3f zeta_dot = _zeta * (-k4) - (nn_out + known + e * k4) * k4 + y * k5 + e;
+		_zeta += zeta_dot * dt_s;
+	}
+	// D^_i *= ratio_i with e unchanged (learning in physical units, control-law.md 4.1).
+	void scaleEstimate(const Vec3f &ratio, const Vec3f &e, float k4)
+	{
+		const Vec3f d = estimate(e, k4).emult(ratio);
+		_zeta = d - e * k4;
+	}
+	const Vec3f &zeta() const { return _zeta; }
+
+private:
+	Vec3f _zeta;
+};
+
+// W^' = k6 (phi (k5 Y + e)^T - k7 W^)   (eq. 32), W^ is N x 3.
+class AdaptiveLaw {
+public:
+	void reset();
+	Vec3f output(const float phi[kRbfMaxNodes], int nodes) const;  // W^T phi
+	void update(float dt_s, float k6, float k7, const float phi[kRbfMaxNodes], int nodes, const Vec3f &k5y_plus_e);
+	void scaleColumns(const Vec3f &ratio, int nodes);
+	float frobeniusNorm(int nodes) const;
+	float weight(int j, int i) const { return _w[j][i]; }
+
+private:
+	float _w[kRbfMaxNodes][3]{};
+};
+
+}  // namespace ftppc

@@ -1,0 +1,181 @@
+// ControlStack: Measurement -> wind axes, chi'/gamma' -> reference shaper -> prescribed
+// performance -> selected attitude controller -> saturation; throttle by airspeed hold.
+#include <cstring>
+
+#include "control_stack.hpp"
+
+namespace ftppc {
+namespace {
+
+const char *const kNames[] = {"pidftppc", "pidftppc_literal", "bsc", "bsc_soft", "cascade"};
+
+constexpr float kDefaultDensityKgpm3 = 1.225f;
+
+Vec3f degToRad(const Vec3f &d) { return d * kDegToRad; }
+
+}  // namespace
+
+const char *controllerName(ControllerType t)
+{
+	const int i = static_cast<int>(t);
+	return (i >= 0 && i < static_cast<int>(ControllerType::Count)) ? kNames[i] : "unknown";
+}
+
+bool controllerFromName(const char *name, ControllerType &out)
+{
+	if (name == nullptr) { return false; }
+	for (int i = 0; i < static_cast<int>(ControllerType::Count); i++) {
+		if (std::strcmp(name, kNames[i]) == 0) {
+			out = static_cast<ControllerType>(i);
+			return true;
+		}
+	}
+	return false;
+}
+
+ControlStack::ControlStack()
+{
+	applyParams();
+	reset();
+}
+
+void ControlStack::setParams(const StackParams &p)
+{
+	const int32_t old_type = _params.controller;
+	_params = p;
+	applyParams();
+	if (p.controller != old_type) { reset(); }
+}
+
+const StackParams &ControlStack::params() const { return _params; }
+
+void ControlStack::applyParams()
+{
+	const StackParams &p = _params;
+	const int32_t c = p.controller;
+	_type = (c >= 0 && c < static_cast<int32_t>(ControllerType::Count)) ? static_cast<ControllerType>(c)
+									      : ControllerType::Pidftppc;
+	_limit_rad = p.surface_limit_deg * kDegToRad;
+	_model.setParams(p.airframe);
+
+	PpfConfig ppf;
+	ppf.eta_per_s = p.ppf.eta_per_s;
+	ppf.kl = p.ppf.kl;
+	ppf.ku = p.ppf.ku;
+	ppf.eps0_rad = degToRad(p.ppf.eps0_deg);
+	ppf.epsinf_rad = degToRad(p.ppf.epsinf_deg);
+	ppf.clamp_delta = p.ppf.clamp_delta;
+	_ppf.setConfig(ppf);
+
+	_shaper.setOmega(p.ref_omega_radps);
+
+	PidftppcConfig pc = _type == ControllerType::PidftppcLiteral ? PidftppcConfig::literal(p.pid)
+								     : PidftppcConfig::corrected(p.pid);
+	pc.u_scale_rad = _limit_rad;
+	_pid.setConfig(pc);
+
+	BscConfig bc;
+	const bool soft = _type == ControllerType::BscSoft;
+	bc.k1 = soft ? p.bsc.soft_k : p.bsc.k1;
+	bc.k2 = soft ? p.bsc.soft_k : p.bsc.k2;
+	bc.tau_s = p.bsc.tau_s;
+	_bsc.setConfig(bc);
+
+	_cascade.setConfig(p.cascade);
+	_speed.setParams(p.speed);
+}
+
+AttitudeController &ControlStack::active()
+{
+	switch (_type) {
+	case ControllerType::Bsc:
+	case ControllerType::BscSoft: return _bsc;
+	case ControllerType::Cascade: return _cascade;
+	case ControllerType::Pidftppc:
+	case ControllerType::PidftppcLiteral:
+	case ControllerType::Count: break;
+	}
+	return _pid;
+}
+
+void ControlStack::reset()
+{
+	_engaged = false;
+	_time_s = 0.f;
+	_shaper.reset();
+	_pid.reset();
+	_bsc.reset();
+	_cascade.reset();
+	_speed.reset();
+	_status = ControllerStatus{};
+}
+
+void ControlStack::update(const Measurement &m, const Setpoint &sp, float dt_s, StackOutput &out)
+{
+	const float dt = (std::isfinite(dt_s) && dt_s > 0.f) ? clampf(dt_s, 1e-4f, 0.1f) : 0.004f;
+	const bool first = !_engaged;
+	_time_s = first ? 0.f : _time_s + dt;
+	_engaged = true;
+
+	// Wind-axes attitude; below the minimum airspeed keep the last valid angles.
+	WindAxesAttitude wa;
+	_attitude_valid = windAxesFromState(m.q_body_to_ned, m.vel_ned_mps, m.wind_ned_mps, wa);
+	if (_attitude_valid) { _wind_axes = wa; }
+
+	FlightState fs;
+	fs.x1_rad = {_wind_axes.mu_rad, _wind_axes.alpha_rad, _wind_axes.beta_rad};
+	fs.x2_radps = m.rates_body_radps.isFinite() ? m.rates_body_radps : Vec3f{};
+	fs.gamma_rad = _wind_axes.gamma_rad;
+	// The wind estimate is taken as steady: air-relative acceleration = kinematic acceleration.
+	flightPathRates(_wind_axes.v_air_ned_mps, m.accel_ned_mps2, fs.chi_dot_radps, fs.gamma_dot_radps);
+	fs.airspeed_mps = (std::isfinite(m.airspeed_mps) && m.airspeed_mps > kMinAirspeedForAnglesMps)
+			  ? m.airspeed_mps : (_wind_axes.airspeed_mps > kMinAirspeedForAnglesMps ? _wind_axes.airspeed_mps : 1.f);
+	fs.air_density_kgpm3 = (std::isfinite(m.air_density_kgpm3) && m.air_density_kgpm3 > 0.01f)
+			       ? m.air_density_kgpm3 : kDefaultDensityKgpm3;
+
+	const Vec3f command{std::isfinite(sp.mu_rad) ? sp.mu_rad : 0.f, std::isfinite(sp.alpha_rad) ? sp.alpha_rad : 0.f,
+			    std::isfinite(sp.beta_rad) ? sp.beta_rad : 0.f};
+	ControlInput in;
+	in.t_s = _time_s;
+	in.dt_s = dt;
+	in.first = first;
+	in.state = fs;
+	in.x1_dot_radps = _model.x1Dot(fs);
+	_shaper.update(command, dt, in.ref);
+	_ppf.envelope(_time_s, in.env);
+	const Vec3f error = fs.x1_rad - in.ref.x1d_rad;
+	_ppf.transform(error, in.env, in.tr);
+	in.model = &_model;
+	in.limit_rad = _limit_rad;
+
+	ControlOutput co;
+	active().update(in, co);
+
+	bool sat[3];
+	const Vec3f u = saturate(co.u_rad, _limit_rad, sat);  // final guard: finite and within limits
+	out.surfaces_rad = u;
+	out.surfaces_norm = u / _limit_rad;
+	for (int i = 0; i < 3; i++) { out.saturated[i] = sat[i] || co.saturated[i]; }
+	out.throttle = _speed.update(sp.airspeed_mps, fs.airspeed_mps, dt);
+
+	ControllerStatus &st = _status;
+	st.time_s = _time_s;
+	st.x1_rad = fs.x1_rad;
+	st.x1d_rad = in.ref.x1d_rad;
+	st.error_rad = error;
+	st.bound_lower_rad = in.env.lower_rad;
+	st.bound_upper_rad = in.env.upper_rad;
+	st.s = co.s;
+	st.e = co.e;
+	st.d_hat = co.d_hat;
+	st.nn_out = co.nn_out;
+	st.w_norm = co.w_norm;
+	st.u_unclipped_rad = co.u_unclipped_rad.isFinite() ? co.u_unclipped_rad : u;
+	for (int i = 0; i < 3; i++) { st.bound_reached[i] = in.tr.bound_reached[i]; }
+	st.chi_dot_radps = fs.chi_dot_radps;
+	st.gamma_dot_radps = fs.gamma_dot_radps;
+}
+
+const ControllerStatus &ControlStack::status() const { return _status; }
+
+}  // namespace ftppc

@@ -1,0 +1,64 @@
+// PIDFTPPC (control-law.md section 4, paper eqs. 26-35): PID-type filter of the
+// transformed error, composite learning (RBF network + disturbance observer + predictor),
+// and u0 = (k2 xi g1 g2)^-1 (-k8 e - 2 k1 k2 s' - k1^2 k2 s + k2 xi x1d'' - W^T phi - D^).
+// The corrected form (default) and the literal form differ only in the flags of
+// PidftppcConfig.
+#pragma once
+
+#include "attitude_controller.hpp"
+#include "butterworth_lpf.hpp"
+#include "composite_learning.hpp"
+#include "rbf_network.hpp"
+#include "stack_params.hpp"
+
+namespace ftppc {
+
+struct PidftppcConfig {
+	PidftppcParams gains{};
+	bool physical_units{true};      // 4.1: D^ and W^ columns follow xi_i(k)/xi_i(k-1)
+	bool initial_values{true};      // 4.2: e(0) = 0, D^(0) = 0, e^(0) = e(0)
+	bool clipped_to_learning{true}; // 4.3: learning sees the saturated u0
+	float u_scale_rad{0.436f};      // network input scale of u0 (the surface limit)
+
+	static PidftppcConfig corrected(const PidftppcParams &g);
+	static PidftppcConfig literal(const PidftppcParams &g);
+};
+
+struct PidftppcStatus {
+	Vec3f s_dot;
+	Vec3f e_hat;
+	Vec3f f_nominal;      // fed-forward nominal part of F (zero if off)
+	Vec3f integral;       // Int(s)
+	bool integral_held[3];
+	bool inverse_failed;  // k2 xi g1 g2 singular this step: last command kept
+};
+
+class PidftppcController final : public AttitudeController {
+public:
+	void setConfig(const PidftppcConfig &c);
+	const PidftppcConfig &config() const { return _c; }
+	void reset() override { _started = false; }
+	void update(const ControlInput &in, ControlOutput &out) override;
+	const PidftppcStatus &status() const { return _status; }
+	const AdaptiveLaw &adaptiveLaw() const { return _w; }
+
+	// The nominal part of F (the xi/eps terms of k2 s'' and k2 xi (f1' + g1' x2 + g1 f2)),
+	// public for the tests.
+	static Vec3f nominalF(const ControlInput &in, float k2, const Vec3f &w);
+
+private:
+	PidftppcConfig _c{};
+	RbfNetwork _net;
+	PidErrorFilter _filter;
+	Predictor _predictor;
+	DisturbanceObserver _observer;
+	AdaptiveLaw _w;
+	ButterworthLpf3 _lpf;
+	Vec3f _u0_filtered;
+	Vec3f _xi_prev;
+	Vec3f _u_last;
+	bool _started{false};
+	PidftppcStatus _status{};
+};
+
+}  // namespace ftppc

@@ -1,0 +1,66 @@
+#include "prescribed_performance.hpp"
+
+namespace ftppc {
+
+void PrescribedPerformance::envelope(float t_s, PpfEnvelope &out) const
+{
+	const float t = t_s > 0.f ? t_s : 0.f;
+	for (int i = 0; i < 3; i++) {
+		const float eta = _c.eta_per_s(i);
+		const float span = _c.eps0_rad(i) - _c.epsinf_rad(i);
+		const float decay = std::exp(-eta * t);
+		out.eps(i) = span * decay + _c.epsinf_rad(i);
+		out.eps_dot(i) = -eta * span * decay;
+		out.eps_ddot(i) = eta * eta * span * decay;
+		out.lower_rad(i) = -_c.kl(i) * out.eps(i);
+		out.upper_rad(i) = _c.ku(i) * out.eps(i);
+	}
+}
+
+bool PrescribedPerformance::transformAxis(float error, float eps, float kl, float ku, float delta,
+		float &v, float &s, float &xi, float &dxi_dv)
+{
+	// A non-positive envelope cannot be divided by: treat it as the smallest float scale.
+	const float eps_safe = eps > 1e-9f ? eps : 1e-9f;
+	const float v_raw = error / eps_safe;
+	const float v_lo = -kl * (1.f - delta);
+	const float v_hi = ku * (1.f - delta);
+	bool clamped = false;
+	v = v_raw;
+	if (!(v_raw > v_lo)) { v = v_lo; clamped = true; }      // also catches NaN
+	else if (!(v_raw < v_hi)) { v = v_hi; clamped = true; }
+	// Both log arguments are positive inside the clamped interval.
+	const float a = kl + v;
+	const float b = ku - v;
+	s = 0.5f * std::log((ku * a) / (kl * b));
+	xi = 0.5f * (1.f / a + 1.f / b) / eps_safe;
+	dxi_dv = 0.5f * (1.f / (b * b) - 1.f / (a * a)) / eps_safe;
+	return clamped;
+}
+
+float PrescribedPerformance::lambda(float s, float kl, float ku)
+{
+	// Eq. 21 with sigma = 0.5 ln(kl/ku): Lambda(s) = (ku e^(s+sigma) - kl e^-(s+sigma)) / (e^(s+sigma) + e^-(s+sigma)).
+	const float sigma = 0.5f * std::log(kl / ku);
+	const float ep = std::exp(s + sigma);
+	const float em = std::exp(-(s + sigma));
+	return (ku * ep - kl * em) / (ep + em);
+}
+
+void PrescribedPerformance::transform(const Vec3f &error_rad, const PpfEnvelope &env, PpfTransform &out) const
+{
+	for (int i = 0; i < 3; i++) {
+		float v, s, xi, dxi;
+		const bool clamped = transformAxis(error_rad(i), env.eps(i), _c.kl(i), _c.ku(i), _c.clamp_delta, v, s, xi, dxi);
+		out.v(i) = v;
+		out.s(i) = s;
+		out.xi(i) = xi;
+		out.dxi_dv(i) = dxi;
+		const float bound = error_rad(i) >= 0.f ? env.upper_rad(i) : -env.lower_rad(i);
+		const float r = std::fabs(error_rad(i)) / (bound > 1e-9f ? bound : 1e-9f);
+		out.ratio(i) = std::isfinite(r) ? r : 1e9f;
+		out.bound_reached[i] = clamped;
+	}
+}
+
+}  // namespace ftppc

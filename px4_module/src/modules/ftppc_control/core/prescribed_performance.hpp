@@ -1,0 +1,56 @@
+// Prescribed performance function and error transform (paper eqs. 19-24, restated in
+// control-law.md section 3). Per axis i: eps_i(t) decays from eps0 to epsinf at rate eta,
+// the error must stay in (-kl eps, ku eps), and s = 0.5 ln((kl ku + ku v)/(kl ku - kl v))
+// with v = error / eps maps that interval onto the whole real line.
+#pragma once
+
+#include "math3.hpp"
+
+namespace ftppc {
+
+struct PpfConfig {
+	Vec3f eta_per_s{0.2f, 0.2f, 0.2f};
+	Vec3f kl{0.6f, 0.6f, 0.6f};
+	Vec3f ku{0.6f, 0.6f, 0.6f};
+	Vec3f eps0_rad{0.03f, 0.08f, 0.03f};
+	Vec3f epsinf_rad{0.01f, 0.04f, 0.005f};
+	float clamp_delta{0.01f};
+};
+
+struct PpfEnvelope {
+	Vec3f eps;        // eps(t), rad
+	Vec3f eps_dot;    // rad/s
+	Vec3f eps_ddot;   // rad/s^2
+	Vec3f lower_rad;  // -kl eps (negative)
+	Vec3f upper_rad;  //  ku eps
+};
+
+struct PpfTransform {
+	Vec3f v;              // error / eps, after the clamp
+	Vec3f s;              // transformed error (eq. 22)
+	Vec3f xi;             // ds/dv / eps (derivative of eq. 22), 1/rad
+	Vec3f dxi_dv;         // d xi / dv at fixed eps, 1/rad (for the feed-forward)
+	Vec3f ratio;          // |error| / bound on its side, before the clamp (1 = on the bound)
+	bool bound_reached[3];
+};
+
+class PrescribedPerformance {
+public:
+	void setConfig(const PpfConfig &c) { _c = c; }
+	const PpfConfig &config() const { return _c; }
+
+	void envelope(float t_s, PpfEnvelope &out) const;
+	// Transform the tracking error x1 - x1d at envelope env. Always finite.
+	void transform(const Vec3f &error_rad, const PpfEnvelope &env, PpfTransform &out) const;
+
+	// One axis, exposed for the unit tests. Returns true if the clamp was active.
+	static bool transformAxis(float error, float eps, float kl, float ku, float delta,
+				  float &v, float &s, float &xi, float &dxi_dv);
+	// Inverse of the transform, the paper's eq. 21: v = Lambda(s).
+	static float lambda(float s, float kl, float ku);
+
+private:
+	PpfConfig _c{};
+};
+
+}  // namespace ftppc

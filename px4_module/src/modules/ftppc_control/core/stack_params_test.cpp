@@ -1,0 +1,79 @@
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <set>
+#include <string>
+
+#include "control_stack.hpp"
+
+using namespace ftppc;
+
+TEST(StackParams, TableNamesAreUniqueShortAndDescribed)
+{
+	std::set<std::string> names;
+	ASSERT_GT(paramCount(), 50u);
+	for (size_t i = 0; i < paramCount(); i++) {
+		const ParamInfo &p = paramInfo(i);
+		const std::string n = p.name;
+		EXPECT_LE(n.size(), 16u) << n;
+		EXPECT_EQ(n.rfind("FTC_", 0), 0u) << n;
+		EXPECT_TRUE(names.insert(n).second) << "duplicate " << n;
+		EXPECT_GT(std::strlen(p.description), 5u) << n;
+		EXPECT_LE(std::strlen(p.description), 70u) << n;
+		EXPECT_LE(p.min_value, p.default_value) << n;
+		EXPECT_GE(p.max_value, p.default_value) << n;
+		EXPECT_EQ(paramIndex(p.name), static_cast<int>(i));
+	}
+	EXPECT_EQ(paramIndex("FTC_NOPE"), -1);
+	EXPECT_EQ(paramIndex(nullptr), -1);
+	for (const char *n : {"FTC_CTRL", "FTC_FF_EN", "FTC_K1", "FTC_K8_BE", "FTC_EPS0_AL", "FTC_SURF_LIM",
+			      "FTC_FLT_A_EFF", "FTC_FLT_A_BIAS", "FTC_FLT_E_EFF", "FTC_FLT_E_BIAS", "FTC_FLT_R_EFF",
+			      "FTC_FLT_R_BIAS", "FTC_BSC_K1", "FTC_CAS_P_P", "FTC_SPD_P", "FTC_AF_CLLDR"}) {
+		EXPECT_GE(paramIndex(n), 0) << n;
+	}
+	EXPECT_EQ(paramIndex("SYS_FAILURE_EN"), -1);  // PX4's, added by the shells
+}
+
+TEST(StackParams, DefaultsArePaperValuesAndRoundTrip)
+{
+	StackParams p;
+	EXPECT_FLOAT_EQ(getParam(p, paramIndex("FTC_K1")), 20.f);
+	EXPECT_FLOAT_EQ(getParam(p, paramIndex("FTC_K2")), 11.6f);
+	EXPECT_FLOAT_EQ(getParam(p, paramIndex("FTC_K7")), 0.4f);
+	EXPECT_FLOAT_EQ(getParam(p, paramIndex("FTC_EPS0_AL")), 4.58f);
+	EXPECT_FLOAT_EQ(getParam(p, paramIndex("FTC_EPSI_BE")), 0.29f);
+	EXPECT_FLOAT_EQ(getParam(p, paramIndex("FTC_FLT_R_EFF")), 0.5f);
+	EXPECT_FLOAT_EQ(getParam(p, paramIndex("FTC_FLT_R_BIAS")), 2.f);
+	EXPECT_FLOAT_EQ(getParam(p, paramIndex("FTC_BSC_SOFT_K")), 5.f);
+	for (size_t i = 0; i < paramCount(); i++) {
+		EXPECT_FLOAT_EQ(getParam(p, i), paramInfo(i).default_value) << paramInfo(i).name;
+	}
+	const int ctrl = paramIndex("FTC_CTRL");
+	EXPECT_EQ(paramInfo(ctrl).type, ParamType::Int32);
+	EXPECT_TRUE(setParam(p, ctrl, 4.f));
+	EXPECT_EQ(p.controller, 4);
+	EXPECT_FALSE(setParam(p, ctrl, 5.f));
+	EXPECT_FALSE(setParam(p, ctrl, 2.5f));
+	EXPECT_EQ(p.controller, 4);
+	const int k8 = paramIndex("FTC_K8_AL");
+	EXPECT_TRUE(setParam(p, k8, 33.f));
+	EXPECT_FLOAT_EQ(p.pid.k8.y, 33.f);
+	EXPECT_FALSE(setParam(p, k8, NAN));
+	EXPECT_FALSE(setParam(p, k8, -1.f));
+	EXPECT_FALSE(setParam(p, paramCount(), 1.f));
+	EXPECT_FLOAT_EQ(p.pid.k8.y, 33.f);
+}
+
+TEST(StackParams, ControllerNamesRoundTrip)
+{
+	for (int i = 0; i < static_cast<int>(ControllerType::Count); i++) {
+		ControllerType t;
+		ASSERT_TRUE(controllerFromName(controllerName(static_cast<ControllerType>(i)), t));
+		EXPECT_EQ(static_cast<int>(t), i);
+	}
+	ControllerType t;
+	EXPECT_FALSE(controllerFromName("pid", t));
+	EXPECT_FALSE(controllerFromName(nullptr, t));
+	EXPECT_STREQ(controllerName(ControllerType::BscSoft), "bsc_soft");
+	EXPECT_STREQ(controllerName(ControllerType::PidftppcLiteral), "pidftppc_literal");
+}

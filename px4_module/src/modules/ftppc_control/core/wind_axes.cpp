@@ -1,0 +1,60 @@
+#include "wind_axes.hpp"
+
+namespace ftppc {
+
+Mat3f bodyFromWind(float alpha_rad, float beta_rad)
+{
+	const float ca = std::cos(alpha_rad), sa = std::sin(alpha_rad);
+	const float cb = std::cos(beta_rad), sb = std::sin(beta_rad);
+	return Mat3f::fromRows({ca * cb, -ca * sb, -sa}, {sb, cb, 0.f}, {sa * cb, -sa * sb, ca});
+}
+
+bool windAxesFromState(const Quatf &q_body_to_ned, const Vec3f &vel_ned_mps, const Vec3f &wind_ned_mps,
+		       WindAxesAttitude &out)
+{
+	const Vec3f v_air = vel_ned_mps - wind_ned_mps;
+	const float speed = v_air.norm();
+	const float qn = q_body_to_ned.norm();
+	if (!std::isfinite(speed) || speed < kMinAirspeedForAnglesMps || !(qn > 0.5f) || !std::isfinite(qn)) {
+		return false;
+	}
+	const Mat3f r_bn = q_body_to_ned.toDcm().transpose();
+	const Vec3f vb = r_bn * v_air;
+	const float alpha = std::atan2(vb.z, vb.x);
+	const float beta = std::asin(clampf(vb.y / speed, -1.f, 1.f));
+	const Mat3f r_wn = bodyFromWind(alpha, beta).transpose() * r_bn;
+	out.alpha_rad = alpha;
+	out.beta_rad = beta;
+	out.chi_rad = std::atan2(r_wn(0, 1), r_wn(0, 0));
+	out.gamma_rad = -std::asin(clampf(r_wn(0, 2), -1.f, 1.f));
+	out.mu_rad = std::atan2(r_wn(1, 2), r_wn(2, 2));
+	out.airspeed_mps = speed;
+	out.v_air_ned_mps = v_air;
+	out.v_air_body_mps = vb;
+	return true;
+}
+
+bool flightPathRates(const Vec3f &v, const Vec3f &a, float &chi_dot_radps, float &gamma_dot_radps)
+{
+	const float vh2 = v.x * v.x + v.y * v.y;
+	const float vh = std::sqrt(vh2);
+	if (!(vh > 0.5f) || !a.isFinite()) {
+		chi_dot_radps = 0.f;
+		gamma_dot_radps = 0.f;
+		return false;
+	}
+	chi_dot_radps = (v.x * a.y - v.y * a.x) / vh2;
+	gamma_dot_radps = (-a.z * vh + v.z * (v.x * a.x + v.y * a.y) / vh) / (vh2 + v.z * v.z);
+	return true;
+}
+
+void stateFromWindAxes(float chi_rad, float gamma_rad, float mu_rad, float alpha_rad, float beta_rad,
+		       float airspeed_mps, const Vec3f &wind_ned_mps, Quatf &q_body_to_ned, Vec3f &vel_ned_mps)
+{
+	const Mat3f r_wn = frameFromNedEuler(mu_rad, gamma_rad, chi_rad);
+	const Mat3f r_bn = bodyFromWind(alpha_rad, beta_rad) * r_wn;
+	q_body_to_ned = Quatf::fromDcm(r_bn.transpose());
+	vel_ned_mps = r_wn.transpose() * Vec3f{airspeed_mps, 0.f, 0.f} + wind_ned_mps;
+}
+
+}  // namespace ftppc
