@@ -68,12 +68,12 @@ void listParams(const ParamTable &table, ListFormat format)
 		const ftppc::ParamInfo &p = table.info(i);
 		const char *type = p.type == ftppc::ParamType::Int32 ? "int32" : "float";
 		if (format == ListFormat::Tsv) {
-			std::printf("%s\t%s\t%.9g\t%.9g\t%.9g\t%s\t%s\n", p.name, type, static_cast<double>(p.default_value),
+			std::printf("%s\t%s\t%.7g\t%.7g\t%.7g\t%s\t%s\n", p.name, type, static_cast<double>(p.default_value),
 				    static_cast<double>(p.min_value), static_cast<double>(p.max_value), p.unit, p.description);
 		} else {
 			std::printf("  {\"name\": ");
 			printJsonString(p.name);
-			std::printf(", \"type\": \"%s\", \"default\": %.9g, \"min\": %.9g, \"max\": %.9g, \"unit\": ", type,
+			std::printf(", \"type\": \"%s\", \"default\": %.7g, \"min\": %.7g, \"max\": %.7g, \"unit\": ", type,
 				    static_cast<double>(p.default_value), static_cast<double>(p.min_value),
 				    static_cast<double>(p.max_value));
 			printJsonString(p.unit);
