@@ -23,6 +23,16 @@ SLUG_KG = 14.59390294
 RANKINE_K = 5.0 / 9.0
 SURFACES = ("aileron", "elevator", "rudder")
 TURBULENCE_TUSTIN = 4  # JSBSim atmosphere/turb-type: 3 = Milspec Dryden, 4 = Milspec Tustin
+KNOT_MPS = 0.514444
+
+
+def milspec_wind_at_20ft_mps(severity: int) -> float:
+    """MIL-F-8785C low-altitude reference wind W20 for a JSBSim severity index (1-2 light
+    15 kt, 3-4 moderate 30 kt, 5-7 severe 45 kt). JSBSim scales turbulence below 1000 ft
+    by W20 alone, so with no mean wind the severity must bring its own W20."""
+    if severity <= 0:
+        return 0.0
+    return (15.0 if severity <= 2 else 30.0 if severity <= 4 else 45.0) * KNOT_MPS
 
 
 class PlantError(RuntimeError):
@@ -151,8 +161,9 @@ class JsbsimPlant:
         if self._config.turbulence_severity:
             fdm["atmosphere/turb-type"] = TURBULENCE_TUSTIN
             fdm["atmosphere/turbulence/milspec/severity"] = self._config.turbulence_severity
-            fdm["atmosphere/turbulence/milspec/windspeed_at_20ft_AGL-fps"] = (
-                math.hypot(*self._config.wind_ned_mps[:2]) / FT_M)
+            w20_mps = max(math.hypot(*self._config.wind_ned_mps[:2]),
+                          milspec_wind_at_20ft_mps(self._config.turbulence_severity))
+            fdm["atmosphere/turbulence/milspec/windspeed_at_20ft_AGL-fps"] = w20_mps / FT_M
         self._started = True
         return result
 

@@ -124,10 +124,6 @@ def set_flight_condition(fdm, fc: FlightCondition) -> None:
         [cph * sth * cps + sph * sps, cph * sth * sps - sph * cps, cph * cth],
     ])
     v_ground_body = v_air_body + r_bn @ np.asarray(fc.wind_ned_mps, dtype=float)
-    wn, we, wd = fc.wind_ned_mps
-    fdm["atmosphere/wind-north-fps"] = wn / FT_M
-    fdm["atmosphere/wind-east-fps"] = we / FT_M
-    fdm["atmosphere/wind-down-fps"] = wd / FT_M
     fdm["ic/lat-geod-deg"] = fc.lat_deg
     fdm["ic/long-gc-deg"] = fc.lon_deg
     fdm["ic/h-sl-ft"] = fc.altitude_m / FT_M
@@ -142,6 +138,16 @@ def set_flight_condition(fdm, fc: FlightCondition) -> None:
     fdm["ic/r-rad_sec"] = fc.rates_radps[2]
     if not fdm.run_ic():
         raise TrimError("JSBSim rejected the initial condition (run_ic returned false)")
+    # run_ic copies the IC's wind (horizontal only, ic/vw-* are read-only) into the atmosphere,
+    # so the wind goes in afterwards, then one zero-length step recomputes alpha, beta, forces
+    # and accelerations with it (what run_ic itself does, without resetting the wind).
+    wn, we, wd = fc.wind_ned_mps
+    fdm["atmosphere/wind-north-fps"] = wn / FT_M
+    fdm["atmosphere/wind-east-fps"] = we / FT_M
+    fdm["atmosphere/wind-down-fps"] = wd / FT_M
+    fdm.suspend_integration()
+    fdm.run()
+    fdm.resume_integration()
 
 
 def set_surfaces_rad(fdm, ap: AirframeParams, aileron_rad: float, elevator_rad: float, rudder_rad: float,

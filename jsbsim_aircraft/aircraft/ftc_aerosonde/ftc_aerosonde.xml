@@ -67,8 +67,8 @@
       <pure_gain name="fcs/aileron-cmd-rad">
         <description>u0: commanded aileron, 1 norm = 25 deg</description>
         <input> fcs/aileron-cmd-norm </input>
-        <gain> 0.436332313 </gain>
-        <clipto> <min> -0.436332313 </min> <max> 0.436332313 </max> </clipto>
+        <gain> 0.4363323129985824 </gain>
+        <clipto> <min> -0.4363323129985824 </min> <max> 0.4363323129985824 </max> </clipto>
       </pure_gain>
       <fcs_function name="fcs/aileron-faulted-rad">
         <description>u = rho u0 + b</description>
@@ -85,7 +85,7 @@
       <!-- Ideal actuator (the paper's); it carries JSBSim's fail_zero / fail_stuck / fail_hardover. -->
       <actuator name="fcs/aileron-actuator">
         <input> fcs/aileron-faulted-rad </input>
-        <clipto> <min> -0.436332313 </min> <max> 0.436332313 </max> </clipto>
+        <clipto> <min> -0.4363323129985824 </min> <max> 0.4363323129985824 </max> </clipto>
         <output> fcs/aileron-pos-rad </output>
       </actuator>
     </channel>
@@ -94,8 +94,8 @@
       <pure_gain name="fcs/elevator-cmd-rad">
         <description>u0: commanded elevator, 1 norm = 25 deg</description>
         <input> fcs/elevator-cmd-norm </input>
-        <gain> 0.436332313 </gain>
-        <clipto> <min> -0.436332313 </min> <max> 0.436332313 </max> </clipto>
+        <gain> 0.4363323129985824 </gain>
+        <clipto> <min> -0.4363323129985824 </min> <max> 0.4363323129985824 </max> </clipto>
       </pure_gain>
       <fcs_function name="fcs/elevator-faulted-rad">
         <description>u = rho u0 + b</description>
@@ -111,7 +111,7 @@
       </fcs_function>
       <actuator name="fcs/elevator-actuator">
         <input> fcs/elevator-faulted-rad </input>
-        <clipto> <min> -0.436332313 </min> <max> 0.436332313 </max> </clipto>
+        <clipto> <min> -0.4363323129985824 </min> <max> 0.4363323129985824 </max> </clipto>
         <output> fcs/elevator-pos-rad </output>
       </actuator>
     </channel>
@@ -120,8 +120,8 @@
       <pure_gain name="fcs/rudder-cmd-rad">
         <description>u0: commanded rudder, 1 norm = 25 deg</description>
         <input> fcs/rudder-cmd-norm </input>
-        <gain> 0.436332313 </gain>
-        <clipto> <min> -0.436332313 </min> <max> 0.436332313 </max> </clipto>
+        <gain> 0.4363323129985824 </gain>
+        <clipto> <min> -0.4363323129985824 </min> <max> 0.4363323129985824 </max> </clipto>
       </pure_gain>
       <fcs_function name="fcs/rudder-faulted-rad">
         <description>u = rho u0 + b</description>
@@ -137,7 +137,7 @@
       </fcs_function>
       <actuator name="fcs/rudder-actuator">
         <input> fcs/rudder-faulted-rad </input>
-        <clipto> <min> -0.436332313 </min> <max> 0.436332313 </max> </clipto>
+        <clipto> <min> -0.4363323129985824 </min> <max> 0.4363323129985824 </max> </clipto>
         <output> fcs/rudder-pos-rad </output>
       </actuator>
     </channel>
