@@ -82,8 +82,13 @@ def _newton(residual_fn, x0: np.ndarray, steps: np.ndarray, tol: float) -> tuple
             xp = x.copy()
             xp[j] += steps[j]
             jac[:, j] = (residual_fn(xp) - r) / steps[j]
-        x = x - np.linalg.solve(jac, r)
+        try:
+            x = x - np.linalg.solve(jac, r)
+        except np.linalg.LinAlgError:
+            raise TrimError(f"trim failed: singular Jacobian at iteration {it} (x = {np.round(x, 4).tolist()})") from None
         r = residual_fn(x)
+        if not np.all(np.isfinite(r)):
+            raise TrimError(f"trim failed: non-finite residual at iteration {it}")
     if np.max(np.abs(r)) < tol:
         return x, _NEWTON_MAX_ITER, float(np.max(np.abs(r)))
     raise TrimError(f"trim did not converge: residual {np.max(np.abs(r)):.3g} after {_NEWTON_MAX_ITER} iterations")
