@@ -1,0 +1,92 @@
+"""The airframe's numbers: c1..c9 from J against aircraft-model.md, the JSBSim file's mass,
+inertia, geometry and coefficients against AirframeParams, the sign conventions, and that the
+file loads silently and writes nothing into the working directory."""
+from __future__ import annotations
+
+import math
+import os
+import subprocess
+import sys
+from dataclasses import fields
+
+import pytest
+
+from ftc_hil.airframe import AEROSONDE
+from ftc_hil.jsbsim_plant import FT_M, JsbsimPlant, PlantConfig, PlantError, SLUG_KG
+
+# printed in /work/shared/design/aircraft-model.md (6 decimals)
+DOC_INERTIA_TERMS = {"gamma": 1.435623, "c1": -0.774655, "c2": 0.121472, "c3": 1.225252, "c4": 0.083866,
+                     "c5": 0.823436, "c6": 0.106079, "c7": 0.881057, "c8": -0.168263, "c9": 0.574245}
+COEFFICIENTS = ("CL0", "CLa", "CD0", "CDa", "CDa2", "CY0", "CYb", "Cl0", "Clb", "Clp", "Clr", "Clda", "Cldr",
+                "Cm0", "Cma", "Cmq", "Cmde", "Cn0", "Cnb", "Cnp", "Cnr", "Cnda", "Cndr")
+
+
+def test_inertia_terms_match_the_design_doc() -> None:
+    c = AEROSONDE.inertia_terms()
+    for name, printed in DOC_INERTIA_TERMS.items():
+        assert getattr(c, name) == pytest.approx(printed, abs=6e-7), name
+
+
+@pytest.fixture(scope="module")
+def fdm():
+    f = JsbsimPlant(PlantConfig()).fdm
+    f["ic/h-sl-ft"], f["ic/vt-fps"] = 1000.0, 80.0
+    assert f.run_ic()
+    return f
+
+
+def test_jsbsim_mass_inertia_geometry(fdm) -> None:
+    slugft2 = SLUG_KG * FT_M**2
+    assert fdm["inertia/mass-slugs"] * SLUG_KG == pytest.approx(AEROSONDE.mass_kg, rel=1e-7)
+    assert fdm["inertia/ixx-slugs_ft2"] * slugft2 == pytest.approx(AEROSONDE.jx_kgm2, rel=1e-8)
+    assert fdm["inertia/iyy-slugs_ft2"] * slugft2 == pytest.approx(AEROSONDE.jy_kgm2, rel=1e-8)
+    assert fdm["inertia/izz-slugs_ft2"] * slugft2 == pytest.approx(AEROSONDE.jz_kgm2, rel=1e-8)
+    # JSBSim reports the tensor element J13 = -integral(xz dm): the sign check of Jxz
+    assert fdm["inertia/ixz-slugs_ft2"] * slugft2 == pytest.approx(-AEROSONDE.jxz_kgm2, rel=1e-8)
+    assert fdm["metrics/Sw-sqft"] * FT_M**2 == pytest.approx(AEROSONDE.wing_area_m2, rel=1e-8)
+    assert fdm["metrics/bw-ft"] * FT_M == pytest.approx(AEROSONDE.span_m, rel=1e-8)
+    assert fdm["metrics/cbarw-ft"] * FT_M == pytest.approx(AEROSONDE.chord_m, rel=1e-8)
+
+
+def test_jsbsim_coefficients_are_exactly_eq5s(fdm) -> None:
+    for name in COEFFICIENTS:
+        assert fdm[f"aero/coeff/{name}"] == getattr(AEROSONDE, name), name
+    assert {f.name for f in fields(AEROSONDE)} >= set(COEFFICIENTS)
+
+
+def test_sign_conventions(fdm) -> None:
+    """Positive aileron rolls right, positive elevator pitches nose down, positive rudder yaws
+    left (and rolls right through Cldr), as the paper's model takes them."""
+    def moments(a: float, e: float, r: float) -> tuple[float, float, float]:
+        fdm["fcs/aileron-cmd-norm"], fdm["fcs/elevator-cmd-norm"], fdm["fcs/rudder-cmd-norm"] = a, e, r
+        assert fdm.run_ic()
+        return fdm["moments/l-aero-lbsft"], fdm["moments/m-aero-lbsft"], fdm["moments/n-aero-lbsft"]
+    l0, m0, n0 = moments(0, 0, 0)
+    la, _, na = moments(0.2, 0, 0)
+    _, me, _ = moments(0, 0.2, 0)
+    lr, _, nr = moments(0, 0, 0.2)
+    assert la > l0 and na > n0  # Clda, Cnda > 0
+    assert me < m0  # Cmde < 0
+    assert nr < n0 and lr > l0  # Cndr < 0, Cldr > 0
+
+
+def test_loads_silently_and_writes_nothing_into_the_cwd(tmp_path) -> None:
+    code = ("from ftc_hil.jsbsim_plant import *\n"
+            "p = JsbsimPlant(PlantConfig()); p.start(InitialCondition()); p.step(1000)\n")
+    proc = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=60,
+                          env={**os.environ, "PYTHONDONTWRITEBYTECODE": "1"})
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout == "" and proc.stderr == ""
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_bad_plant_config_is_rejected(tmp_path) -> None:
+    with pytest.raises(ValueError, match="rate_hz"):
+        JsbsimPlant(PlantConfig(rate_hz=0.0))
+    with pytest.raises(ValueError, match="turbulence_severity"):
+        JsbsimPlant(PlantConfig(turbulence_severity=9))
+    with pytest.raises(PlantError, match="nosuch"):
+        JsbsimPlant(PlantConfig(aircraft="nosuch"))
+    with pytest.raises(PlantError, match="not found"):
+        JsbsimPlant(PlantConfig(jsbsim_root=tmp_path))
+    assert math.isfinite(AEROSONDE.surface_limit_rad)
