@@ -104,6 +104,18 @@ void GcsServer::onMessage(const mavlink_message_t &msg)
 		}
 		break;
 	}
+	case MAVLINK_MSG_ID_PING: {
+		// A ping request (target 0) is answered to its sender (MAVSDK measures latency so).
+		mavlink_ping_t ping;
+		mavlink_msg_ping_decode(&msg, &ping);
+		if (ping.target_system == 0 && ping.target_component == 0) {
+			mavlink_message_t reply;
+			mavlink_msg_ping_pack_chan(kSystemId, kComponentId, kGcsChannel, &reply, ping.time_usec, ping.seq,
+						   msg.sysid, msg.compid);
+			send(reply);
+		}
+		break;
+	}
 	default:  // HEARTBEAT of the GCS and anything else: nothing to answer
 		break;
 	}
