@@ -1,0 +1,314 @@
+// Closed loop on the core's own reduced model at a fixed flight condition
+// (x1' = f1 + g1 x2, x2' = f2 + g2 u; V = 25 m/s, level, chi' = gamma' = 0), the
+// ControlStack driven through Measurements exactly as a shell drives it, the
+// SurfaceFaultStage between the stack and the plant, RK4 at 1 kHz, control at 250 Hz.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include "control_stack.hpp"
+
+using namespace ftppc;
+
+namespace {
+
+constexpr float kAirspeed = 25.f;
+constexpr float kRho = 1.2682f;
+constexpr float kAlphaTrimRad = 5.359f * kDegToRad;
+constexpr double kPlantDt = 0.001;
+
+struct Plant {
+	AirframeModel model;
+	Vec3f x1, x2;
+
+	FlightState state(const Vec3f &a, const Vec3f &b) const
+	{
+		FlightState s;
+		s.x1_rad = a;
+		s.x2_radps = b;
+		s.airspeed_mps = kAirspeed;
+		s.air_density_kgpm3 = kRho;
+		return s;
+	}
+	void deriv(const Vec3f &a, const Vec3f &b, const Vec3f &u, Vec3f &da, Vec3f &db) const
+	{
+		const FlightState s = state(a, b);
+		da = model.x1Dot(s);
+		db = model.x2Dot(s, u);
+	}
+	void step(const Vec3f &u, float h)
+	{
+		Vec3f a1, b1, a2, b2, a3, b3, a4, b4;
+		deriv(x1, x2, u, a1, b1);
+		deriv(x1 + a1 * (0.5f * h), x2 + b1 * (0.5f * h), u, a2, b2);
+		deriv(x1 + a2 * (0.5f * h), x2 + b2 * (0.5f * h), u, a3, b3);
+		deriv(x1 + a3 * h, x2 + b3 * h, u, a4, b4);
+		x1 += (a1 + a2 * 2.f + a3 * 2.f + a4) * (h / 6.f);
+		x2 += (b1 + b2 * 2.f + b3 * 2.f + b4) * (h / 6.f);
+	}
+	Measurement measure() const
+	{
+		Measurement m{};
+		stateFromWindAxes(0.f, 0.f, x1.x, x1.y, x1.z, kAirspeed, Vec3f{}, m.q_body_to_ned, m.vel_ned_mps);
+		m.rates_body_radps = x2;
+		m.airspeed_mps = kAirspeed;
+		m.air_density_kgpm3 = kRho;
+		return m;
+	}
+};
+
+struct RunOptions {
+	ControllerType controller{ControllerType::Pidftppc};
+	bool feedforward{false};
+	bool faults{false};
+	float duration_s{60.f};
+	float rate_kick_time_s{-1.f};   // add kick to x2 at this time (decay test)
+	Vec3f rate_kick_radps;
+	int plant_steps_per_control{4};  // 4: control at 250 Hz, 1: at 1 kHz
+	int nn_nodes{25};
+	float nn_width{1.f};
+};
+
+struct RunResult {
+	float max_ratio[3]{0.f, 0.f, 0.f};         // max |error| / bound on its side
+	float max_ratio_after[3]{0.f, 0.f, 0.f};   // same, from the first fault on
+	int clamp_steps[3]{0, 0, 0};
+	float first_exit_s[3]{-1.f, -1.f, -1.f};   // first time |error| > bound, -1 if never
+	bool exit_lower[3]{false, false, false};    // that first exit was through the lower bound
+	bool finite{true};
+	float max_abs_u_rad{0.f};
+	std::vector<float> t;                      // per control step (decay test)
+	std::vector<Vec3f> e;
+	std::vector<Vec3f> learned;                // W^T phi + D^
+};
+
+RunResult run(const RunOptions &o)
+{
+	StackParams p;
+	p.controller = static_cast<int32_t>(o.controller);
+	p.pid.feedforward = o.feedforward ? 1 : 0;
+	p.pid.nn_nodes = o.nn_nodes;
+	p.pid.nn_width = o.nn_width;
+	ControlStack stack;
+	stack.setParams(p);
+	stack.reset();
+	SurfaceFaultStage faults;
+
+	Plant plant;
+	const Vec3f x1d{0.f, kAlphaTrimRad, 0.f};
+	plant.x1 = x1d + Vec3f{0.57f, -1.43f, 0.57f} * kDegToRad;  // paper's initial errors
+	plant.x2 = Vec3f{};
+	const Setpoint sp{x1d.x, x1d.y, x1d.z, kAirspeed};
+	const float fault_time[3] = {15.f, 30.f, 45.f};
+	bool fault_on[3] = {false, false, false};
+	bool kicked = false;
+
+	RunResult r;
+	const float dt = static_cast<float>(kPlantDt) * static_cast<float>(o.plant_steps_per_control);
+	const int steps = static_cast<int>(o.duration_s / dt + 0.5f);
+	for (int k = 0; k < steps; k++) {
+		const float t = static_cast<float>(k) * dt;
+		if (o.faults) {
+			for (int i = 0; i < 3; i++) {
+				if (!fault_on[i] && t >= fault_time[i]) {
+					faults.setFromParams(i, SurfaceFault::Wrong, p.fault);
+					fault_on[i] = true;
+				}
+			}
+		}
+		if (o.rate_kick_time_s >= 0.f && !kicked && t >= o.rate_kick_time_s) {
+			plant.x2 += o.rate_kick_radps;
+			kicked = true;
+		}
+		StackOutput out;
+		stack.update(plant.measure(), sp, dt, out);
+		const ControllerStatus &st = stack.status();
+		for (int i = 0; i < 3; i++) {
+			const float err = st.error_rad(i);
+			const float bound = err >= 0.f ? st.bound_upper_rad(i) : -st.bound_lower_rad(i);
+			const float ratio = std::fabs(err) / bound;
+			r.max_ratio[i] = std::fmax(r.max_ratio[i], ratio);
+			if (o.faults && t >= fault_time[0]) { r.max_ratio_after[i] = std::fmax(r.max_ratio_after[i], ratio); }
+			if (st.bound_reached[i]) { r.clamp_steps[i]++; }
+			if (ratio > 1.f && r.first_exit_s[i] < 0.f) {
+				r.first_exit_s[i] = t;
+				r.exit_lower[i] = err < 0.f;
+			}
+			r.max_abs_u_rad = std::fmax(r.max_abs_u_rad, std::fabs(out.surfaces_rad(i)));
+		}
+		if (!out.surfaces_rad.isFinite() || !plant.x1.isFinite() || !plant.x2.isFinite()) {
+			r.finite = false;
+			break;
+		}
+		r.t.push_back(t);
+		r.e.push_back(st.e);
+		r.learned.push_back(st.nn_out + st.d_hat);
+		Vec3f applied;
+		faults.apply(out.surfaces_rad, stack.surfaceLimitRad(), applied);
+		for (int j = 0; j < o.plant_steps_per_control; j++) { plant.step(applied, static_cast<float>(kPlantDt)); }
+	}
+	return r;
+}
+
+void print(const char *label, const RunResult &r)
+{
+	std::printf("[closed loop] %-34s max |err|/bound mu %.3f alpha %.3f beta %.3f  (clamped steps %d %d %d)\n",
+		    label, static_cast<double>(r.max_ratio[0]), static_cast<double>(r.max_ratio[1]),
+		    static_cast<double>(r.max_ratio[2]), r.clamp_steps[0], r.clamp_steps[1], r.clamp_steps[2]);
+	const char *axis[3] = {"mu", "alpha", "beta"};
+	for (int i = 0; i < 3; i++) {
+		if (r.first_exit_s[i] >= 0.f) {
+			std::printf("[closed loop] %-34s   %s leaves its %s bound first at %.2f s\n", label, axis[i],
+				    r.exit_lower[i] ? "lower" : "upper", static_cast<double>(r.first_exit_s[i]));
+		}
+	}
+}
+
+}  // namespace
+
+namespace {
+
+// Largest |e' + k8 e + W^T phi + D^| / |k8 e| over 0.3 s after a body-rate kick at 2 s,
+// e' by the forward difference of the logged e. With the model exact and no fault,
+// eq. 34 says e' = -k8 e + W~^T phi + D~ and the true F is the nominal F, so
+// W~^T phi + D~ = -(W^T phi + D^): the residual is only the sampling's.
+float eq34Residual(bool feedforward, int plant_steps_per_control, float &apparent_rate_mu)
+{
+	RunOptions o;
+	o.feedforward = feedforward;
+	o.duration_s = 2.5f;
+	o.rate_kick_time_s = 2.f;
+	o.rate_kick_radps = {0.02f, 0.02f, -0.02f};
+	o.plant_steps_per_control = plant_steps_per_control;
+	const RunResult r = run(o);
+	EXPECT_TRUE(r.finite);
+	const Vec3f k8 = StackParams{}.pid.k8;
+	float worst = 0.f;
+	size_t k0 = 0;
+	while (k0 < r.t.size() && r.t[k0] < 2.f - 1e-4f) { k0++; }
+	for (size_t k = k0; k + 1 < r.t.size() && r.t[k] < 2.3f; k++) {
+		const float h = r.t[k + 1] - r.t[k];
+		for (int i = 0; i < 3; i++) {
+			const float e_dot = (r.e[k + 1](i) - r.e[k](i)) / h;
+			const float scale = std::fabs(k8(i) * r.e[k](i));
+			if (scale < 0.2f * std::fabs(k8(i) * r.e[k0](i))) { continue; }  // only while e is large
+			const float res = std::fabs(e_dot + k8(i) * r.e[k](i) + r.learned[k](i)) / scale;
+			if (std::getenv("FTPPC_TRACE") != nullptr) {
+				std::printf("k %zu axis %d e %.4g edot %.4g k8e %.4g learned %.4g res %.3f\n", k, i,
+					    static_cast<double>(r.e[k](i)), static_cast<double>(e_dot),
+					    static_cast<double>(k8(i) * r.e[k](i)), static_cast<double>(r.learned[k](i)),
+					    static_cast<double>(res));
+			}
+			worst = std::fmax(worst, res);
+		}
+	}
+	const size_t k1 = k0 + static_cast<size_t>(0.02f / (r.t[k0 + 1] - r.t[k0]) + 0.5f);
+	apparent_rate_mu = -std::log(r.e[k1].x / r.e[k0].x) / (r.t[k1] - r.t[k0]);
+	return worst;
+}
+
+}  // namespace
+
+TEST(ClosedLoop, FilteredErrorDecaysAtK8WithFeedForward)
+{
+	float rate250, rate1k, rate_noff;
+	const float res250 = eq34Residual(true, 4, rate250);
+	const float res1k = eq34Residual(true, 1, rate1k);
+	const float res_noff = eq34Residual(false, 4, rate_noff);
+	std::printf("[closed loop] eq. 34 residual |e' + k8 e + W^T phi + D^| / |k8 e|: ff on 250 Hz %.3f, "
+		    "ff on 1 kHz %.3f, ff off 250 Hz %.3f\n", static_cast<double>(res250), static_cast<double>(res1k),
+		    static_cast<double>(res_noff));
+	std::printf("[closed loop] apparent decay rate of e_mu over the first 20 ms: %.1f 1/s (250 Hz), "
+		    "%.1f 1/s (1 kHz); k8 = 20\n", static_cast<double>(rate250), static_cast<double>(rate1k));
+	// The residual is the zero-order hold's: e' drifts within a sample at about (2 k1 + k8),
+	// so it is first order in dt (4x smaller at 4x the rate) and its Richardson extrapolation,
+	// the continuous-time residual, is zero: eq. 34 holds exactly.
+	const float continuous = (4.f * res1k - res250) / 3.f;
+	std::printf("[closed loop] eq. 34 residual extrapolated to continuous time: %.4f\n", static_cast<double>(continuous));
+	EXPECT_LT(res250, 0.3f);
+	EXPECT_LT(res1k, 0.08f);
+	EXPECT_GT(res250 / res1k, 3.f);
+	EXPECT_LT(res250 / res1k, 5.f);
+	EXPECT_LT(std::fabs(continuous), 0.02f);
+	// Without the feed-forward the nominal F (trim moment, xi/eps terms) is not cancelled.
+	EXPECT_GT(res_noff, 10.f);
+}
+
+TEST(ClosedLoop, PidftppcKeepsEveryErrorInsideItsBoundsThroughThePapersFaults)
+{
+	RunOptions o;
+	o.faults = true;
+	const RunResult r = run(o);
+	print("pidftppc, three faults", r);
+	ASSERT_TRUE(r.finite);
+	for (int i = 0; i < 3; i++) {
+		EXPECT_LT(r.max_ratio[i], 1.f) << "axis " << i;
+		EXPECT_EQ(r.clamp_steps[i], 0) << "axis " << i;
+	}
+}
+
+TEST(ClosedLoop, PidftppcWithFeedForwardThroughThePapersFaults)
+{
+	RunOptions o;
+	o.faults = true;
+	o.feedforward = true;
+	const RunResult r = run(o);
+	print("pidftppc + ff, three faults", r);
+	ASSERT_TRUE(r.finite);
+	for (int i = 0; i < 3; i++) { EXPECT_LT(r.max_ratio[i], 1.f) << "axis " << i; }
+}
+
+TEST(ClosedLoop, LiteralFormThroughThePapersFaults)
+{
+	RunOptions o;
+	o.controller = ControllerType::PidftppcLiteral;
+	o.faults = true;
+	const RunResult r = run(o);
+	print("pidftppc_literal, three faults", r);
+	ASSERT_TRUE(r.finite);
+	// What this reduced model shows (as the full-plant simulation did): the literal form
+	// leaves the bank bound at the rudder fault (45 s) and does not come back, while
+	// alpha and beta stay inside.
+	EXPECT_GT(r.max_ratio[0], 10.f);
+	EXPECT_GE(r.first_exit_s[0], 45.f);
+	EXPECT_LT(r.first_exit_s[0], 47.f);
+	EXPECT_LT(r.max_ratio[1], 1.f);
+	EXPECT_LT(r.max_ratio[2], 1.f);
+}
+
+TEST(ClosedLoop, ComparisonControllers)
+{
+	RunResult faulty[3];
+	const ControllerType types[3] = {ControllerType::Bsc, ControllerType::BscSoft, ControllerType::Cascade};
+	for (int c = 0; c < 3; c++) {
+		RunOptions o;
+		o.controller = types[c];
+		o.duration_s = 15.f;
+		const RunResult clean = run(o);
+		char label[64];
+		std::snprintf(label, sizeof label, "%s, no fault", controllerName(types[c]));
+		print(label, clean);
+		ASSERT_TRUE(clean.finite);
+		for (int i = 0; i < 3; i++) { EXPECT_LT(clean.max_ratio[i], 1.f) << label << " axis " << i; }
+		o.faults = true;
+		o.duration_s = 60.f;
+		faulty[c] = run(o);
+		std::snprintf(label, sizeof label, "%s, three faults", controllerName(types[c]));
+		print(label, faulty[c]);
+		ASSERT_TRUE(faulty[c].finite);
+		EXPECT_LE(faulty[c].max_abs_u_rad, 25.f * kDegToRad + 1e-6f);
+	}
+	// Fair BSC (K = 20) leaves the bank bound first, at the aileron fault; alpha stays inside.
+	EXPECT_GT(faulty[0].max_ratio[0], 1.f);
+	EXPECT_GE(faulty[0].first_exit_s[0], 15.f);
+	EXPECT_LT(faulty[0].first_exit_s[0], 16.f);
+	EXPECT_LT(faulty[0].max_ratio[1], 1.f);
+	// The paper's picture (alpha leaves its lower bound) appears with the soft BSC, at the elevator fault.
+	EXPECT_GT(faulty[1].max_ratio[1], 1.f);
+	EXPECT_TRUE(faulty[1].exit_lower[1]);
+	EXPECT_GE(faulty[1].first_exit_s[1], 30.f);
+	EXPECT_LT(faulty[1].first_exit_s[1], 31.f);
+}
