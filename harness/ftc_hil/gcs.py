@@ -9,7 +9,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from mavsdk import ComponentType, Configuration, Mavsdk
+import sys
+
+from mavsdk import ComponentType, Configuration, LogLevel, Mavsdk, log_subscribe
 from mavsdk.plugins.failure import Failure, FailureError, FailureType, FailureUnit
 from mavsdk.plugins.param import Param, ParamError
 
@@ -37,8 +39,16 @@ class GcsConfig:
     connect_timeout_s: float = 10.0
 
 
+def _mavsdk_log(level: LogLevel, message: str, _file: str | None, _line: int) -> bool:
+    """MAVSDK's own log: warnings and errors to stderr, the chatter (debug, info) dropped."""
+    if level >= LogLevel.WARN:
+        print(f"mavsdk: {message}", file=sys.stderr, flush=True)
+    return True  # handled: MAVSDK does not print it itself
+
+
 class Gcs:
     def __init__(self, config: GcsConfig) -> None:
+        log_subscribe(_mavsdk_log)
         self._mavsdk = Mavsdk(Configuration.create_with_component_type(ComponentType.GROUND_STATION))
         self._param: Param | None = None
         self._failure: Failure | None = None

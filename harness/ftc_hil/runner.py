@@ -49,6 +49,7 @@ class RunOptions:
     step_timeout_s: float = 2.0
     progress: bool = True
     write_figures: bool = True
+    pin_cpu: bool = True                # spawned autopilot and harness share one CPU (see _pin_one_cpu)
 
 
 @dataclass(frozen=True)
@@ -278,13 +279,28 @@ def _write_outputs(out_dir: Path, scenario: Scenario, columns: dict[str, np.ndar
     os.replace(tmp, out_dir / "summary.json")
 
 
+def _pin_one_cpu() -> set[int] | None:
+    """Put the harness (and the autopilot it spawns next) on one CPU; returns the old set.
+
+    Lockstep is a strict ping-pong: harness and autopilot never compute at the same time, so one
+    CPU costs nothing, and it saves the cross-CPU wake-up of every exchange (measured round trip
+    14 us on one CPU vs 20-85 us spread over two on this 2-core machine).
+    """
+    try:
+        allowed = os.sched_getaffinity(0)
+        os.sched_setaffinity(0, {max(allowed)})
+        return allowed
+    except (AttributeError, OSError):
+        return None
+
+
 def run(scenario: Scenario, options: RunOptions) -> RunResult:
     """Fly the scenario; raises ScenarioError (exit 2) or RunNotPossible (exit 3)."""
     from ftc_hil import judge, mavlink_dialect
     from ftc_hil.autopilot_process import AutopilotError, AutopilotProcess, find_binary, free_udp_port
     from ftc_hil.gcs import Gcs, GcsConfig, GcsError
     from ftc_hil.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig
-    from ftc_hil.sim_link import LinkError, SerialTransport, SimLink, TcpServerTransport
+    from ftc_hil.sim_link import SPIN_POLLS, LinkError, SerialTransport, SimLink, TcpServerTransport
 
     t_start = time.perf_counter()
     dialect = mavlink_dialect.load()
@@ -292,12 +308,14 @@ def run(scenario: Scenario, options: RunOptions) -> RunResult:
     transport: Any = None
     autopilot: AutopilotProcess | None = None
     gcs: Gcs | None = None
+    pinned = _pin_one_cpu() if options.spawn and options.pin_cpu else None
     try:
         try:
             if options.serial_device is not None:
                 transport = SerialTransport(options.serial_device, options.serial_baud)
             else:
-                transport = TcpServerTransport("127.0.0.1" if options.spawn else "0.0.0.0", options.sim_port)
+                transport = TcpServerTransport("127.0.0.1" if options.spawn else "0.0.0.0", options.sim_port,
+                                               spin_polls=0 if pinned is not None else SPIN_POLLS)
             gcs_port = options.gcs_port or free_udp_port()
             gcs = Gcs(GcsConfig(f"udpin://{'127.0.0.1' if options.spawn else '0.0.0.0'}:{gcs_port}",
                                 options.connect_timeout_s))
@@ -336,6 +354,8 @@ def run(scenario: Scenario, options: RunOptions) -> RunResult:
             autopilot.stop()
         if transport is not None:
             transport.close()
+        if pinned is not None:
+            os.sched_setaffinity(0, pinned)
 
     columns = _assemble(flight.raw_plant, _status_columns(dialect, flight.status), commands)
     if not flight.raw_plant:

@@ -27,6 +27,7 @@ MAGIC_V2 = 0xFD
 MAGIC_V1 = 0xFE
 HEADER_V2 = struct.Struct("<BBBBBBBHB")  # magic len incompat compat seq sys comp msgid(lo16) msgid(hi8)
 SIGNATURE_LEN = 13
+SPIN_POLLS = 200  # non-blocking recv attempts (~0.3 us each) before sleeping in select()
 
 
 class LinkError(Exception):
@@ -135,7 +136,10 @@ class Transport(Protocol):
 class TcpServerTransport:
     """Listens on host:port; accept() waits (with a timeout) for the autopilot to connect."""
 
-    def __init__(self, host: str = "127.0.0.1", port: int = 4560) -> None:
+    def __init__(self, host: str = "127.0.0.1", port: int = 4560, spin_polls: int = SPIN_POLLS) -> None:
+        # spin_polls: 0 when harness and autopilot share one CPU (spinning would only delay the
+        # autopilot); a few hundred when they run on different CPUs.
+        self._spin_polls = spin_polls
         self._server = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
         self._server.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
         try:
@@ -167,7 +171,12 @@ class TcpServerTransport:
     def send(self, data: bytes) -> None:
         assert self._conn is not None
         try:
-            self._send_nonblocking(data)
+            try:
+                sent = self._conn.send(data)
+            except BlockingIOError:
+                sent = 0
+            if sent < len(data):  # rare: the socket buffer was full
+                self._send_nonblocking(data[sent:])
         except OSError as err:
             raise LinkError(f"simulator link lost while sending: {err.strerror or err}") from None
 
@@ -183,8 +192,18 @@ class TcpServerTransport:
 
     def recv(self, timeout_s: float) -> bytes:
         assert self._conn is not None
+        recv = self._conn.recv
         try:
-            data = self._conn.recv(65536)
+            # The answer usually comes within tens of microseconds: poll briefly before sleeping
+            # in select(), whose wake-up latency would cost more than the wait itself.
+            for _ in range(self._spin_polls):
+                try:
+                    data = recv(65536)
+                    break
+                except BlockingIOError:
+                    continue
+            else:
+                data = recv(65536)
         except BlockingIOError:
             ready, _, _ = select.select([self._conn], [], [], timeout_s)
             if not ready:
