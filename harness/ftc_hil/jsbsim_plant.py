@@ -24,6 +24,7 @@ RANKINE_K = 5.0 / 9.0
 SURFACES = ("aileron", "elevator", "rudder")
 TURBULENCE_TUSTIN = 4  # JSBSim atmosphere/turb-type: 3 = Milspec Dryden, 4 = Milspec Tustin
 KNOT_MPS = 0.514444
+INTEGRATOR_AB2 = 3  # JSBSim simulation/integrator/*: 1 Euler, 2 trapezoidal, 3 AB2, 4 AB3
 
 
 def milspec_wind_at_20ft_mps(severity: int) -> float:
@@ -126,6 +127,12 @@ class JsbsimPlant:
         if not self._fdm.load_model(config.aircraft):
             raise PlantError(f"JSBSim could not load {model}")
         self._fdm.set_dt(1.0 / config.rate_hz)
+        # JSBSim integrates rotation with rectangular Euler by default: the attitude then lags
+        # the rates by half a step (mu' off by 3e-3 rad/s in a doublet, see the eq. 1 test in
+        # tests/test_plant_conformance.py). Adams-Bashforth 2, its default for the translational
+        # rates, makes it second order at the same cost.
+        self._fdm["simulation/integrator/rate/rotational"] = INTEGRATOR_AB2
+        self._fdm["simulation/integrator/position/rotational"] = INTEGRATOR_AB2
         pm = self._fdm.get_property_manager()
         self._get = tuple(pm.get_node(p).get_double_value for p in _STATE_PROPS)
         self._set_controls = tuple(pm.get_node(p).set_double_value for p in _CONTROL_PROPS)
