@@ -1,0 +1,88 @@
+#include "ftppc_shell_mapping.hpp"
+
+#include <cmath>
+
+#include "core/wind_axes.hpp"
+
+namespace ftppc_shell {
+
+Euler321 eulerFromQuat(const Quatf &q_body_to_ned)
+{
+	const ftppc::Mat3f r = q_body_to_ned.toDcm();
+	Euler321 e;
+	e.roll_rad = std::atan2(r.m[2][1], r.m[2][2]);
+	e.pitch_rad = std::asin(ftppc::clampf(-r.m[2][0], -1.f, 1.f));
+	e.yaw_rad = std::atan2(r.m[1][0], r.m[0][0]);
+	return e;
+}
+
+bool referenceFromAttitudeSetpoint(const Quatf &q_setpoint, const Quatf &q_now, const Vec3f &vel_ned_mps,
+				   const Vec3f &wind_ned_mps, const ReferenceLimits &limits, float airspeed_sp_mps,
+				   ftppc::Setpoint &out)
+{
+	const Euler321 sp = eulerFromQuat(q_setpoint);
+	const Euler321 now = eulerFromQuat(q_now);
+	const Quatf q_ref = Quatf::fromEuler(sp.roll_rad, sp.pitch_rad, now.yaw_rad);
+
+	ftppc::WindAxesAttitude wa;
+	if (!ftppc::windAxesFromState(q_ref, vel_ned_mps, wind_ned_mps, wa)) {
+		return false;
+	}
+	out.mu_rad = ftppc::clampf(wa.mu_rad, -limits.mu_max_rad, limits.mu_max_rad);
+	out.alpha_rad = ftppc::clampf(wa.alpha_rad, limits.alpha_min_rad, limits.alpha_max_rad);
+	out.beta_rad = 0.f;
+	out.airspeed_mps = airspeed_sp_mps;
+	return true;
+}
+
+Vec3f primaryAxisSigns(const ftppc::AirframeParams &airframe)
+{
+	// A zero derivative would mean the surface does not act on its axis; keep +1 so the
+	// output stays defined (the core's model inverse would already have failed then).
+	return {airframe.clda < 0.f ? -1.f : 1.f, airframe.cmde < 0.f ? -1.f : 1.f, airframe.cndr < 0.f ? -1.f : 1.f};
+}
+
+Vec3f torqueFromSurfaces(const Vec3f &surfaces_rad, float limit_rad, const Vec3f &signs)
+{
+	Vec3f t;
+	for (int i = 0; i < 3; i++) {
+		const float n = (limit_rad > 0.f && std::isfinite(surfaces_rad(i))) ? surfaces_rad(i) / limit_rad : 0.f;
+		t(i) = ftppc::clampf(signs(i) * n, -1.f, 1.f);
+	}
+	return t;
+}
+
+FailureDecision decodeInjectFailure(float param1, float param2, float param3, bool failure_injection_enabled,
+				    FailureRequest &out)
+{
+	if (!std::isfinite(param1) || std::lround(param1) != kFailureUnitSystemServo) {
+		return FailureDecision::NotOurs;
+	}
+	if (!failure_injection_enabled) {
+		return FailureDecision::Denied;
+	}
+	if (!std::isfinite(param2) || !std::isfinite(param3)) {
+		return FailureDecision::Unsupported;
+	}
+	const long type = std::lround(param2);
+	const long instance = std::lround(param3);
+	if (type != static_cast<long>(ftppc::SurfaceFault::Ok) && type != static_cast<long>(ftppc::SurfaceFault::Off)
+	    && type != static_cast<long>(ftppc::SurfaceFault::Stuck) && type != static_cast<long>(ftppc::SurfaceFault::Wrong)) {
+		return FailureDecision::Unsupported;
+	}
+	// MAVLink: instance 0 means every instance; servo 1/2/3 = aileron/elevator/rudder.
+	if (instance < 0 || instance > 3) {
+		return FailureDecision::Unsupported;
+	}
+	out.type = static_cast<ftppc::SurfaceFault>(type);
+	out.mask = instance == 0 ? 0x7u : static_cast<uint8_t>(1u << (instance - 1));
+	return FailureDecision::Accepted;
+}
+
+bool shouldEngage(const EngageInputs &in)
+{
+	return in.fixed_wing && in.armed && in.attitude_enabled && in.setpoint_fresh && in.state_valid
+	       && std::isfinite(in.airspeed_mps) && in.airspeed_mps >= in.engage_airspeed_mps;
+}
+
+}  // namespace ftppc_shell

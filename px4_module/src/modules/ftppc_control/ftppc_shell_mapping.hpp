@@ -1,0 +1,82 @@
+// What the PX4 shell does to PX4's data before and after the core, kept PX4-free so that
+// it is unit-tested on the host (ftppc_shell_mapping_test.cpp) and compiled unchanged
+// inside a PX4 tree. No control law here: the law is the core's ControlStack.
+#pragma once
+
+#include <cstdint>
+
+#include "core/control_stack.hpp"
+#include "core/stack_params.hpp"
+
+namespace ftppc_shell {
+
+using ftppc::Quatf;
+using ftppc::Vec3f;
+
+// 3-2-1 Euler angles (roll phi, pitch theta, yaw psi) of a body-to-NED quaternion.
+struct Euler321 {
+	float roll_rad{0.f};
+	float pitch_rad{0.f};
+	float yaw_rad{0.f};
+};
+Euler321 eulerFromQuat(const Quatf &q_body_to_ned);
+
+// Limits the shell puts on the reference it derives from PX4's attitude set-point.
+struct ReferenceLimits {
+	float mu_max_rad;
+	float alpha_min_rad;
+	float alpha_max_rad;
+};
+
+// PX4's vehicle_attitude_setpoint carries a body attitude q_d (and thrust); the core
+// tracks wind-axes angles (mu, alpha, beta). The mapping:
+//   1. yaw of q_d is replaced by the vehicle's current yaw: PX4's fixed-wing position
+//      controllers do not command yaw in flight (fw_att_control coordinates turns
+//      instead), and a yaw change of the body at a fixed air velocity is sideslip;
+//   2. (mu_d, alpha_d) are the wind-axes bank and angle of attack the vehicle would have
+//      at that body attitude with its current air velocity (ground velocity - wind),
+//      computed with the core's own windAxesFromState; level with beta = 0 this is
+//      mu_d = roll_d and alpha_d = pitch_d - gamma, in a turn it is exact;
+//   3. beta_d = 0: coordinated flight, what fw_att_control's yaw loop does;
+//   4. mu_d and alpha_d are clamped to the limits (stall, bank).
+// Returns false (out untouched) when the air velocity is too small for the angles.
+bool referenceFromAttitudeSetpoint(const Quatf &q_setpoint, const Quatf &q_now, const Vec3f &vel_ned_mps,
+				   const Vec3f &wind_ned_mps, const ReferenceLimits &limits, float airspeed_sp_mps,
+				   ftppc::Setpoint &out);
+
+// PX4's torque set-point convention (vehicle_torque_setpoint, as fw_rate_control publishes
+// it): +x rolls right, +y pitches up, +z yaws right, each in [-1, 1]. A surface moves its
+// own axis in the direction of the sign of its primary derivative (Cl_da, Cm_de, Cn_dr).
+// The core has already inverted the full 3x3 surface model, so the allocation downstream
+// must be diagonal (one surface per axis: see px4_module/airframes/).
+Vec3f primaryAxisSigns(const ftppc::AirframeParams &airframe);
+Vec3f torqueFromSurfaces(const Vec3f &surfaces_rad, float limit_rad, const Vec3f &signs);
+
+// MAV_CMD_INJECT_FAILURE (vehicle_command 420): param1 unit, param2 type, param3 instance.
+enum class FailureDecision : uint8_t {
+	NotOurs,      // another unit (PX4's own injectors answer those, or nobody): no ack from us
+	Accepted,     // apply to the surfaces in `mask`
+	Denied,       // SYS_FAILURE_EN is 0
+	Unsupported,  // servo, but a type or instance this module does not implement
+};
+struct FailureRequest {
+	ftppc::SurfaceFault type{ftppc::SurfaceFault::Ok};
+	uint8_t mask{0};  // bit i: surface i (0 aileron, 1 elevator, 2 rudder)
+};
+constexpr int kFailureUnitSystemServo = 102;  // MAVLink FAILURE_UNIT_SYSTEM_SERVO
+FailureDecision decodeInjectFailure(float param1, float param2, float param3, bool failure_injection_enabled,
+				    FailureRequest &out);
+
+// When the core flies the aircraft.
+struct EngageInputs {
+	bool fixed_wing;            // vehicle_status.vehicle_type == FIXED_WING, not in transition
+	bool armed;                 // vehicle_control_mode.flag_armed
+	bool attitude_enabled;      // flag_control_attitude_enabled (stabilized, position, auto)
+	bool setpoint_fresh;        // vehicle_attitude_setpoint younger than the timeout
+	bool state_valid;           // attitude, rates, velocity fresh and the angles defined
+	float airspeed_mps;
+	float engage_airspeed_mps;  // FTC_ENG_VMIN
+};
+bool shouldEngage(const EngageInputs &in);
+
+}  // namespace ftppc_shell
