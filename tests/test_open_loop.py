@@ -58,3 +58,35 @@ def test_bank_disturbance_decays_slowly() -> None:
     assert phi_deg[0] == pytest.approx(5.0, abs=0.5)
     assert 0.0 < phi_deg[t > 59.0].max() < phi_deg[(t > 5.0) & (t < 6.0)].min()
     assert np.abs(log[:, 1] - 25.0).max() < 0.2  # no divergence in speed either
+
+
+def test_main_job_writes_log_and_figure(tmp_path) -> None:
+    import csv
+    import subprocess
+    import sys
+
+    out = tmp_path / "run"
+    proc = subprocess.run([sys.executable, "-m", "ftc_hil.main_job", "--out", str(out), "--duration-s", "2"],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert "open_loop_max_airspeed_dev" in proc.stdout
+    with (out / "log.csv").open() as f:
+        rows = list(csv.reader(f))
+    header, data = rows[0], np.array(rows[1:], dtype=float)
+    assert header[0] == "time_s" and {"mu_rad", "alpha_rad", "beta_rad", "airspeed_mps", "elevator_rad"} <= set(header)
+    assert len(data) == 2 * 250 + 1 and data[0, 0] == 0.0 and data[-1, 0] == pytest.approx(2.0)
+    assert np.abs(data[:, header.index("airspeed_mps")] - 25.0).max() < 0.01
+    assert (out / "open_loop.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert sorted(p.name for p in out.iterdir()) == ["log.csv", "open_loop.png"]  # no temp left
+
+
+def test_main_job_bad_input_exits_2_and_writes_nothing(tmp_path) -> None:
+    import subprocess
+    import sys
+
+    out = tmp_path / "never"
+    proc = subprocess.run([sys.executable, "-m", "ftc_hil.main_job", "--out", str(out), "--duration-s", "nan"],
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 2
+    assert "--duration-s" in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
+    assert not out.exists()

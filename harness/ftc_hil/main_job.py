@@ -1,0 +1,148 @@
+"""`make run` until the HIL issue lands: fly the trimmed airframe open loop and record it.
+
+    python -m ftc_hil.main_job --out DIR [--duration-s 60]
+
+Writes DIR/log.csv (one row per 4 ms lockstep step, SI units, header row) and
+DIR/open_loop.png. Exit status: 0 done, 2 bad input, 3 the plant could not be run.
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import math
+import os
+import sys
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ftc_hil.airframe import AEROSONDE
+from ftc_hil.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig, PlantError
+from ftc_hil.trim import TrimError, TrimResult
+from ftc_hil.wind_axes import wind_axes_angles
+
+LOCKSTEP_HZ = 250
+PLANT_HZ = 1000.0
+EXIT_BAD_INPUT = 2
+EXIT_RUN_FAILED = 3
+COLUMNS = ("time_s", "mu_rad", "alpha_rad", "beta_rad", "chi_rad", "gamma_rad", "airspeed_mps",
+           "p_radps", "q_radps", "r_radps", "phi_rad", "theta_rad", "psi_rad",
+           "lat_deg", "lon_deg", "alt_msl_m", "vel_n_mps", "vel_e_mps", "vel_d_mps",
+           "aileron_cmd_rad", "elevator_cmd_rad", "rudder_cmd_rad",
+           "aileron_rad", "elevator_rad", "rudder_rad", "throttle", "density_kgpm3")
+
+
+@dataclass(frozen=True)
+class JobConfig:
+    out_dir: Path
+    duration_s: float = 60.0
+    initial: InitialCondition = InitialCondition()
+
+
+def _fly(cfg: JobConfig) -> tuple[TrimResult, np.ndarray]:
+    plant = JsbsimPlant(PlantConfig(rate_hz=PLANT_HZ))
+    trim = plant.start(cfg.initial)
+    controls = trim.norm_controls(AEROSONDE.surface_limit_rad)
+    cmd_rad = tuple(c * AEROSONDE.surface_limit_rad for c in controls[:3])
+    steps_per_tick = int(round(PLANT_HZ / LOCKSTEP_HZ))
+    rows = []
+    plant.set_controls(*controls)
+    for tick in range(int(round(cfg.duration_s * LOCKSTEP_HZ)) + 1):
+        if tick:  # row 0 is the start state, t = 0
+            plant.set_controls(*controls)
+            plant.step(steps_per_tick)
+        s = plant.state()
+        rows.append((s.time_s, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, *s.rates_body_radps, *s.euler_rad,
+                     s.lat_deg, s.lon_deg, s.alt_msl_m, *s.vel_ned_mps, *cmd_rad, *s.surfaces_rad,
+                     s.throttle, s.density_kgpm3, *s.q_body_to_ned, *s.wind_ned_mps))
+    log = np.array(rows)
+    q, v, wind = log[:, -7:-3], log[:, 16:19], log[:, -3:]
+    w = wind_axes_angles(q, v, wind)  # the judge's reconstruction, on the whole log at once
+    log[:, 1:7] = np.stack([w.mu_rad, w.alpha_rad, w.beta_rad, w.chi_rad, w.gamma_rad, w.airspeed_mps], -1)
+    return trim, log[:, :len(COLUMNS)]
+
+
+def _write_csv(path: Path, log: np.ndarray) -> None:
+    with path.open("w", newline="") as f:
+        writer = csv.writer(f)
+        writer.writerow(COLUMNS)
+        writer.writerows([f"{x:.10g}" for x in row] for row in log)
+
+
+def _plot(path: Path, log: np.ndarray, trim: TrimResult) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    t = log[:, 0]
+    col = {name: log[:, i] for i, name in enumerate(COLUMNS)}
+    fig, ax = plt.subplots(4, 1, figsize=(8, 9), sharex=True)
+    ax[0].plot(t, col["airspeed_mps"])
+    ax[0].set_ylabel("airspeed [m/s]")
+    ax[1].plot(t, np.degrees(col["alpha_rad"]), label="alpha")
+    ax[1].axhline(math.degrees(trim.alpha_rad), color="k", lw=0.5, ls="--", label="trim")
+    ax[1].set_ylabel("alpha [deg]")
+    ax[1].legend(loc="best")
+    ax[2].plot(t, col["alt_msl_m"])
+    ax[2].set_ylabel("altitude MSL [m]")
+    ax[3].plot(t, np.degrees(col["mu_rad"]), label="mu")
+    ax[3].plot(t, np.degrees(col["beta_rad"]), label="beta")
+    ax[3].set_ylabel("[deg]")
+    ax[3].set_xlabel("time [s]")
+    ax[3].legend(loc="best")
+    for a in ax:
+        a.grid(True, lw=0.3)
+        a.ticklabel_format(axis="y", useOffset=False)
+    fig.suptitle(f"Open loop at trim: {trim.airspeed_mps:g} m/s, {trim.altitude_m:g} m, alpha "
+                 f"{math.degrees(trim.alpha_rad):.3f} deg, elevator {math.degrees(trim.elevator_rad):.3f} deg, "
+                 f"throttle {trim.throttle:.4f}", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def _parse(argv: list[str] | None) -> JobConfig:
+    parser = argparse.ArgumentParser(prog="ftc_hil.main_job", description=__doc__.splitlines()[0])
+    parser.add_argument("--out", type=Path, required=True, help="output directory (created)")
+    parser.add_argument("--duration-s", type=float, default=60.0, help="simulated seconds (default 60)")
+    args = parser.parse_args(argv)
+    if not (math.isfinite(args.duration_s) and 0 < args.duration_s <= 3600):
+        raise ValueError(f"--duration-s = {args.duration_s!r}: must be in (0, 3600]")
+    if args.out.exists() and not args.out.is_dir():
+        raise ValueError(f"--out = {str(args.out)!r}: exists and is not a directory")
+    return JobConfig(out_dir=args.out, duration_s=args.duration_s)
+
+
+def main(argv: list[str] | None = None) -> int:
+    try:
+        cfg = _parse(argv)
+    except ValueError as e:
+        print(f"ftc_hil.main_job: {e}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    try:
+        trim, log = _fly(cfg)
+    except (PlantError, TrimError) as e:
+        print(f"ftc_hil.main_job: {e}", file=sys.stderr)
+        return EXIT_RUN_FAILED
+    cfg.out_dir.mkdir(parents=True, exist_ok=True)
+    # write beside the targets, then rename: a crash never leaves half a log
+    with tempfile.TemporaryDirectory(dir=cfg.out_dir, prefix=".main_job-") as tmp:
+        _write_csv(Path(tmp) / "log.csv", log)
+        _plot(Path(tmp) / "open_loop.png", log, trim)
+        for name in ("log.csv", "open_loop.png"):
+            os.replace(Path(tmp) / name, cfg.out_dir / name)
+    dv = np.abs(log[:, COLUMNS.index("airspeed_mps")] - trim.airspeed_mps).max()
+    da = np.degrees(np.abs(log[:, COLUMNS.index("alpha_rad")] - trim.alpha_rad).max())
+    dh = np.abs(log[:, COLUMNS.index("alt_msl_m")] - trim.altitude_m).max()
+    print(f"open_loop_duration {log[-1, 0]:.6g} s")
+    print(f"open_loop_max_airspeed_dev {dv:.6g} m/s")
+    print(f"open_loop_max_alpha_dev {da:.6g} deg")
+    print(f"open_loop_max_altitude_dev {dh:.6g} m")
+    print(f"wrote {cfg.out_dir / 'log.csv'} and {cfg.out_dir / 'open_loop.png'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
