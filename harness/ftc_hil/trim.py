@@ -109,7 +109,10 @@ def trim_eq5(ap: AirframeParams, airspeed_mps: float, gamma_rad: float, density_
         return np.array([v_dot, gamma_dot * airspeed_mps, w_dot[1], w_dot[0], w_dot[2]])
 
     x0 = np.array([0.05, -0.1, 0.4, 0.0, 0.0])
-    x, its, res = _newton(residual, x0, np.full(5, 1e-6), 1e-10)
+    try:
+        x, its, res = _newton(residual, x0, np.full(5, 1e-6), 1e-10)
+    except TrimError as e:
+        raise TrimError(f"eq. 5 model: no trim at {airspeed_mps} m/s, gamma {math.degrees(gamma_rad):.3g} deg ({e})") from None
     return TrimResult(airspeed_mps=airspeed_mps, altitude_m=altitude_m, gamma_rad=gamma_rad, alpha_rad=float(x[0]),
                       beta_rad=0.0, aileron_rad=float(x[3]), elevator_rad=float(x[1]), rudder_rad=float(x[4]),
                       throttle=float(x[2]), density_kgpm3=density_kgpm3, method="eq5", iterations=its, residual=res)
@@ -187,13 +190,53 @@ def trim_jsbsim(fdm, ap: AirframeParams, airspeed_mps: float, altitude_m: float,
     gravity = fdm["accelerations/gravity-ft_sec2"] * FT_M
     guess = trim_eq5(ap, airspeed_mps, gamma_rad, rho, altitude_m, gravity)
     x0 = np.array([guess.alpha_rad, guess.elevator_rad, guess.throttle, guess.aileron_rad, guess.rudder_rad])
-    x, its, res = _newton(residual, x0, np.full(5, 1e-6), 1e-9)
+    try:
+        x, its, res = _newton(residual, x0, np.full(5, 1e-6), 1e-9)
+    except TrimError as e:
+        raise TrimError(f"JSBSim: no trim at {airspeed_mps} m/s, gamma {math.degrees(gamma_rad):.3g} deg ({e})") from None
     alpha, de, thr, da, dr = (float(v) for v in x)
     if not (abs(de) <= ap.surface_limit_rad and abs(da) <= ap.surface_limit_rad
             and abs(dr) <= ap.surface_limit_rad and 0.0 <= thr <= 1.0):
-        raise TrimError(f"no trim inside the limits at {airspeed_mps} m/s, gamma {gamma_rad} rad: "
+        raise TrimError(f"no trim inside the limits at {airspeed_mps} m/s, gamma {math.degrees(gamma_rad):.3g} deg: "
                         f"elevator {math.degrees(de):.2f} deg, throttle {thr:.3f}")
     residual(x)  # leave JSBSim at the trimmed point
     return TrimResult(airspeed_mps=airspeed_mps, altitude_m=altitude_m, gamma_rad=gamma_rad, alpha_rad=alpha,
                       beta_rad=0.0, aileron_rad=da, elevator_rad=de, rudder_rad=dr, throttle=thr,
                       density_kgpm3=rho, method="jsbsim-newton", iterations=its, residual=res)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """`python -m ftc_hil.trim [--airspeed-mps 25] [--altitude-m 300] [--gamma-deg 0]`: print both
+    trims as NAME VALUE UNIT (eq. 5 at the book's density, JSBSim at its atmosphere)."""
+    import argparse
+    import sys
+
+    from ftc_hil.airframe import AEROSONDE, RHO_BOOK_KGPM3
+    from ftc_hil.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig
+    from ftc_hil.trim import TrimError, trim_eq5  # as `python -m`, this file is __main__, not ftc_hil.trim
+
+    parser = argparse.ArgumentParser(prog="ftc_hil.trim", description="trim the airframe")
+    parser.add_argument("--airspeed-mps", type=float, default=25.0)
+    parser.add_argument("--altitude-m", type=float, default=300.0)
+    parser.add_argument("--gamma-deg", type=float, default=0.0)
+    args = parser.parse_args(argv)
+    gamma = math.radians(args.gamma_deg)
+    try:
+        book = trim_eq5(AEROSONDE, args.airspeed_mps, gamma, RHO_BOOK_KGPM3)
+        plant = JsbsimPlant(PlantConfig())
+        jsb = plant.start(InitialCondition(airspeed_mps=args.airspeed_mps, altitude_m=args.altitude_m, gamma_rad=gamma))
+    except TrimError as e:
+        print(f"ftc_hil.trim: {e}", file=sys.stderr)
+        return 3
+    for tag, r in (("eq5_book_rho", book), ("jsbsim", jsb)):
+        print(f"trim_{tag}_density {r.density_kgpm3:.6g} kg/m^3")
+        print(f"trim_{tag}_alpha {math.degrees(r.alpha_rad):.6g} deg")
+        print(f"trim_{tag}_elevator {math.degrees(r.elevator_rad):.6g} deg")
+        print(f"trim_{tag}_throttle {r.throttle:.6g} 1")
+        print(f"trim_{tag}_aileron {math.degrees(r.aileron_rad):.3g} deg")
+        print(f"trim_{tag}_rudder {math.degrees(r.rudder_rad):.3g} deg")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
