@@ -1,0 +1,109 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "control_stack.hpp"
+
+using namespace ftppc;
+
+namespace {
+Measurement cruise()
+{
+	Measurement m{};
+	stateFromWindAxes(0.3f, 0.f, 0.f, 0.0935f, 0.f, 25.f, Vec3f{2.f, -1.f, 0.f}, m.q_body_to_ned, m.vel_ned_mps);
+	m.wind_ned_mps = {2.f, -1.f, 0.f};
+	m.airspeed_mps = 25.f;
+	m.air_density_kgpm3 = 1.2682f;
+	return m;
+}
+bool finiteOut(const StackOutput &o)
+{
+	return o.surfaces_rad.isFinite() && o.surfaces_norm.isFinite() && std::isfinite(o.throttle);
+}
+}  // namespace
+
+TEST(ControlStack, EveryControllerReconstructsTheStateAndStaysFiniteOnBadInput)
+{
+	std::mt19937 rng(11);
+	std::uniform_real_distribution<float> u(-1.f, 1.f);
+	for (int c = 0; c < static_cast<int>(ControllerType::Count); c++) {
+		StackParams p;
+		p.controller = c;
+		ControlStack stack;
+		stack.setParams(p);
+		EXPECT_EQ(static_cast<int>(stack.controller()), c);
+		StackOutput out;
+		const Setpoint sp{0.f, 0.0935f, 0.f, 25.f};
+		stack.update(cruise(), sp, 0.004f, out);
+		EXPECT_TRUE(finiteOut(out));
+		EXPECT_NEAR(stack.status().x1_rad.y, 0.0935f, 1e-5f);
+		EXPECT_NEAR(stack.status().x1_rad.x, 0.f, 1e-5f);
+		for (int k = 0; k < 2000; k++) {
+			Measurement m = cruise();
+			switch (k % 7) {
+			case 0: m.q_body_to_ned = Quatf{NAN, 0.f, 0.f, 0.f}; break;
+			case 1: m.vel_ned_mps = Vec3f{}; m.wind_ned_mps = Vec3f{}; break;        // not flying
+			case 2: m.rates_body_radps = Vec3f{INFINITY, NAN, 1e30f}; break;
+			case 3: m.airspeed_mps = NAN; m.air_density_kgpm3 = -1.f; break;
+			case 4: m.accel_ned_mps2 = Vec3f{1e20f, NAN, 0.f}; break;
+			case 5: m.q_body_to_ned = Quatf::fromEuler(3.f * u(rng), 1.5f * u(rng), 3.f * u(rng)); break;
+			default: m.vel_ned_mps = Vec3f{0.f, 0.f, 30.f}; break;                    // straight down
+			}
+			const Setpoint bad{k % 3 == 0 ? NAN : 2.f * u(rng), 0.5f * u(rng), 0.3f * u(rng), k % 5 == 0 ? NAN : 25.f};
+			stack.update(m, bad, k % 11 == 0 ? 0.f : 0.004f, out);
+			ASSERT_TRUE(finiteOut(out)) << controllerName(static_cast<ControllerType>(c)) << " step " << k;
+			for (int i = 0; i < 3; i++) {
+				EXPECT_LE(std::fabs(out.surfaces_rad(i)), stack.surfaceLimitRad() + 1e-6f);
+				EXPECT_LE(std::fabs(out.surfaces_norm(i)), 1.f + 1e-6f);
+			}
+			EXPECT_GE(out.throttle, 0.f);
+			EXPECT_LE(out.throttle, 1.f);
+		}
+	}
+}
+
+TEST(ControlStack, ResetRestartsTheBoundsClockAndSelectionChangeResets)
+{
+	ControlStack stack;
+	StackOutput out;
+	const Setpoint sp{0.f, 0.0935f, 0.f, 25.f};
+	for (int k = 0; k < 250; k++) { stack.update(cruise(), sp, 0.004f, out); }
+	EXPECT_NEAR(stack.status().time_s, 249 * 0.004f, 1e-4f);
+	const float late_bound = stack.status().bound_upper_rad.x;
+	stack.reset();
+	stack.update(cruise(), sp, 0.004f, out);
+	EXPECT_EQ(stack.status().time_s, 0.f);
+	EXPECT_NEAR(stack.status().bound_upper_rad.x, 0.6f * 1.72f * kDegToRad, 1e-6f);
+	EXPECT_GT(stack.status().bound_upper_rad.x, late_bound);
+	for (int k = 0; k < 10; k++) { stack.update(cruise(), sp, 0.004f, out); }
+	StackParams p = stack.params();
+	p.controller = static_cast<int32_t>(ControllerType::Cascade);
+	stack.setParams(p);
+	stack.update(cruise(), sp, 0.004f, out);
+	EXPECT_EQ(stack.status().time_s, 0.f);
+	EXPECT_EQ(stack.controller(), ControllerType::Cascade);
+	// A gain change keeps the clock.
+	p.cascade.rate_p.x = 10.f;
+	stack.setParams(p);
+	stack.update(cruise(), sp, 0.004f, out);
+	EXPECT_NEAR(stack.status().time_s, 0.004f, 1e-6f);
+	// Surface limit parameter: normalisation follows it.
+	p.surface_limit_deg = 20.f;
+	stack.setParams(p);
+	EXPECT_NEAR(stack.surfaceLimitRad(), 20.f * kDegToRad, 1e-6f);
+}
+
+TEST(ControlStack, ChiAndGammaRatesFromMeasuredAcceleration)
+{
+	ControlStack stack;
+	Measurement m = cruise();
+	// A coordinated-turn-like acceleration: perpendicular to the air velocity, horizontal.
+	const Vec3f v_air = m.vel_ned_mps - m.wind_ned_mps;
+	const Vec3f a = Vec3f{-v_air.y, v_air.x, 0.f} * 0.1f;  // chi' = 0.1 rad/s
+	m.accel_ned_mps2 = a + Vec3f{0.f, 0.f, -0.5f};          // climbing: gamma' = 0.5 / 25
+	StackOutput out;
+	stack.update(m, Setpoint{0.f, 0.0935f, 0.f, 25.f}, 0.004f, out);
+	EXPECT_NEAR(stack.status().chi_dot_radps, 0.1f, 1e-5f);
+	EXPECT_NEAR(stack.status().gamma_dot_radps, 0.5f / 25.f, 1e-5f);
+}
