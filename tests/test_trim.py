@@ -92,3 +92,17 @@ def test_impossible_trim_raises_a_clear_error() -> None:
     plant = JsbsimPlant(PlantConfig())
     with pytest.raises(trim.TrimError):
         plant.start(InitialCondition(airspeed_mps=12.0))  # needs more than 25 deg of elevator
+
+
+def test_jsbsims_own_trimmer_cannot_trim_this_airframe() -> None:
+    """Why trim_jsbsim exists: JSBSim's trimmer moves throttle through its engines, and this
+    airframe's propeller is an external force (no engine), so udot never converges. If this
+    starts passing (an engine was added), prefer JSBSim's trimmer again."""
+    import jsbsim
+
+    plant = JsbsimPlant(PlantConfig())
+    plant.start(InitialCondition())
+    fdm = plant.fdm
+    fdm["fcs/throttle-cmd-norm"] = 0.2  # off trim, so only the throttle axis could fix udot
+    with pytest.raises(jsbsim.TrimFailureError):
+        fdm["simulation/do_simple_trim"] = 1

@@ -65,6 +65,10 @@ class InitialCondition:
 
 @dataclass(frozen=True)
 class PlantState:
+    """One sample after a step. Positions, velocities, attitude and rates are the integrated
+    state at time_s; forces and accelerations are those JSBSim evaluated in the last step
+    (at its start, one plant step, 1 ms, older), as an IMU sample would be."""
+
     time_s: float
     q_body_to_ned: tuple[float, float, float, float]  # (w, x, y, z)
     rates_body_radps: tuple[float, float, float]  # (p, q, r), relative to the Earth
