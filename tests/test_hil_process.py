@@ -1,0 +1,91 @@
+"""The run cannot be carried out: exit 3 within seconds, a clear line, nothing written, no stray processes."""
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import time
+from pathlib import Path
+
+from ftc_hil import paths
+from ftc_hil.autopilot_process import free_udp_port
+from test_hil_support import FTC_HIL, alive, build_dir, children, command_name, ftc_hil
+
+PAPER = str(paths.SCENARIO_DIR / "paper.toml")
+
+
+def test_no_autopilot_ever_connects(cpp_build_dir: Path, tmp_path: Path) -> None:
+    """--no-spawn and nobody there (PX4 SITL not started): exit 3 after the connect timeout."""
+    t0 = time.monotonic()
+    r = ftc_hil(["run", PAPER, "--no-spawn", "--gcs-port", str(free_udp_port()), "--sim-port", "0",
+                 "--connect-timeout-s", "1.5"], tmp_path / "out", build_dir(cpp_build_dir), timeout_s=30)
+    assert r.code == 3, (r.stdout, r.stderr)
+    assert time.monotonic() - t0 < 10.0
+    assert "no autopilot" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+    assert not (tmp_path / "out").exists()
+
+
+def _start_long_run(build: Path, out: Path) -> subprocess.Popen:
+    # 20 simulated minutes: far longer than the test waits, so it is surely still running.
+    return subprocess.Popen([str(FTC_HIL), "run", PAPER, "--set", "scenario.duration_s=1200", "--set", "fault=[]",
+                             "--out", str(out), "--build", str(build), "--no-progress", "--step-timeout-s", "1"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=paths.REPO_ROOT,
+                            env={**os.environ, "MAVLINK20": "1"})
+
+
+def _autopilot_child(harness: subprocess.Popen, timeout_s: float = 20.0) -> int:
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        kids = [p for p in children(harness.pid) if command_name(p) == "ftppc_sitl"]
+        if kids:
+            return kids[0]
+        time.sleep(0.05)
+    raise AssertionError("ftppc_sitl was not started")
+
+
+def test_autopilot_dies_mid_run(cpp_build_dir: Path, tmp_path: Path) -> None:
+    harness = _start_long_run(build_dir(cpp_build_dir), tmp_path / "out")
+    try:
+        child = _autopilot_child(harness)
+        time.sleep(3.0)                      # well into the lockstep loop
+        assert harness.poll() is None
+        os.kill(child, signal.SIGKILL)
+        t_kill = time.monotonic()
+        _, err = harness.communicate(timeout=15)
+        assert harness.returncode == 3, err
+        assert time.monotonic() - t_kill < 5.0
+        lines = err.strip().splitlines()
+        assert len(lines) == 1 and "autopilot" in lines[0] and "t = " in lines[0], lines
+        assert not (tmp_path / "out").exists()
+    finally:
+        if harness.poll() is None:
+            harness.kill()
+            harness.wait()
+
+
+def test_killed_harness_leaves_no_autopilot_behind(cpp_build_dir: Path, tmp_path: Path) -> None:
+    harness = _start_long_run(build_dir(cpp_build_dir), tmp_path / "out")
+    try:
+        child = _autopilot_child(harness)
+        time.sleep(1.0)
+        harness.send_signal(signal.SIGTERM)
+        harness.wait(timeout=10)
+        assert harness.returncode == 3
+        deadline = time.monotonic() + 5.0
+        while alive(child) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert not alive(child)
+        harness2 = _start_long_run(build_dir(cpp_build_dir), tmp_path / "out2")
+        child2 = _autopilot_child(harness2)
+        time.sleep(1.0)
+        harness2.kill()                      # SIGKILL: no cleanup code runs; PR_SET_PDEATHSIG must do it
+        harness2.wait(timeout=10)
+        deadline = time.monotonic() + 5.0
+        while alive(child2) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert not alive(child2)
+    finally:
+        for h in [x for x in (harness, locals().get("harness2")) if x is not None]:
+            if h.poll() is None:
+                h.kill()
+                h.wait()

@@ -1,0 +1,69 @@
+"""Helpers for the harness end-to-end tests: run the real `ftc-hil` command, find its children."""
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+from ftc_hil import paths
+
+FTC_HIL = Path(sys.executable).with_name("ftc-hil")
+
+
+def build_dir(cpp_build_dir: Path) -> Path:
+    """build/cpp (what `make test` builds); FTC_HIL_TEST_BUILD_DIR points at a dev build instead."""
+    return Path(os.environ.get("FTC_HIL_TEST_BUILD_DIR", cpp_build_dir))
+
+
+@dataclass(frozen=True)
+class CliResult:
+    code: int
+    stdout: str
+    stderr: str
+    out_dir: Path
+
+    def summary(self) -> dict:
+        return json.loads((self.out_dir / "summary.json").read_text())
+
+
+def ftc_hil(args: list[str], out_dir: Path, build: Path, timeout_s: float = 120.0) -> CliResult:
+    cmd = [str(FTC_HIL), *args, "--out", str(out_dir), "--build", str(build), "--no-progress"]
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout_s, cwd=paths.REPO_ROOT,
+                       env={**os.environ, "MAVLINK20": "1"})
+    return CliResult(p.returncode, p.stdout, p.stderr, out_dir)
+
+
+def children(pid: int) -> list[int]:
+    """Direct children of pid, from /proc."""
+    out = []
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/stat") as f:
+                fields = f.read().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if int(fields[1]) == pid:
+            out.append(int(entry))
+    return out
+
+
+def alive(pid: int) -> bool:
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            state = f.read().rsplit(")", 1)[1].split()[0]
+    except OSError:
+        return False
+    return state != "Z"
+
+
+def command_name(pid: int) -> str:
+    try:
+        with open(f"/proc/{pid}/comm") as f:
+            return f.read().strip()
+    except OSError:
+        return ""
