@@ -11,6 +11,7 @@ import pytest
 
 from mavsdk import ComponentType, Configuration, Mavsdk
 from mavsdk.plugins.failure import Failure, FailureType, FailureUnit
+from mavsdk.plugins.param import Param
 
 from test_sitl_support import (
     FlightState,
@@ -282,3 +283,23 @@ def test_wind_estimate_is_used(session):
     session.sim.send(state_msg, calm, ref, sensor)
     status, _ = session.sim.receive(2)
     assert status.x1_rad[2] == pytest.approx(-crab_rad, abs=2e-3)
+
+
+def test_fault_size_change_mid_run_keeps_controller_state(binary):
+    """Setting FTC_FLT_* between steps (as a harness does before an injection) must not
+    re-initialise the controller: its learned weights carry on."""
+    s = Session(binary)
+    mavsdk = Mavsdk(Configuration.create_with_component_type(ComponentType.GROUND_STATION))
+    try:
+        mavsdk.add_any_connection(f"udpin://0.0.0.0:{s.ports.gcs_remote_udp}")
+        system = mavsdk.first_autopilot(5.0)
+        assert system is not None, "MAVSDK found no autopilot"
+        before = [s.step()[0] for _ in range(50)][-1]
+        assert before.w_norm > 0.0
+        Param(system).set_param_float("FTC_FLT_E_EFF", 0.3)
+        after, _ = s.step()
+        assert after.w_norm == pytest.approx(before.w_norm, rel=0.05)
+        assert Param(system).get_param_float("FTC_FLT_E_EFF") == pytest.approx(0.3)
+    finally:
+        mavsdk.destroy()
+        s.close()
