@@ -1,0 +1,40 @@
+# The PX4 shell without a PX4 tree (issue 5):
+#  - ftppc_px4_shell_check: compiles src/modules/ftppc_control/FtppcControl.cpp against the
+#    stand-in of PX4's headers in px4_standin/ with PX4's own warning flags (object library,
+#    part of the default build, so `make cpp` and `make test` fail when the shell breaks);
+#  - ftppc_shell_mapping_test: GoogleTest of the PX4-free mapping the shell applies
+#    (attitude set-point -> (mu, alpha, beta), surfaces -> torque, fault commands).
+include(GoogleTest)
+
+set(FTPPC_STANDIN_DIR ${CMAKE_CURRENT_LIST_DIR}/../px4_standin)
+set(FTPPC_STANDIN_GEN ${CMAKE_BINARY_DIR}/px4_standin_gen)
+set(FTPPC_STATUS_MSG ${CMAKE_CURRENT_LIST_DIR}/../msg/FtppcStatus.msg)
+
+add_custom_command(
+  OUTPUT ${FTPPC_STANDIN_GEN}/parameters/px4_parameters.hpp ${FTPPC_STANDIN_GEN}/uORB/topics/ftppc_status.h
+  COMMAND ${Python3_EXECUTABLE} ${FTPPC_STANDIN_DIR}/generate.py
+          --module-yaml ${FTPPC_MODULE_DIR}/module.yaml --msg ${FTPPC_STATUS_MSG} --out ${FTPPC_STANDIN_GEN}
+  DEPENDS ${FTPPC_STANDIN_DIR}/generate.py ${FTPPC_MODULE_DIR}/module.yaml ${FTPPC_STATUS_MSG}
+  COMMENT "PX4 stand-in: px4_parameters.hpp from module.yaml, ftppc_status.h from FtppcStatus.msg")
+
+# PX4's flags (cmake/px4_add_common_flags.cmake), plus -fno-rtti as on NuttX boards.
+set(FTPPC_PX4_FLAGS -Wall -Wextra -Werror -Warray-bounds -Wcast-align -Wdisabled-optimization
+    -Wdouble-promotion -Wfloat-equal -Wformat-security -Winit-self -Wlogical-op -Wpointer-arith
+    -Wshadow -Wuninitialized -Wunknown-pragmas -Wunused-variable -Wno-missing-field-initializers
+    -Wno-unused-parameter -Wformat=1 -Wunused-but-set-variable -Wreorder -fno-exceptions -fno-rtti)
+
+add_library(ftppc_px4_shell_check OBJECT
+  ${FTPPC_MODULE_DIR}/FtppcControl.cpp
+  ${FTPPC_STANDIN_GEN}/parameters/px4_parameters.hpp
+  ${FTPPC_STANDIN_GEN}/uORB/topics/ftppc_status.h)
+target_include_directories(ftppc_px4_shell_check PRIVATE
+  ${FTPPC_STANDIN_DIR}/include ${FTPPC_STANDIN_GEN} ${FTPPC_MODULE_DIR})
+target_compile_definitions(ftppc_px4_shell_check PRIVATE MODULE_NAME="ftppc_control")
+target_compile_options(ftppc_px4_shell_check PRIVATE ${FTPPC_PX4_FLAGS})
+
+add_executable(ftppc_shell_mapping_test
+  ${FTPPC_MODULE_DIR}/ftppc_shell_mapping.cpp ${FTPPC_MODULE_DIR}/ftppc_shell_mapping_test.cpp)
+target_include_directories(ftppc_shell_mapping_test PRIVATE ${FTPPC_MODULE_DIR})
+target_link_libraries(ftppc_shell_mapping_test PRIVATE ftppc_core GTest::gtest GTest::gtest_main)
+target_compile_options(ftppc_shell_mapping_test PRIVATE -Wall -Wextra -Wshadow -Wdouble-promotion -Werror)
+gtest_discover_tests(ftppc_shell_mapping_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS px4_shell)

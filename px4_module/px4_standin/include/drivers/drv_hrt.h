@@ -1,0 +1,12 @@
+// STAND-IN (compile check only) of PX4 src/drivers/drv_hrt.h and
+// platforms/common/include/px4_platform_common/time.h (time_literals)
+#pragma once
+#include <stdint.h>
+typedef uint64_t hrt_abstime;
+extern "C" hrt_abstime hrt_absolute_time(void);
+namespace time_literals
+{
+constexpr hrt_abstime operator "" _s(unsigned long long seconds) { return hrt_abstime(seconds * 1000000ULL); }
+constexpr hrt_abstime operator "" _ms(unsigned long long ms) { return hrt_abstime(ms * 1000ULL); }
+constexpr hrt_abstime operator "" _us(unsigned long long us) { return hrt_abstime(us); }
+} // namespace time_literals

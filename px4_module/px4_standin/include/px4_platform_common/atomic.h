@@ -1,0 +1,17 @@
+// STAND-IN (compile check only) of PX4 platforms/common/include/px4_platform_common/atomic.h
+#pragma once
+namespace px4
+{
+template <typename T>
+class atomic
+{
+public:
+	atomic() = default;
+	explicit atomic(T value) : _value(value) {}
+	T load() const;
+	void store(T value);
+private:
+	T _value{};
+};
+using atomic_bool = atomic<bool>;
+} // namespace px4

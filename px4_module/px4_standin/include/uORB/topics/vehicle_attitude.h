@@ -1,0 +1,13 @@
+// STAND-IN (compile check only) of the uORB header PX4 generates from msg/versioned/VehicleAttitude.msg
+// (subset: the fields the shell uses, PX4's names and types).
+#pragma once
+#include <stdint.h>
+#include <uORB/uORB.h>
+struct vehicle_attitude_s {
+	uint64_t timestamp;
+	uint64_t timestamp_sample;
+	float q[4];
+	float delta_q_reset[4];
+	uint8_t quat_reset_counter;
+};
+ORB_DECLARE(vehicle_attitude);

@@ -1,0 +1,141 @@
+// Host tests of what the PX4 shell does around the core (ftppc_shell_mapping.hpp).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/wind_axes.hpp"
+#include "ftppc_shell_mapping.hpp"
+
+using ftppc::kDegToRad;
+using ftppc::Quatf;
+using ftppc::Vec3f;
+using namespace ftppc_shell;
+
+namespace {
+const ReferenceLimits kWide{80.f * kDegToRad, -30.f * kDegToRad, 30.f * kDegToRad};
+}
+
+TEST(ShellMapping, EulerRoundTrip)
+{
+	const Euler321 e = eulerFromQuat(Quatf::fromEuler(0.3f, -0.2f, 2.5f));
+	EXPECT_NEAR(e.roll_rad, 0.3f, 1e-5f);
+	EXPECT_NEAR(e.pitch_rad, -0.2f, 1e-5f);
+	EXPECT_NEAR(e.yaw_rad, 2.5f, 1e-5f);
+}
+
+// Level flight, no sideslip: mu_d = roll_d = 0 and alpha_d = pitch_d - gamma.
+TEST(ShellMapping, LevelClimbGivesPitchMinusGamma)
+{
+	const float gamma = 3.f * kDegToRad, theta_d = 9.f * kDegToRad, yaw = 0.7f;
+	const float v = 25.f;
+	const Vec3f vel(v * std::cos(gamma) * std::cos(yaw), v * std::cos(gamma) * std::sin(yaw), -v * std::sin(gamma));
+	const Quatf q_now = Quatf::fromEuler(0.f, 5.f * kDegToRad, yaw);
+	ftppc::Setpoint sp{};
+	ASSERT_TRUE(referenceFromAttitudeSetpoint(Quatf::fromEuler(0.f, theta_d, yaw + 1.f), q_now, vel, Vec3f(), kWide,
+			25.f, sp));
+	EXPECT_NEAR(sp.mu_rad, 0.f, 1e-5f);
+	EXPECT_NEAR(sp.alpha_rad, theta_d - gamma, 1e-5f);
+	EXPECT_FLOAT_EQ(sp.beta_rad, 0.f);
+	EXPECT_FLOAT_EQ(sp.airspeed_mps, 25.f);
+}
+
+// In a banked, climbing, coordinated state built by the core's own inverse, the body
+// attitude of that state as a set-point maps back to the state's (mu, alpha), with wind.
+TEST(ShellMapping, BankedStateRoundTripsThroughCoreInverse)
+{
+	std::mt19937 rng(5);
+	std::uniform_real_distribution<float> u(-1.f, 1.f);
+	for (int k = 0; k < 200; k++) {
+		const float chi = 3.f * u(rng), gamma = 0.15f * u(rng), mu = 0.7f * u(rng);
+		const float alpha = 0.05f + 0.08f * u(rng);
+		const Vec3f wind(5.f * u(rng), 5.f * u(rng), 0.f);
+		Quatf q;
+		Vec3f vel;
+		ftppc::stateFromWindAxes(chi, gamma, mu, alpha, 0.f, 25.f, wind, q, vel);
+		ftppc::Setpoint sp{};
+		ASSERT_TRUE(referenceFromAttitudeSetpoint(q, q, vel, wind, kWide, 25.f, sp));
+		EXPECT_NEAR(sp.mu_rad, mu, 1e-4f) << k;
+		EXPECT_NEAR(sp.alpha_rad, alpha, 1e-4f) << k;
+	}
+}
+
+TEST(ShellMapping, ReferenceIsClampedAndUndefinedAtRest)
+{
+	const ReferenceLimits tight{30.f * kDegToRad, -2.f * kDegToRad, 10.f * kDegToRad};
+	const Vec3f vel(25.f, 0.f, 0.f);
+	ftppc::Setpoint sp{};
+	ASSERT_TRUE(referenceFromAttitudeSetpoint(Quatf::fromEuler(1.2f, 0.5f, 0.f), Quatf(), vel, Vec3f(), tight, 25.f, sp));
+	EXPECT_NEAR(sp.mu_rad, 30.f * kDegToRad, 1e-6f);
+	EXPECT_NEAR(sp.alpha_rad, 10.f * kDegToRad, 1e-6f);
+
+	ftppc::Setpoint untouched{1.f, 2.f, 3.f, 4.f};
+	EXPECT_FALSE(referenceFromAttitudeSetpoint(Quatf(), Quatf(), Vec3f(0.1f, 0.f, 0.f), Vec3f(), tight, 25.f, untouched));
+	EXPECT_FLOAT_EQ(untouched.mu_rad, 1.f);
+}
+
+// PX4 convention: +x rolls right, +y pitches up, +z yaws right. On this airframe
+// Cl_da > 0, Cm_de < 0, Cn_dr < 0, so trailing-edge-down elevator (de > 0) is nose-down
+// torque and must come out negative.
+TEST(ShellMapping, TorqueSignsFollowPrimaryDerivatives)
+{
+	const ftppc::AirframeParams af{};
+	const Vec3f signs = primaryAxisSigns(af);
+	EXPECT_FLOAT_EQ(signs(0), 1.f);
+	EXPECT_FLOAT_EQ(signs(1), -1.f);
+	EXPECT_FLOAT_EQ(signs(2), -1.f);
+
+	const float lim = 25.f * kDegToRad;
+	const Vec3f t = torqueFromSurfaces(Vec3f(12.5f * kDegToRad, 5.f * kDegToRad, -25.f * kDegToRad), lim, signs);
+	EXPECT_NEAR(t(0), 0.5f, 1e-6f);
+	EXPECT_NEAR(t(1), -0.2f, 1e-6f);
+	EXPECT_NEAR(t(2), 1.f, 1e-6f);
+
+	const Vec3f sat = torqueFromSurfaces(Vec3f(40.f * kDegToRad, NAN, 0.f), lim, signs);
+	EXPECT_FLOAT_EQ(sat(0), 1.f);
+	EXPECT_FLOAT_EQ(sat(1), 0.f);
+}
+
+TEST(ShellMapping, InjectFailureDecoding)
+{
+	FailureRequest r{};
+	EXPECT_EQ(decodeInjectFailure(101.f, 1.f, 1.f, true, r), FailureDecision::NotOurs);  // motor
+	EXPECT_EQ(decodeInjectFailure(102.f, 2.f, 2.f, false, r), FailureDecision::Denied);  // SYS_FAILURE_EN 0
+
+	ASSERT_EQ(decodeInjectFailure(102.f, 2.f, 2.f, true, r), FailureDecision::Accepted);
+	EXPECT_EQ(r.type, ftppc::SurfaceFault::Stuck);
+	EXPECT_EQ(r.mask, 0x2u);
+
+	ASSERT_EQ(decodeInjectFailure(102.f, 4.f, 3.f, true, r), FailureDecision::Accepted);
+	EXPECT_EQ(r.type, ftppc::SurfaceFault::Wrong);
+	EXPECT_EQ(r.mask, 0x4u);
+
+	ASSERT_EQ(decodeInjectFailure(102.f, 0.f, 0.f, true, r), FailureDecision::Accepted);
+	EXPECT_EQ(r.type, ftppc::SurfaceFault::Ok);
+	EXPECT_EQ(r.mask, 0x7u);
+
+	EXPECT_EQ(decodeInjectFailure(102.f, 3.f, 1.f, true, r), FailureDecision::Unsupported);  // GARBAGE
+	EXPECT_EQ(decodeInjectFailure(102.f, 1.f, 4.f, true, r), FailureDecision::Unsupported);  // no servo 4
+	EXPECT_EQ(decodeInjectFailure(102.f, NAN, 1.f, true, r), FailureDecision::Unsupported);
+}
+
+TEST(ShellMapping, EngagesOnlyWhenEverythingHolds)
+{
+	EngageInputs in{true, true, true, true, true, 20.f, 10.f};
+	EXPECT_TRUE(shouldEngage(in));
+	EngageInputs slow = in;
+	slow.airspeed_mps = 9.f;
+	EXPECT_FALSE(shouldEngage(slow));
+	EngageInputs manual = in;
+	manual.attitude_enabled = false;
+	EXPECT_FALSE(shouldEngage(manual));
+	EngageInputs disarmed = in;
+	disarmed.armed = false;
+	EXPECT_FALSE(shouldEngage(disarmed));
+	EngageInputs stale = in;
+	stale.setpoint_fresh = false;
+	EXPECT_FALSE(shouldEngage(stale));
+	EngageInputs mc = in;
+	mc.fixed_wing = false;
+	EXPECT_FALSE(shouldEngage(mc));
+}
