@@ -107,8 +107,11 @@ def _assemble(raw_plant: list[tuple[float, ...]], status: dict[str, np.ndarray],
     cols = {name: plant[:, i] for i, name in enumerate(PLANT_COLUMNS)}
     n = plant.shape[0]
     cmd = np.asarray(commands[:n], dtype=float).reshape(-1, 4)
+    # An autopilot that does not send FTPPC_STATUS (stock PX4) is judged against the command itself.
+    x1d = status["x1d_rad"]
+    x1d = np.where(np.isfinite(x1d), x1d, cmd[:, :3])
     for i, a in enumerate(AXES):
-        cols[f"{a}_ref_rad"] = status["x1d_rad"][:, i]
+        cols[f"{a}_ref_rad"] = x1d[:, i]
         cols[f"{a}_cmd_rad"] = cmd[:, i]
         cols[f"ctrl_{a}_rad"] = status["x1_rad"][:, i]
         cols[f"s_{a}"] = status["s"][:, i]
@@ -150,12 +153,13 @@ class _Lockstep:
         t_us = (k + 1) * self.dt_us
         parts = [
             enc.frame(sp.hil_state_quaternion, t_us, *sensors.hil_state_quaternion_fields(st)),
-            # The harness's steady wind stands in for an estimator's (turbulence is not known to it).
-            enc.frame(sp.wind_cov, t_us, self.wind[0], self.wind[1], self.wind[2], 0.0, 0.0,
-                      st.alt_msl_m, 0.0, 0.0),
             enc.frame(sp.reference, t_us, cmd[0], cmd[1], cmd[2], cmd[3]),
         ]
         if k % self.gps_every == 0:
+            # The steady wind stands in for an estimator's (the gusts are not known to it); it is
+            # constant, so it goes out with the GPS, not every step (the autopilot keeps the latest).
+            parts.append(enc.frame(sp.wind_cov, t_us, self.wind[0], self.wind[1], self.wind[2], 0.0, 0.0,
+                                   st.alt_msl_m, 0.0, 0.0))
             parts.append(enc.frame(sp.hil_gps, t_us, *sensors.hil_gps_fields(st)))
         parts.append(enc.frame(sp.hil_sensor, t_us, *sensors.hil_sensor_fields(st)))
         return b"".join(parts)
@@ -169,8 +173,9 @@ def _plant_row(st: Any) -> tuple[float, ...]:
 
 
 def _diverged(st: Any) -> str | None:
-    row = (st.alt_msl_m, st.airspeed_mps, st.alpha_rad, st.beta_rad, *st.rates_body_radps)
-    if not all(math.isfinite(x) for x in row):
+    w = st.rates_body_radps
+    # One isfinite on a sum: a NaN or infinity anywhere makes the sum non-finite.
+    if not math.isfinite(st.alt_msl_m + st.airspeed_mps + st.alpha_rad + st.beta_rad + w[0] + w[1] + w[2]):
         return "diverged: non-finite plant state"
     if st.alt_msl_m <= 0.0:
         return "crashed: altitude reached zero"
@@ -366,6 +371,9 @@ def run(scenario: Scenario, options: RunOptions) -> RunResult:
                             flight.wall_time_s, flight.end_reason)
     summary["trim"] = {"alpha_deg": math.degrees(trim.alpha_rad)}
     summary["steps"] = len(flight.raw_plant)
+    n_status = sum(p is not None for p in flight.status)
+    summary["reference_source"] = ("autopilot FTPPC_STATUS x1d" if n_status == len(flight.status)
+                                   else f"command where FTPPC_STATUS was missing ({len(flight.status) - n_status} steps)")
     summary["setup_and_judge_wall_time_s"] = time.perf_counter() - t_start - flight.wall_time_s
     _write_outputs(options.out_dir, scenario, columns, summary, judgement, options.write_figures)
     return RunResult(EXIT_PASSED if judgement.passed else EXIT_FAILED, summary, columns)
