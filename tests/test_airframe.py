@@ -90,3 +90,23 @@ def test_bad_plant_config_is_rejected(tmp_path) -> None:
     with pytest.raises(PlantError, match="not found"):
         JsbsimPlant(PlantConfig(jsbsim_root=tmp_path))
     assert math.isfinite(AEROSONDE.surface_limit_rad)
+
+
+def test_why_the_inertia_is_given_in_slug_ft2(tmp_path) -> None:
+    """The same file with the inertias in KG*M2 (JSBSim converts them itself) comes out 9e-5
+    low: JSBSim's factor is 1/1.35594 where the exact one is 0.737562149."""
+    import re
+    import shutil
+
+    from ftc_hil import paths
+
+    src = (paths.JSBSIM_ROOT / "aircraft" / "ftc_aerosonde" / "ftc_aerosonde.xml").read_text()
+    kgm2 = re.sub(r'<ixx unit="SLUG\*FT2"> [0-9.]+ </ixx>', '<ixx unit="KG*M2"> 0.8244 </ixx>', src)
+    assert kgm2 != src
+    (tmp_path / "aircraft" / "kgm2").mkdir(parents=True)
+    (tmp_path / "aircraft" / "kgm2" / "kgm2.xml").write_text(kgm2)
+    shutil.copytree(paths.JSBSIM_ROOT / "engine", tmp_path / "engine")
+    f = JsbsimPlant(PlantConfig(jsbsim_root=tmp_path, aircraft="kgm2")).fdm
+    assert f.run_ic()
+    ratio = f["inertia/ixx-slugs_ft2"] * SLUG_KG * FT_M**2 / AEROSONDE.jx_kgm2
+    assert ratio == pytest.approx(1 - 9.0e-5, abs=1e-5)

@@ -73,6 +73,9 @@ def test_thrust_equals_propeller_model(samples) -> None:
     np.testing.assert_allclose(j["f_ext_n"][:, 0], t, rtol=1e-6, atol=1e-6 * np.abs(t).max())
     np.testing.assert_array_equal(j["f_ext_n"][:, 1:], 0.0)  # along body x through the CG
     assert t.min() < 0.0 < t.max()  # the model's windmilling drag at low throttle is kept
+    # the zero-power motor that carries the trimmer's throttle adds nothing
+    np.testing.assert_array_equal(j["f_prop_n"], 0.0)
+    np.testing.assert_array_equal(j["m_prop_nm"], 0.0)
 
 
 def test_body_rate_derivatives_equal_f2_plus_g2_u(errors) -> None:

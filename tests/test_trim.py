@@ -34,7 +34,6 @@ def jsbsim_trim():
 
 def test_jsbsim_trim_uses_its_atmosphere_and_zeroes_its_accelerations(jsbsim_trim) -> None:
     plant, r, st = jsbsim_trim
-    assert r.method == "jsbsim-newton"
     assert r.density_kgpm3 == pytest.approx(1.1901, abs=1e-4)  # ISA at 300 m, not 1.2682
     assert r.residual < 1e-8
     fdm = plant.fdm
@@ -94,15 +93,13 @@ def test_impossible_trim_raises_a_clear_error() -> None:
         plant.start(InitialCondition(airspeed_mps=12.0))  # needs more than 25 deg of elevator
 
 
-def test_jsbsims_own_trimmer_cannot_trim_this_airframe() -> None:
-    """Why trim_jsbsim exists: JSBSim's trimmer moves throttle through its engines, and this
-    airframe's propeller is an external force (no engine), so udot never converges. If this
-    starts passing (an engine was added), prefer JSBSim's trimmer again."""
-    import jsbsim
-
-    plant = JsbsimPlant(PlantConfig())
-    plant.start(InitialCondition())
-    fdm = plant.fdm
-    fdm["fcs/throttle-cmd-norm"] = 0.2  # off trim, so only the throttle axis could fix udot
-    with pytest.raises(jsbsim.TrimFailureError):
-        fdm["simulation/do_simple_trim"] = 1
+def test_jsbsims_own_trimmer_converges_and_agrees(jsbsim_trim) -> None:
+    """JSBSim's trimmer (longitudinal) runs first; the Newton polish moves it only within its
+    tolerance (udot 1e-3 ft/s^2 is about 1e-4 deg of alpha)."""
+    _plant, r, _st = jsbsim_trim
+    assert r.method == "jsbsim-trimmer+newton" and r.jsbsim_trimmer is not None
+    alpha, elevator, throttle = r.jsbsim_trimmer
+    assert math.degrees(alpha - r.alpha_rad) == pytest.approx(0.0, abs=2e-3)
+    assert math.degrees(elevator - r.elevator_rad) == pytest.approx(0.0, abs=2e-3)
+    assert throttle - r.throttle == pytest.approx(0.0, abs=1e-4)
+    assert r.iterations <= 3

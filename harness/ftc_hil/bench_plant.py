@@ -66,6 +66,8 @@ def jsbsim_at(fdm, s: dict[str, np.ndarray], i: int) -> dict[str, object]:
         "surfaces": vec("fcs/aileron-pos-rad", "fcs/elevator-pos-rad", "fcs/rudder-pos-rad"),
         "f_aero_n": vec("forces/fbx-aero-lbs", "forces/fby-aero-lbs", "forces/fbz-aero-lbs") * LBS_N,
         "f_ext_n": vec("forces/fbx-external-lbs", "forces/fby-external-lbs", "forces/fbz-external-lbs") * LBS_N,
+        "f_prop_n": vec("forces/fbx-prop-lbs", "forces/fby-prop-lbs", "forces/fbz-prop-lbs") * LBS_N,
+        "m_prop_nm": vec("moments/l-prop-lbsft", "moments/m-prop-lbsft", "moments/n-prop-lbsft") * FT_M * LBS_N,
         "m_aero_nm": vec("moments/l-aero-lbsft", "moments/m-aero-lbsft", "moments/n-aero-lbsft") * FT_M * LBS_N,
         "rate_dot": vec("accelerations/pdot-rad_sec2", "accelerations/qdot-rad_sec2", "accelerations/rdot-rad_sec2"),
     }

@@ -5,11 +5,13 @@ Two answers, kept apart because they use different densities:
 - `trim_eq5`: the paper's model (plant_model) at a density you give (the book's 1.2682 kg/m^3
   gives alpha 5.36 deg, elevator -6.75 deg, throttle 0.334 at 25 m/s level).
 - `trim_jsbsim`: the JSBSim airframe itself at JSBSim's standard-atmosphere density at the
-  altitude (1.1901 kg/m^3 at 300 m). JSBSim's own trimmer (`simulation/do_simple_trim`)
-  cannot converge here: its throttle axis drives engines, and this airframe has none (the
-  propeller is an external force, aircraft-model.md explains why), so udot never moves.
-  Instead a Newton iteration zeroes JSBSim's own accelerations (udot, wdot, qdot, pdot, rdot)
-  evaluated by `run_ic`, starting from the eq. 5 answer at JSBSim's density.
+  altitude (1.1901 kg/m^3 at 300 m). JSBSim's own trimmer runs first (longitudinal mode,
+  `simulation/do_simple_trim = 0`: alpha, throttle, pitch trim for wdot, udot, qdot; the
+  airframe's zero-power motor gives it a throttle to move), started from the eq. 5 answer at
+  JSBSim's density. Its tolerance is loose (udot to 1e-3 ft/s^2) and it leaves pdot, rdot
+  alone, so a Newton iteration on JSBSim's own accelerations (udot, wdot, qdot, pdot, rdot
+  from run_ic, unknowns alpha, elevator, throttle, aileron, rudder, wings level) polishes
+  it to 1e-9. If JSBSim's trimmer fails, the Newton iteration starts from the eq. 5 answer.
 """
 from __future__ import annotations
 
@@ -60,9 +62,11 @@ class TrimResult:
     rudder_rad: float
     throttle: float
     density_kgpm3: float
-    method: str  # "eq5" or "jsbsim-newton"
-    iterations: int
+    method: str  # "eq5", "jsbsim-trimmer+newton" or "jsbsim-newton" (JSBSim's trimmer failed)
+    iterations: int  # Newton iterations
     residual: float  # largest |acceleration| left: m/s^2 (translational) or rad/s^2 (rotational)
+    # JSBSim's own trimmer's answer (alpha rad, elevator rad, throttle) before the polish, if it converged
+    jsbsim_trimmer: tuple[float, float, float] | None = None
 
     def norm_controls(self, surface_limit_rad: float) -> tuple[float, float, float, float]:
         """(aileron, elevator, rudder) in [-1, 1] at +-surface_limit_rad, and throttle."""
@@ -190,6 +194,10 @@ def trim_jsbsim(fdm, ap: AirframeParams, airspeed_mps: float, altitude_m: float,
     gravity = fdm["accelerations/gravity-ft_sec2"] * FT_M
     guess = trim_eq5(ap, airspeed_mps, gamma_rad, rho, altitude_m, gravity)
     x0 = np.array([guess.alpha_rad, guess.elevator_rad, guess.throttle, guess.aileron_rad, guess.rudder_rad])
+    residual(x0)
+    trimmer = _jsbsim_trimmer(fdm, ap)
+    if trimmer is not None:
+        x0[:3] = trimmer
     try:
         x, its, res = _newton(residual, x0, np.full(5, 1e-6), 1e-9)
     except TrimError as e:
@@ -202,7 +210,24 @@ def trim_jsbsim(fdm, ap: AirframeParams, airspeed_mps: float, altitude_m: float,
     residual(x)  # leave JSBSim at the trimmed point
     return TrimResult(airspeed_mps=airspeed_mps, altitude_m=altitude_m, gamma_rad=gamma_rad, alpha_rad=alpha,
                       beta_rad=0.0, aileron_rad=da, elevator_rad=de, rudder_rad=dr, throttle=thr,
-                      density_kgpm3=rho, method="jsbsim-newton", iterations=its, residual=res)
+                      density_kgpm3=rho, method="jsbsim-newton" if trimmer is None else "jsbsim-trimmer+newton",
+                      iterations=its, residual=res, jsbsim_trimmer=trimmer)
+
+
+def _jsbsim_trimmer(fdm, ap: AirframeParams) -> tuple[float, float, float] | None:
+    """JSBSim's own longitudinal trim from the present state: (alpha, elevator rad, throttle),
+    or None if it does not converge. Pitch trim is folded back into the elevator command."""
+    import jsbsim
+
+    fdm["fcs/pitch-trim-cmd-norm"] = 0.0
+    try:
+        fdm["simulation/do_simple_trim"] = 0
+    except jsbsim.TrimFailureError:
+        fdm["fcs/pitch-trim-cmd-norm"] = 0.0
+        return None
+    elevator_norm = fdm["fcs/elevator-cmd-norm"] + fdm["fcs/pitch-trim-cmd-norm"]
+    fdm["fcs/pitch-trim-cmd-norm"] = 0.0
+    return (fdm["aero/alpha-rad"], elevator_norm * ap.surface_limit_rad, fdm["fcs/throttle-cmd-norm"])
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -235,6 +260,12 @@ def main(argv: list[str] | None = None) -> int:
         print(f"trim_{tag}_throttle {r.throttle:.6g} 1")
         print(f"trim_{tag}_aileron {math.degrees(r.aileron_rad):.3g} deg")
         print(f"trim_{tag}_rudder {math.degrees(r.rudder_rad):.3g} deg")
+    if jsb.jsbsim_trimmer is not None:  # JSBSim's own trimmer, before the Newton polish
+        alpha, elevator, throttle = jsb.jsbsim_trimmer
+        print(f"trim_jsbsim_trimmer_alpha {math.degrees(alpha):.6g} deg")
+        print(f"trim_jsbsim_trimmer_elevator {math.degrees(elevator):.6g} deg")
+        print(f"trim_jsbsim_trimmer_throttle {throttle:.6g} 1")
+    print(f"trim_jsbsim_method {jsb.method}")
     return 0
 
 

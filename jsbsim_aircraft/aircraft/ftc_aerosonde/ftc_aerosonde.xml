@@ -12,6 +12,7 @@
   (nose-down moment, Cmde < 0); positive aileron = right aileron up / left down (roll right,
   Clda > 0); positive rudder = trailing edge left (yaw left, Cndr < 0).
   Commands fcs/*-cmd-norm in [-1, 1] map to +-25 deg; positions fcs/*-pos-rad are radians.
+  Engine files (zero-power motor for the trimmer's throttle): ../../engine/ftc_null_*.xml.
 -->
 <fdm_config name="ftc_aerosonde" version="2.0" release="ALPHA">
 
@@ -49,6 +50,18 @@
     <location name="CG" unit="M"> <x> 0 </x> <y> 0 </y> <z> 0 </z> </location>
   </mass_balance>
 
+  <!-- A zero-power motor with a direct thruster: no force, no torque. It only gives JSBSim's FCS the
+       throttle channel its trimmer (simulation/do_simple_trim) moves; the thrust is the external
+       force below, which reads fcs/throttle-pos-norm. -->
+  <propulsion>
+    <engine file="ftc_null_motor">
+      <thruster file="ftc_null_thruster">
+        <location unit="M"> <x> 0 </x> <y> 0 </y> <z> 0 </z> </location>
+        <orient unit="DEG"> <roll> 0 </roll> <pitch> 0 </pitch> <yaw> 0 </yaw> </orient>
+      </thruster>
+    </engine>
+  </propulsion>
+
   <!-- In the air only; JSBSim requires the element. -->
   <ground_reactions/>
 
@@ -60,8 +73,6 @@
     <property value="0"> fcs/aileron-bias-rad </property>
     <property value="0"> fcs/elevator-bias-rad </property>
     <property value="0"> fcs/rudder-bias-rad </property>
-    <!-- No <propulsion>: throttle is a plain property read by the thrust force below. -->
-    <property value="0"> fcs/throttle-cmd-norm </property>
 
     <channel name="Roll">
       <pure_gain name="fcs/aileron-cmd-rad">
@@ -91,9 +102,15 @@
     </channel>
 
     <channel name="Pitch">
+      <!-- JSBSim's trimmer moves the elevator through fcs/pitch-trim-cmd-norm; the harness folds
+           the trimmed value back into fcs/elevator-cmd-norm and keeps pitch trim at 0. -->
+      <summer name="fcs/elevator-cmd-sum-norm">
+        <input> fcs/elevator-cmd-norm </input>
+        <input> fcs/pitch-trim-cmd-norm </input>
+      </summer>
       <pure_gain name="fcs/elevator-cmd-rad">
         <description>u0: commanded elevator, 1 norm = 25 deg</description>
-        <input> fcs/elevator-cmd-norm </input>
+        <input> fcs/elevator-cmd-sum-norm </input>
         <gain> 0.4363323129985824 </gain>
         <clipto> <min> -0.4363323129985824 </min> <max> 0.4363323129985824 </max> </clipto>
       </pure_gain>
@@ -143,10 +160,12 @@
     </channel>
 
     <channel name="Throttle">
-      <pure_gain name="fcs/throttle-pos-norm">
+      <!-- JSBSim copies fcs/throttle-cmd-norm to fcs/throttle-pos-norm; this clips it to 0..1. -->
+      <pure_gain name="fcs/throttle-clip">
         <input> fcs/throttle-cmd-norm </input>
         <gain> 1 </gain>
         <clipto> <min> 0 </min> <max> 1 </max> </clipto>
+        <output> fcs/throttle-pos-norm </output>
       </pure_gain>
     </channel>
   </flight_control>
