@@ -78,7 +78,8 @@ StepResult SimBridge::onMessage(const mavlink_message_t &msg, TxBuffer &tx)
 	case MAVLINK_MSG_ID_HIL_SENSOR: {
 		mavlink_hil_sensor_t sensor;
 		mavlink_msg_hil_sensor_decode(&msg, &sensor);
-		return step(sensor, tx);
+		// Only the primary IMU (id 0) clocks the loop; a simulator may add redundant ones.
+		return sensor.id == 0 ? step(sensor, tx) : StepResult::NoStep;
 	}
 
 	default:  // HIL_GPS (position is not used by the attitude controller), anything else

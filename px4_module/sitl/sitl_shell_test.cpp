@@ -231,6 +231,18 @@ TEST_F(SitlBridge, SensorBeforeStateIsAProtocolError)
 	EXPECT_NE(std::strstr(bridge.lastError(), "before any HIL_STATE_QUATERNION"), nullptr);
 }
 
+TEST_F(SitlBridge, OnlyThePrimaryImuClocksTheLoop)
+{
+	ASSERT_EQ(step(1000).size(), 2u);
+	mavlink_message_t msg;
+	mavlink_msg_hil_sensor_pack_chan(200, 51, MAVLINK_COMM_2, &msg, 1000, 0.916f, 0.f, -9.76f, 0.f, 0.f, 0.f, 0.2f, 0.f,
+					 0.4f, 1001.3f, 3.7f, 100.f, 14.35f, 0x1FFF, 1);
+	tx.clear();
+	EXPECT_EQ(bridge.onMessage(msg, tx), StepResult::NoStep);
+	EXPECT_EQ(tx.size(), 0u);
+	EXPECT_EQ(bridge.steps(), 1u);
+}
+
 TEST_F(SitlBridge, RepeatedTimeIsAProtocolError)
 {
 	step(1000);
