@@ -108,22 +108,24 @@ def _started_plant(rate_hz: float) -> tuple[JsbsimPlant, tuple[float, float, flo
     return plant, controls
 
 
-def _wall_bare_minute_s() -> float:
+def _bare_minute_s() -> tuple[float, float]:
+    """(wall, process CPU) seconds for one simulated minute of the bare plant at 1 kHz."""
     plant, _ = _started_plant(1000.0)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     plant.step(int(SIM_MINUTE_S * 1000))
-    return time.perf_counter() - t0
+    return time.perf_counter() - t0, time.process_time() - c0
 
 
-def _wall_lockstep_minute_s() -> float:
+def _lockstep_minute_s() -> tuple[float, float]:
+    """(wall, process CPU) seconds for one simulated minute of set_controls + step(4) + state()."""
     plant, controls = _started_plant(1000.0)
     set_controls, step, state = plant.set_controls, plant.step, plant.state
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     for _ in range(int(SIM_MINUTE_S * LOCKSTEP_HZ)):
         set_controls(*controls)
         step(4)
         state()
-    return time.perf_counter() - t0
+    return time.perf_counter() - t0, time.process_time() - c0
 
 
 def _state_read_us(n: int = 20000) -> float:
@@ -145,16 +147,22 @@ def run(build_dir: Path) -> list[tuple[str, float, str]]:
     del build_dir  # the plant is pure Python + JSBSim: nothing from the C++ build
     from ftc_hil.jsbsim_plant import _STATE_PROPS  # the properties one state() reads
 
-    bare_s = statistics.median(_wall_bare_minute_s() for _ in range(REPEATS))
-    lock_s = statistics.median(_wall_lockstep_minute_s() for _ in range(REPEATS))
+    # medians of REPEATS runs; CPU time is reported too because the machine is shared (wall
+    # time grows with other jobs' load, process CPU time much less)
+    bare = [_bare_minute_s() for _ in range(REPEATS)]
+    lock = [_lockstep_minute_s() for _ in range(REPEATS)]
+    bare_s, bare_cpu_s = statistics.median(b[0] for b in bare), statistics.median(b[1] for b in bare)
+    lock_s, lock_cpu_s = statistics.median(b[0] for b in lock), statistics.median(b[1] for b in lock)
     state_us = statistics.median(_state_read_us() for _ in range(REPEATS))
     trim_ms = statistics.median(_trim_ms() for _ in range(REPEATS))
     err = conformance_errors(*conformance_samples())
     return [
         ("plant_bare_1khz_wall_per_sim_minute", bare_s, "s"),
         ("plant_bare_1khz_real_time_factor", SIM_MINUTE_S / bare_s, "x"),
+        ("plant_bare_1khz_cpu_per_sim_minute", bare_cpu_s, "s"),
         ("plant_lockstep_250hz_wall_per_sim_minute", lock_s, "s"),
         ("plant_lockstep_250hz_real_time_factor", SIM_MINUTE_S / lock_s, "x"),
+        ("plant_lockstep_250hz_cpu_per_sim_minute", lock_cpu_s, "s"),
         ("plant_state_read", state_us, "us"),
         ("plant_state_read_per_property", state_us / len(_STATE_PROPS), "us"),
         ("plant_trim", trim_ms, "ms"),
