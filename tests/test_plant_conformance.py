@@ -96,13 +96,16 @@ def test_conformance_catches_a_wrong_coefficient(samples) -> None:
     assert np.abs(j["rate_dot"] - x2_dot).max() > 1e-2
 
 
-def test_wind_axes_kinematics_eq1_along_a_jsbsim_flight() -> None:
-    """x1' = f1 + g1 x2 (eq. 1) with chi', gamma' from the measured kinematics, checked by
-    differentiating the reconstructed (mu, alpha, beta) along a manoeuvring JSBSim flight.
-    Central differences at 4 ms: error ~ h^2 x1'''/6, below 2e-4 rad/s here."""
+def _eq1_error_along_a_flight(rotational_integrator: int | None) -> tuple[float, float]:
+    """(max |x1' - (f1 + g1 x2)|, max |x1'|) in rad/s along a manoeuvring JSBSim flight: x1'
+    by central differences of the reconstructed (mu, alpha, beta), chi' and gamma' from the
+    measured kinematics."""
     from ftc_hil.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig
     from ftc_hil.wind_axes import wind_axes_angles
     plant = JsbsimPlant(PlantConfig())
+    if rotational_integrator is not None:
+        plant.fdm["simulation/integrator/rate/rotational"] = rotational_integrator
+        plant.fdm["simulation/integrator/position/rotational"] = rotational_integrator
     plant.start(InitialCondition(mu_offset_rad=0.3))
     states = []
     for k in range(750):
@@ -120,5 +123,19 @@ def test_wind_axes_kinematics_eq1_along_a_jsbsim_flight() -> None:
     rates = np.array([s.rates_body_radps for s in states])
     model = (plant_model.f1(w.mu_rad, w.beta_rad, w.gamma_rad, chi_dot, gamma_dot)
              + np.einsum("nij,nj->ni", plant_model.g1(w.alpha_rad, w.beta_rad), rates))
-    assert np.abs(x1_dot_fd).max() > 0.1  # it manoeuvres
-    assert np.abs(x1_dot_fd - model[1:-1]).max() < 2e-4
+    return float(np.abs(x1_dot_fd - model[1:-1]).max()), float(np.abs(x1_dot_fd).max())
+
+
+def test_wind_axes_kinematics_eq1_along_a_jsbsim_flight() -> None:
+    """x1' = f1 + g1 x2 (eq. 1) holds along the plant's flight to within the central-difference
+    error at 4 ms (h^2/6 times the third derivative: below 2e-4 rad/s here)."""
+    err, x1_dot_max = _eq1_error_along_a_flight(None)
+    assert x1_dot_max > 0.1  # it manoeuvres (mu' reaches 2 rad/s)
+    assert err < 2e-4
+
+
+def test_jsbsim_default_rotational_integrator_lags() -> None:
+    """Why JsbsimPlant switches rotation to Adams-Bashforth 2: with JSBSim's default rectangular
+    Euler the attitude lags the rates by half a step and eq. 1 is off by more than 1e-3 rad/s."""
+    err, _ = _eq1_error_along_a_flight(1)
+    assert err > 1e-3

@@ -1,7 +1,7 @@
 """The JSBSim plant the lockstep loop drives: trim, controls, fault points, fast state reads.
 
 Units at this interface are SI (m, m/s, rad, Pa, K, kg/m^3); JSBSim's slug-ft-s stays inside.
-Every property the loop touches is resolved once to a node (reading one costs ~0.06 us).
+Every property the loop touches is resolved once to a node (`make bench`: plant_state_read).
 """
 from __future__ import annotations
 
@@ -65,9 +65,9 @@ class InitialCondition:
 
 @dataclass(frozen=True)
 class PlantState:
-    """One sample after a step. Positions, velocities, attitude and rates are the integrated
-    state at time_s; forces and accelerations are those JSBSim evaluated in the last step
-    (at its start, one plant step, 1 ms, older), as an IMU sample would be."""
+    """One sample after a step, all of it at time_s: each JSBSim step integrates first and then
+    evaluates the models, so forces and accelerations belong to the state they are read with
+    (and already see controls set before the step)."""
 
     time_s: float
     q_body_to_ned: tuple[float, float, float, float]  # (w, x, y, z)
@@ -132,7 +132,7 @@ class JsbsimPlant:
             raise PlantError(f"JSBSim could not load {model}")
         self._fdm.set_dt(1.0 / config.rate_hz)
         # JSBSim integrates rotation with rectangular Euler by default: the attitude then lags
-        # the rates by half a step (mu' off by 3e-3 rad/s in a doublet, see the eq. 1 test in
+        # the rates by half a step (eq. 1 then off by more than 1e-3 rad/s in a doublet, see the tests in
         # tests/test_plant_conformance.py). Adams-Bashforth 2, its default for the translational
         # rates, makes it second order at the same cost.
         self._fdm["simulation/integrator/rate/rotational"] = INTEGRATOR_AB2
