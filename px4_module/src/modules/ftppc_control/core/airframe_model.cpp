@@ -18,23 +18,44 @@ void AirframeModel::setParams(const AirframeParams &p)
 	_c[8] = jx / g;
 }
 
-Vec3f AirframeModel::f1(const FlightState &s) const
+namespace {
+
+Vec3f f1From(float smu, float cmu, float sg, float cg, float cb, float tb, float d1, float d2)
 {
-	const float mu = s.x1_rad.x, b = s.x1_rad.z;
-	const float d1 = s.chi_dot_radps, d2 = s.gamma_dot_radps;
-	const float smu = std::sin(mu), cmu = std::cos(mu);
-	const float sg = std::sin(s.gamma_rad), cg = std::cos(s.gamma_rad);
-	const float cb = std::cos(b), tb = std::tan(b);
 	return {d1 * (sg + cg * smu * tb) + d2 * cmu * tb,
 		-(d1 * cg * smu + d2 * cmu) / cb,
 		d1 * cg * cmu - d2 * smu};
 }
 
+Mat3f g1From(float sa, float ca, float cb, float tb)
+{
+	const float icb = 1.f / cb;
+	return Mat3f::fromRows({ca * icb, 0.f, sa * icb}, {-ca * tb, 1.f, -sa * tb}, {sa, 0.f, -ca});
+}
+
+}  // namespace
+
+// tan(b) as sin/cos: libm's tanf costs several times a sine on the per-step path.
+Vec3f AirframeModel::f1(const FlightState &s) const
+{
+	const float cb = std::cos(s.x1_rad.z);
+	return f1From(std::sin(s.x1_rad.x), std::cos(s.x1_rad.x), std::sin(s.gamma_rad), std::cos(s.gamma_rad), cb,
+		      std::sin(s.x1_rad.z) / cb, s.chi_dot_radps, s.gamma_dot_radps);
+}
+
 Mat3f AirframeModel::g1(const Vec3f &x1_rad)
 {
-	const float a = x1_rad.y, b = x1_rad.z;
-	const float ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), tb = std::tan(b);
-	return Mat3f::fromRows({ca / cb, 0.f, sa / cb}, {-ca * tb, 1.f, -sa * tb}, {sa, 0.f, -ca});
+	const float cb = std::cos(x1_rad.z);
+	return g1From(std::sin(x1_rad.y), std::cos(x1_rad.y), cb, std::sin(x1_rad.z) / cb);
+}
+
+void AirframeModel::kinematics(const FlightState &s, Vec3f &f1_out, Mat3f &g1_out) const
+{
+	const float cb = std::cos(s.x1_rad.z);
+	const float tb = std::sin(s.x1_rad.z) / cb;
+	f1_out = f1From(std::sin(s.x1_rad.x), std::cos(s.x1_rad.x), std::sin(s.gamma_rad), std::cos(s.gamma_rad), cb, tb,
+			s.chi_dot_radps, s.gamma_dot_radps);
+	g1_out = g1From(std::sin(s.x1_rad.y), std::cos(s.x1_rad.y), cb, tb);
 }
 
 Vec3f AirframeModel::f2(const FlightState &s) const

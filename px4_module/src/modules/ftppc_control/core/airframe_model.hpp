@@ -28,6 +28,8 @@ public:
 
 	Vec3f f1(const FlightState &s) const;
 	static Mat3f g1(const Vec3f &x1_rad);
+	// f1 and g1 together, sharing their sines and cosines (the per-step path).
+	void kinematics(const FlightState &s, Vec3f &f1_out, Mat3f &g1_out) const;
 	Vec3f f2(const FlightState &s) const;
 	Mat3f g2(const FlightState &s) const;
 	// x1' = f1 + g1 x2 (pure kinematics given chi', gamma').

@@ -14,6 +14,9 @@ struct ControlInput {
 	float dt_s{0.004f};
 	bool first{true};           // first step after reset(): initialise internal states
 	FlightState state;          // x1, x2, gamma, chi', gamma', V, rho
+	Vec3f f1;                   // model terms at the state, computed once per step
+	Mat3f g1;
+	Mat3f g2;
 	Vec3f x1_dot_radps;         // f1 + g1 x2
 	ReferenceOutput ref;        // x1d, x1d', x1d''
 	PpfEnvelope env;            // eps(t) and its derivatives

@@ -16,16 +16,16 @@ void CascadeController::update(const ControlInput &in, ControlOutput &out)
 	const Vec3f x1_rate_sp = (in.ref.x1d_rad - st.x1_rad).edivide(_c.att_tc_s) + in.ref.x1d_dot_radps;
 	Mat3f g1_inv;
 	Vec3f rate_sp = _status.rate_sp_radps;
-	if (AirframeModel::g1(st.x1_rad).inverse(g1_inv)) {
-		rate_sp = g1_inv * (x1_rate_sp - in.model->f1(st));
+	if (in.g1.inverse(g1_inv)) {
+		rate_sp = g1_inv * (x1_rate_sp - in.f1);
 	}
 	for (int i = 0; i < 3; i++) { rate_sp(i) = clampf(rate_sp(i), -_c.rate_max_radps, _c.rate_max_radps); }
 
-	// Allocation: effectiveness at trim airspeed and the measured density.
-	FlightState trim_state = st;
-	trim_state.airspeed_mps = _c.trim_airspeed_mps;
+	// Allocation: effectiveness at trim airspeed and the measured density (g2 scales with V^2).
+	const float v_model = st.airspeed_mps > 1.f ? st.airspeed_mps : 1.f;
+	const float to_trim = (_c.trim_airspeed_mps * _c.trim_airspeed_mps) / (v_model * v_model);
 	Mat3f alloc;
-	if (!in.model->g2(trim_state).inverse(alloc)) { alloc = Mat3f{}; }
+	if (!(in.g2 * to_trim).inverse(alloc)) { alloc = Mat3f{}; }
 	const float v = clampf(st.airspeed_mps, 0.5f * _c.trim_airspeed_mps, 2.f * _c.trim_airspeed_mps);
 	const float scaler = _c.trim_airspeed_mps / v;
 

@@ -22,47 +22,62 @@ void PidErrorFilter::integrate(const Vec3f &s, float dt_s, const bool hold[3])
 
 void AdaptiveLaw::reset()
 {
-	for (int j = 0; j < kRbfMaxNodes; j++) { _w[j][0] = _w[j][1] = _w[j][2] = 0.f; }
-}
-
-Vec3f AdaptiveLaw::output(const float phi[kRbfMaxNodes], int nodes) const
-{
-	Vec3f o;
-	for (int j = 0; j < nodes; j++) {
-		o.x += _w[j][0] * phi[j];
-		o.y += _w[j][1] * phi[j];
-		o.z += _w[j][2] * phi[j];
+	for (int i = 0; i < 3; i++) {
+		for (int j = 0; j < kRbfMaxNodes; j++) { _w[i][j] = 0.f; }
 	}
-	return o;
 }
 
-void AdaptiveLaw::update(float dt_s, float k6, float k7, const float phi[kRbfMaxNodes], int nodes,
-			 const Vec3f &k5y_plus_e)
+
+Vec3f AdaptiveLaw::scaleAndOutput(const Vec3f &ratio, const float phi[kRbfMaxNodes], int nodes)
+{
+	float o[3] = {0.f, 0.f, 0.f};
+	for (int i = 0; i < 3; i++) {
+		const float r = ratio(i);
+		for (int j = 0; j < nodes; j++) {
+			_w[i][j] *= r;
+			o[i] += _w[i][j] * phi[j];
+		}
+	}
+	return {o[0], o[1], o[2]};
+}
+
+float AdaptiveLaw::update(float dt_s, float k6, float k7, const float phi[kRbfMaxNodes], int nodes,
+			  const Vec3f &k5y_plus_e)
 {
 	// Forward Euler of W' = k6 (phi g^T - k7 W): W <- W (1 - k6 k7 dt) + k6 dt phi g^T.
 	const float decay = 1.f - k6 * k7 * dt_s;
-	const Vec3f g = k5y_plus_e * (k6 * dt_s);
-	for (int j = 0; j < nodes; j++) {
-		_w[j][0] = _w[j][0] * decay + phi[j] * g.x;
-		_w[j][1] = _w[j][1] * decay + phi[j] * g.y;
-		_w[j][2] = _w[j][2] * decay + phi[j] * g.z;
+	float sum = 0.f;
+	for (int i = 0; i < 3; i++) {
+		const float g = k5y_plus_e(i) * (k6 * dt_s);
+		for (int j = 0; j < nodes; j++) {
+			_w[i][j] = _w[i][j] * decay + phi[j] * g;
+			sum += _w[i][j] * _w[i][j];
+		}
 	}
+	return std::sqrt(sum);
 }
 
 void AdaptiveLaw::scaleColumns(const Vec3f &ratio, int nodes)
 {
-	for (int j = 0; j < nodes; j++) {
-		_w[j][0] *= ratio.x;
-		_w[j][1] *= ratio.y;
-		_w[j][2] *= ratio.z;
+	for (int i = 0; i < 3; i++) {
+		for (int j = 0; j < nodes; j++) { _w[i][j] *= ratio(i); }
 	}
+}
+
+Vec3f AdaptiveLaw::output(const float phi[kRbfMaxNodes], int nodes) const
+{
+	float o[3] = {0.f, 0.f, 0.f};
+	for (int i = 0; i < 3; i++) {
+		for (int j = 0; j < nodes; j++) { o[i] += _w[i][j] * phi[j]; }
+	}
+	return {o[0], o[1], o[2]};
 }
 
 float AdaptiveLaw::frobeniusNorm(int nodes) const
 {
 	float sum = 0.f;
-	for (int j = 0; j < nodes; j++) {
-		sum += _w[j][0] * _w[j][0] + _w[j][1] * _w[j][1] + _w[j][2] * _w[j][2];
+	for (int i = 0; i < 3; i++) {
+		for (int j = 0; j < nodes; j++) { sum += _w[i][j] * _w[i][j]; }
 	}
 	return std::sqrt(sum);
 }

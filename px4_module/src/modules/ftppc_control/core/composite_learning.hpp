@@ -72,13 +72,17 @@ class AdaptiveLaw {
 public:
 	void reset();
 	Vec3f output(const float phi[kRbfMaxNodes], int nodes) const;  // W^T phi
-	void update(float dt_s, float k6, float k7, const float phi[kRbfMaxNodes], int nodes, const Vec3f &k5y_plus_e);
+	// Column i *= ratio_i, then W^T phi, in one pass over W.
+	Vec3f scaleAndOutput(const Vec3f &ratio, const float phi[kRbfMaxNodes], int nodes);
+	// One Euler step; returns the Frobenius norm of the new W^ (same pass).
+	float update(float dt_s, float k6, float k7, const float phi[kRbfMaxNodes], int nodes, const Vec3f &k5y_plus_e);
 	void scaleColumns(const Vec3f &ratio, int nodes);
 	float frobeniusNorm(int nodes) const;
-	float weight(int j, int i) const { return _w[j][i]; }
+	float weight(int j, int i) const { return _w[i][j]; }
 
 private:
-	float _w[kRbfMaxNodes][3]{};
+	// Stored by output column (axis i, node j) so every loop runs over contiguous nodes.
+	float _w[3][kRbfMaxNodes]{};
 };
 
 }  // namespace ftppc

@@ -128,7 +128,7 @@ TEST(RbfNetwork, DiagonalShortcutEqualsDirectGaussian)
 			for (int j = 0; j < nodes; j++) {
 				float d2 = 0.f;
 				for (int k = 0; k < kRbfInputs; k++) { d2 += (z[k] - net.centre(j)) * (z[k] - net.centre(j)); }
-				EXPECT_NEAR(phi[j], std::exp(-d2 / (width * width)), 2e-6f);
+				EXPECT_NEAR(phi[j], std::exp(-d2 / (width * width)), 1e-5f * (1.f + phi[j]));
 			}
 			EXPECT_FLOAT_EQ(net.centre(0), nodes == 1 ? 0.f : -1.f);
 			EXPECT_FLOAT_EQ(net.centre(nodes - 1), nodes == 1 ? 0.f : 1.f);

@@ -140,7 +140,9 @@ void ControlStack::update(const Measurement &m, const Setpoint &sp, float dt_s, 
 	in.dt_s = dt;
 	in.first = first;
 	in.state = fs;
-	in.x1_dot_radps = _model.x1Dot(fs);
+	_model.kinematics(fs, in.f1, in.g1);
+	in.g2 = _model.g2(fs);
+	in.x1_dot_radps = in.f1 + in.g1 * fs.x2_radps;
 	_shaper.update(command, dt, in.ref);
 	_ppf.envelope(_time_s, in.env);
 	const Vec3f error = fs.x1_rad - in.ref.x1d_rad;

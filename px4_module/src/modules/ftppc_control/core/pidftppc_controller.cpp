@@ -37,7 +37,7 @@ Vec3f PidftppcController::nominalF(const ControlInput &in, float k2, const Vec3f
 	ahead.x1_rad += in.x1_dot_radps * h;
 	ahead.gamma_rad += in.state.gamma_dot_radps * h;
 	const Vec3f kin_dot = (in.model->x1Dot(ahead) - in.x1_dot_radps) / h;
-	const Vec3f g1f2 = AirframeModel::g1(in.state.x1_rad) * in.model->f2(in.state);
+	const Vec3f g1f2 = in.g1 * in.model->f2(in.state);
 	Vec3f f;
 	for (int i = 0; i < 3; i++) {
 		const float eps = in.env.eps(i);
@@ -85,13 +85,10 @@ void PidftppcController::update(const ControlInput &in, ControlOutput &out)
 	const Vec3f e = _filter.filtered(s, s_dot);
 	const int n = _net.nodes();
 
-	if (_c.physical_units) {
-		const Vec3f ratio = xi.edivide(_xi_prev);
-		_observer.scaleEstimate(ratio, e, g.k4);
-		_w.scaleColumns(ratio, n);
-	}
+	const Vec3f ratio = _c.physical_units ? xi.edivide(_xi_prev) : Vec3f{1.f, 1.f, 1.f};
+	if (_c.physical_units) { _observer.scaleEstimate(ratio, e, g.k4); }
 
-	const Mat3f g1g2 = AirframeModel::g1(in.state.x1_rad) * in.model->g2(in.state);
+	const Mat3f g1g2 = in.g1 * in.g2;
 	const Mat3f b = g1g2.scaleRows(xi * k2);
 	Mat3f b_inv;
 	_status.inverse_failed = !b.inverse(b_inv);
@@ -100,7 +97,7 @@ void PidftppcController::update(const ControlInput &in, ControlOutput &out)
 	float phi[kRbfMaxNodes];
 	rbfInput(s, s_dot, in.state.x2_radps, _u0_filtered, g.nn_sdot_scale, g.nn_rate_scale_radps, _c.u_scale_rad, z);
 	_net.evaluate(z, phi);
-	const Vec3f nn = _w.output(phi, n);
+	const Vec3f nn = _c.physical_units ? _w.scaleAndOutput(ratio, phi, n) : _w.output(phi, n);
 	const Vec3f d_hat = _observer.estimate(e, g.k4);
 
 	const Vec3f f_nom = g.feedforward != 0 ? nominalF(in, k2, w) : Vec3f{};
@@ -119,7 +116,7 @@ void PidftppcController::update(const ControlInput &in, ControlOutput &out)
 
 	_predictor.update(in.dt_s, g.k3, nn, d_hat, known, y);
 	_observer.update(in.dt_s, g.k4, g.k5, nn, known, e, y);
-	_w.update(in.dt_s, g.k6, g.k7, phi, n, y * g.k5 + e);
+	const float w_norm = _w.update(in.dt_s, g.k6, g.k7, phi, n, y * g.k5 + e);
 
 	// Per-axis anti-windup (control-law.md 4.4): hold Int(s_i) while a saturated surface j
 	// carries more than the set share of axis i's pseudo-control.
@@ -146,7 +143,7 @@ void PidftppcController::update(const ControlInput &in, ControlOutput &out)
 	out.e = e;
 	out.d_hat = d_hat;
 	out.nn_out = nn;
-	out.w_norm = _w.frobeniusNorm(n);
+	out.w_norm = w_norm;
 	_status.s_dot = s_dot;
 	_status.e_hat = _predictor.eHat();
 	_status.f_nominal = f_nom;

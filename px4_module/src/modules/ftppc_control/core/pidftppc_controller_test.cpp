@@ -90,6 +90,8 @@ TEST(Pidftppc, NominalFeedForwardEqualsModelPartOfK2SDoubleDot)
 		ControlInput in;
 		in.t_s = t;
 		in.state = p.state();
+		p.model.kinematics(in.state, in.f1, in.g1);
+		in.g2 = p.model.g2(in.state);
 		in.x1_dot_radps = p.model.x1Dot(in.state);
 		in.ref.x1d_rad = x1d;
 		in.env = env;

@@ -7,9 +7,10 @@ void RbfNetwork::configure(int nodes, float width)
 	_nodes = nodes < 1 ? 1 : (nodes > kRbfMaxNodes ? kRbfMaxNodes : nodes);
 	const float w = width > 1e-3f ? width : 1e-3f;
 	_inv_w2 = 1.f / (w * w);
+	_dc = _nodes > 1 ? 2.f / static_cast<float>(_nodes - 1) : 0.f;
+	_q = std::exp(-2.f * static_cast<float>(kRbfInputs) * _dc * _dc * _inv_w2);
 	for (int j = 0; j < kRbfMaxNodes; j++) {
-		_centre[j] = (_nodes == 1 || j >= _nodes) ? 0.f
-			     : -1.f + 2.f * static_cast<float>(j) / static_cast<float>(_nodes - 1);
+		_centre[j] = (_nodes == 1 || j >= _nodes) ? 0.f : -1.f + _dc * static_cast<float>(j);
 	}
 }
 
@@ -21,11 +22,44 @@ void RbfNetwork::evaluate(const float z[kRbfInputs], float phi[kRbfMaxNodes]) co
 		sum2 += z[k] * z[k];
 	}
 	const float n_in = static_cast<float>(kRbfInputs);
-	for (int j = 0; j < _nodes; j++) {
+	// Exponent E_j = -(|z|^2 - 2 c_j sum + n c_j^2) / w^2.
+	auto exponent = [&](int j) {
 		const float c = _centre[j];
-		float d2 = sum2 - 2.f * c * sum + n_in * c * c;
-		d2 = d2 > 0.f ? d2 : 0.f;  // rounding can make it slightly negative
-		phi[j] = std::exp(-d2 * _inv_w2);
+		const float d2 = sum2 - 2.f * c * sum + n_in * c * c;
+		return -(d2 > 0.f ? d2 : 0.f) * _inv_w2;
+	};
+	if (_nodes == 1) {
+		phi[0] = std::exp(exponent(0));
+		return;
+	}
+	// Largest node: the centre nearest sum / n.
+	const float j_star = (sum / n_in + 1.f) / _dc;
+	int jp = static_cast<int>(j_star + 0.5f);
+	jp = jp < 0 ? 0 : (jp >= _nodes ? _nodes - 1 : jp);
+	const float e_p = exponent(jp);
+	phi[jp] = std::exp(e_p);
+	// D_j = E_(j+1) - E_j = (2 dc sum - n dc (2 c_j + dc)) / w^2, and D_(j+1) - D_j = ln q.
+	auto step = [&](int j) { return (2.f * _dc * sum - n_in * _dc * (2.f * _centre[j] + _dc)) * _inv_w2; };
+	constexpr float kTiny = 1e-30f;  // below this a node is zero (and no denormals are made)
+	if (jp + 1 < _nodes) {
+		float ratio = std::exp(step(jp));
+		float v = phi[jp];
+		for (int j = jp + 1; j < _nodes; j++) {
+			v *= ratio;
+			ratio *= _q;
+			if (v < kTiny) { v = 0.f; ratio = 0.f; }
+			phi[j] = v;
+		}
+	}
+	if (jp > 0) {
+		float ratio = std::exp(-step(jp - 1));
+		float v = phi[jp];
+		for (int j = jp - 1; j >= 0; j--) {
+			v *= ratio;
+			ratio *= _q;
+			if (v < kTiny) { v = 0.f; ratio = 0.f; }
+			phi[j] = v;
+		}
 	}
 }
 

@@ -22,7 +22,12 @@ bool windAxesFromState(const Quatf &q_body_to_ned, const Vec3f &vel_ned_mps, con
 	const Vec3f vb = r_bn * v_air;
 	const float alpha = std::atan2(vb.z, vb.x);
 	const float beta = std::asin(clampf(vb.y / speed, -1.f, 1.f));
-	const Mat3f r_wn = bodyFromWind(alpha, beta).transpose() * r_bn;
+	// R_bw's sines and cosines straight from the body air velocity (no trig calls).
+	const float uw = std::sqrt(vb.x * vb.x + vb.z * vb.z);
+	const float ca = uw > 1e-6f ? vb.x / uw : 1.f, sa = uw > 1e-6f ? vb.z / uw : 0.f;
+	const float cb = uw / speed, sb = clampf(vb.y / speed, -1.f, 1.f);
+	const Mat3f r_bw = Mat3f::fromRows({ca * cb, -ca * sb, -sa}, {sb, cb, 0.f}, {sa * cb, -sa * sb, ca});
+	const Mat3f r_wn = r_bw.transpose() * r_bn;
 	out.alpha_rad = alpha;
 	out.beta_rad = beta;
 	out.chi_rad = std::atan2(r_wn(0, 1), r_wn(0, 0));

@@ -1,0 +1,149 @@
+// Bench of ControlStack::update for one controller over a recorded-like input sequence.
+//
+//   ftppc_core_bench CONTROLLER STEPS [--time REPEATS]
+//
+// First a 60 s flight is recorded once (the core's reduced model, 250 Hz, pidftppc
+// flying, bank and alpha commands changing, the paper's three surface faults, wind,
+// sensor noise from a fixed seed): identical in every run. Then a fresh stack of
+// CONTROLLER runs update() over the first STEPS samples. Under callgrind, the
+// difference between two STEPS values divided by their difference is the cost of one
+// update (ftc_hil.bench_core does that). With --time it also prints the best of
+// REPEATS wall-clock passes over the whole recording, in ns per update.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include "control_stack.hpp"
+
+using namespace ftppc;
+
+namespace {
+
+constexpr int kRecordSteps = 15000;  // 60 s at 250 Hz
+constexpr float kDt = 0.004f;
+
+Measurement g_meas[kRecordSteps];
+Setpoint g_sp[kRecordSteps];
+
+// Small deterministic noise source (xorshift), uniform in [-1, 1].
+struct Noise {
+	uint32_t s{2463534242u};
+	float next()
+	{
+		s ^= s << 13;
+		s ^= s >> 17;
+		s ^= s << 5;
+		return static_cast<float>(s) / 2147483648.f - 1.f;
+	}
+};
+
+void record()
+{
+	AirframeModel model;
+	ControlStack stack;
+	SurfaceFaultStage faults;
+	StackParams p;
+	stack.setParams(p);
+	Noise noise;
+	const float alpha_trim = 5.359f * kDegToRad;
+	Vec3f x1{0.01f, alpha_trim - 0.025f, 0.01f}, x2{};
+	float chi = 0.f;
+	const Vec3f wind{3.f, -2.f, 0.f};
+	for (int k = 0; k < kRecordSteps; k++) {
+		const float t = static_cast<float>(k) * kDt;
+		// Bank command steps between -20 and 20 deg every 5 s, alpha +-1 deg every 7 s.
+		const float mu_cmd = (static_cast<int>(t / 5.f) % 3 - 1) * 20.f * kDegToRad;
+		const float alpha_cmd = alpha_trim + ((static_cast<int>(t / 7.f) % 2) ? 1.f : -1.f) * kDegToRad;
+		g_sp[k] = Setpoint{mu_cmd, alpha_cmd, 0.f, 25.f};
+		for (int i = 0; i < 3; i++) {
+			if (std::fabs(t - 15.f * static_cast<float>(i + 1)) < 0.5f * kDt) {
+				faults.setFromParams(i, SurfaceFault::Wrong, p.fault);
+			}
+		}
+		Measurement &m = g_meas[k];
+		stateFromWindAxes(chi, 0.f, x1.x, x1.y, x1.z, 25.f, wind, m.q_body_to_ned, m.vel_ned_mps);
+		const float n_att = 0.002f;
+		m.q_body_to_ned = (m.q_body_to_ned * Quatf{1.f, n_att * noise.next(), n_att * noise.next(), n_att * noise.next()}).normalized();
+		m.rates_body_radps = x2 + Vec3f{noise.next(), noise.next(), noise.next()} * 0.005f;
+		m.wind_ned_mps = wind;
+		m.airspeed_mps = 25.f + 0.2f * noise.next();
+		m.air_density_kgpm3 = 1.2682f;
+		// Coordinated-turn acceleration of the level flight: chi' = g tan(mu) / V.
+		const float chi_dot = 9.81f * std::tan(x1.x) / 25.f;
+		const Vec3f v_air = m.vel_ned_mps - wind;
+		m.accel_ned_mps2 = Vec3f{-v_air.y, v_air.x, 0.f} * chi_dot + Vec3f{noise.next(), noise.next(), noise.next()} * 0.1f;
+		StackOutput out;
+		stack.update(m, g_sp[k], kDt, out);
+		Vec3f applied;
+		faults.apply(out.surfaces_rad, stack.surfaceLimitRad(), applied);
+		// Plant: the reduced model with chi' from the turn (gamma held level), Euler at 1 kHz.
+		for (int j = 0; j < 4; j++) {
+			FlightState s;
+			s.x1_rad = x1;
+			s.x2_radps = x2;
+			s.chi_dot_radps = 9.81f * std::tan(x1.x) / 25.f;
+			s.airspeed_mps = 25.f;
+			s.air_density_kgpm3 = 1.2682f;
+			const Vec3f d1 = model.x1Dot(s);
+			const Vec3f d2 = model.x2Dot(s, applied);
+			x1 += d1 * 0.001f;
+			x2 += d2 * 0.001f;
+			chi += s.chi_dot_radps * 0.001f;
+		}
+	}
+}
+
+float runSteps(ControllerType type, int steps)
+{
+	StackParams p;
+	p.controller = static_cast<int32_t>(type);
+	ControlStack stack;
+	stack.setParams(p);
+	stack.reset();
+	float checksum = 0.f;
+	StackOutput out;
+	for (int k = 0; k < steps; k++) {
+		stack.update(g_meas[k], g_sp[k], kDt, out);
+		checksum += out.surfaces_rad.x + out.surfaces_rad.y + out.surfaces_rad.z + out.throttle;
+	}
+	return checksum;
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+	if (argc < 3) {
+		std::fprintf(stderr, "usage: %s CONTROLLER STEPS [--time REPEATS]\n", argv[0]);
+		return 2;
+	}
+	ControllerType type;
+	if (!controllerFromName(argv[1], type)) {
+		std::fprintf(stderr, "unknown controller '%s'\n", argv[1]);
+		return 2;
+	}
+	const int steps = std::atoi(argv[2]);
+	if (steps < 0 || steps > kRecordSteps) {
+		std::fprintf(stderr, "STEPS must be in 0..%d, got '%s'\n", kRecordSteps, argv[2]);
+		return 2;
+	}
+	int repeats = 0;
+	if (argc >= 5 && std::strcmp(argv[3], "--time") == 0) { repeats = std::atoi(argv[4]); }
+	record();
+	const float checksum = runSteps(type, steps);
+	std::printf("controller %s\nsteps %d\nchecksum %.6g\n", controllerName(type), steps, static_cast<double>(checksum));
+	if (repeats > 0) {
+		double best_ns = 1e30;
+		for (int r = 0; r < repeats; r++) {
+			const auto t0 = std::chrono::steady_clock::now();
+			const float c = runSteps(type, kRecordSteps);
+			const auto t1 = std::chrono::steady_clock::now();
+			const double ns = static_cast<double>(std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0).count());
+			if (ns < best_ns) { best_ns = ns; }
+			if (!std::isfinite(c)) { return 1; }
+		}
+		std::printf("ns_per_update %.1f\n", best_ns / kRecordSteps);
+	}
+	return 0;
+}
