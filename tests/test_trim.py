@@ -61,6 +61,10 @@ def test_jsbsim_trim_equals_eq5_trim_at_the_same_density_and_apparent_gravity(js
     assert math.degrees(e.alpha_rad - r.alpha_rad) == pytest.approx(0.0, abs=1e-3)
     assert math.degrees(e.elevator_rad - r.elevator_rad) == pytest.approx(0.0, abs=1e-3)
     assert e.throttle - r.throttle == pytest.approx(0.0, abs=1e-5)
+    g_gravitation = _plant.fdm["accelerations/gravity-ft_sec2"] * 0.3048
+    e_grav = trim.trim_eq5(AEROSONDE, 25.0, 0.0, r.density_kgpm3, gravity_mps2=g_gravitation)
+    assert g_gravitation == pytest.approx(9.823, abs=1e-3)
+    assert math.degrees(e_grav.alpha_rad - r.alpha_rad) == pytest.approx(0.017, abs=1e-3)
 
 
 @pytest.mark.parametrize("airspeed_mps,gamma_rad", [(20.0, 0.0), (30.0, 0.1), (25.0, -0.1)])
@@ -85,6 +89,10 @@ def test_trim_with_wind_is_air_relative() -> None:
     assert float(w.airspeed_mps) == pytest.approx(25.0, abs=1e-9)
     assert st.vel_ned_mps[0] == pytest.approx(29.0, abs=1e-6) and st.vel_ned_mps[1] == pytest.approx(-3.0, abs=1e-6)
     assert r.residual < 1e-8
+    calm = JsbsimPlant(PlantConfig()).start(InitialCondition())
+    assert r.method == "jsbsim-trimmer+newton"
+    assert math.degrees(r.alpha_rad - calm.alpha_rad) == pytest.approx(0.0, abs=1e-3)  # air-relative trim
+    assert r.throttle == pytest.approx(calm.throttle, abs=1e-5)
 
 
 def test_impossible_trim_raises_a_clear_error() -> None:

@@ -16,7 +16,7 @@ Two answers, kept apart because they use different densities:
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -194,7 +194,10 @@ def trim_jsbsim(fdm, ap: AirframeParams, airspeed_mps: float, altitude_m: float,
     gravity = fdm["accelerations/gravity-ft_sec2"] * FT_M
     guess = trim_eq5(ap, airspeed_mps, gamma_rad, rho, altitude_m, gravity)
     x0 = np.array([guess.alpha_rad, guess.elevator_rad, guess.throttle, guess.aileron_rad, guess.rudder_rad])
-    residual(x0)
+    # JSBSim's trimmer re-runs run_ic, which resets the wind to the IC's (none): run it in still
+    # air, where a uniform wind changes nothing air-relative; the polish then adds the wind.
+    set_surfaces_rad(fdm, ap, guess.aileron_rad, guess.elevator_rad, guess.rudder_rad, guess.throttle)
+    set_flight_condition(fdm, replace(condition(guess.alpha_rad), wind_ned_mps=(0.0, 0.0, 0.0)))
     trimmer = _jsbsim_trimmer(fdm, ap)
     if trimmer is not None:
         x0[:3] = trimmer
