@@ -143,6 +143,8 @@ class _Lockstep:
         self.enc = Encoder(MAV_SYS_ID, MAV_COMP_ID)
         self.sensors = sensors
         self.wind = scenario.environment.wind_ned_mps
+        # With no turbulence the total wind is the steady one: no need to send it every step.
+        self.true_wind = scenario.environment.wind_estimate == "true" and scenario.environment.turbulence_severity > 0
         dt_s = 1.0 / scenario.run.controller_rate_hz
         self.dt_us = int(round(dt_s * 1e6))
         self.gps_every = max(1, int(round(scenario.run.controller_rate_hz / scenario.run.gps_rate_hz)))
@@ -155,11 +157,15 @@ class _Lockstep:
             enc.frame(sp.hil_state_quaternion, t_us, *sensors.hil_state_quaternion_fields(st)),
             enc.frame(sp.reference, t_us, cmd[0], cmd[1], cmd[2], cmd[3]),
         ]
+        if self.true_wind:
+            w = st.wind_ned_mps
+            parts.append(enc.frame(sp.wind_cov, t_us, w[0], w[1], w[2], 0.0, 0.0, st.alt_msl_m, 0.0, 0.0))
         if k % self.gps_every == 0:
-            # The steady wind stands in for an estimator's (the gusts are not known to it); it is
-            # constant, so it goes out with the GPS, not every step (the autopilot keeps the latest).
-            parts.append(enc.frame(sp.wind_cov, t_us, self.wind[0], self.wind[1], self.wind[2], 0.0, 0.0,
-                                   st.alt_msl_m, 0.0, 0.0))
+            if not self.true_wind:
+                # The steady wind only, as an estimator would know it; constant, so it goes out with
+                # the GPS rather than every step (the autopilot keeps the latest).
+                parts.append(enc.frame(sp.wind_cov, t_us, self.wind[0], self.wind[1], self.wind[2], 0.0, 0.0,
+                                       st.alt_msl_m, 0.0, 0.0))
             parts.append(enc.frame(sp.hil_gps, t_us, *sensors.hil_gps_fields(st)))
         parts.append(enc.frame(sp.hil_sensor, t_us, *sensors.hil_sensor_fields(st)))
         return b"".join(parts)

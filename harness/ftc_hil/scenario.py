@@ -15,6 +15,7 @@ from typing import Any, Callable
 SURFACES = ("aileron", "elevator", "rudder")
 AXES = ("mu", "alpha", "beta")
 FAULT_TYPES = ("ok", "off", "stuck", "wrong")
+WIND_ESTIMATES = ("true", "mean")
 # MAVLink FAILURE_TYPE values (common.xml): OK 0, OFF 1, STUCK 2, WRONG 4.
 FAULT_TYPE_MAVLINK = {"ok": 0, "off": 1, "stuck": 2, "wrong": 4}
 # Output-stage fault-size parameters of the autopilot, per surface (core table).
@@ -64,6 +65,9 @@ class InitialSection:
 class EnvironmentSection:
     wind_ned_mps: tuple[float, float, float] = (0.0, 0.0, 0.0)
     turbulence_severity: int = 0
+    # What the autopilot is told the wind is (WIND_COV): "true" = the plant's total wind, gusts
+    # included (as if it had air-data vanes); "mean" = the steady wind only (an estimator's view).
+    wind_estimate: str = "true"
 
 
 @dataclass(frozen=True)
@@ -239,6 +243,7 @@ def _environment_section(ctx: _Ctx, t: dict[str, Any]) -> EnvironmentSection:
         "wind_ned_mps": lambda v: _triple(ctx, f"{p}.wind_ned_mps", v, -20.0, hi=20.0),
         # JSBSim's Milspec/Tustin severity table has 7 levels above "off".
         "turbulence_severity": lambda v: _integer(ctx, f"{p}.turbulence_severity", v, 0, 7),
+        "wind_estimate": lambda v: _string(ctx, f"{p}.wind_estimate", v, WIND_ESTIMATES),
     }
     return EnvironmentSection(**_fields(ctx, p, t, spec))
 
