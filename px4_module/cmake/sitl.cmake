@@ -33,7 +33,8 @@ add_library(ftppc_sitl_shell STATIC
   ${FTPPC_SITL_DIR}/sim_bridge.cpp
   ${FTPPC_SITL_DIR}/gcs_server.cpp
   ${FTPPC_SITL_DIR}/sitl_params.cpp
-  ${FTPPC_SITL_DIR}/sitl_options.cpp)
+  ${FTPPC_SITL_DIR}/sitl_options.cpp
+  ${FTPPC_SITL_DIR}/sitl_loop.cpp)
 add_dependencies(ftppc_sitl_shell ftppc_mavlink_c)
 # SYSTEM: the generated headers are not warning-free under -Wall.
 target_include_directories(ftppc_sitl_shell SYSTEM PUBLIC ${FTPPC_MAVLINK_C_DIR})

@@ -1,0 +1,197 @@
+#include "sitl_loop.hpp"
+
+#include <cerrno>
+#include <cstdarg>
+#include <cstdio>
+#include <ctime>
+#include <poll.h>
+
+namespace ftppc_sitl {
+
+namespace {
+
+constexpr double kHeartbeatPeriod_s = 1.0;
+constexpr double kAttitudePeriod_s = 0.2;
+constexpr double kConnectRetry_s = 0.1;
+
+double monotonicSeconds()
+{
+	timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+double earliest(double a, double b) { return a < b ? a : b; }
+
+}  // namespace
+
+SitlLoop::SitlLoop(const SitlOptions &options, ParamTable &table, ftppc::StackParams &params)
+	: _opt(options), _params(params), _bridge(_stack, _faults),
+	  _gcs(_gcs_link, table, params, _stack, _faults)
+{
+	_stack.setParams(params);
+}
+
+SitlLoop::Flow SitlLoop::fail(const char *format, ...)
+{
+	std::fputs("ftppc_sitl: ", stderr);
+	va_list args;
+	va_start(args, format);
+	std::vfprintf(stderr, format, args);
+	va_end(args);
+	std::fputc('\n', stderr);
+	_exit_code = kExitLinkFailure;
+	return Flow::Stop;
+}
+
+int SitlLoop::open()
+{
+	if (!_sim.resolve(_opt.sim_host, _opt.sim_port)) {
+		std::fprintf(stderr, "ftppc_sitl: --sim-host: cannot resolve '%s'\n", _opt.sim_host);
+		return kExitBadArguments;
+	}
+	if (!_gcs_link.open(_opt.gcs_local_port, _opt.gcs_remote_host, _opt.gcs_remote_port)) {
+		fail("GCS link: %s", _gcs_link.lastError());
+		return kExitLinkFailure;
+	}
+	std::fprintf(stderr, "ftppc_sitl: controller %s, simulator tcp %s:%u, GCS udp %u -> %s:%u\n",
+		     ftppc::controllerName(static_cast<ftppc::ControllerType>(_params.controller)), _opt.sim_host,
+		     _opt.sim_port, _opt.gcs_local_port, _opt.gcs_remote_host, _opt.gcs_remote_port);
+	const double now_s = monotonicSeconds();
+	_connect_deadline_s = now_s + static_cast<double>(_opt.connect_timeout_s);
+	_next_connect_s = _next_heartbeat_s = _next_attitude_s = _last_sim_rx_s = now_s;
+	return kExitOk;
+}
+
+SitlLoop::Flow SitlLoop::serviceTimers(double now_s)
+{
+	if (!_sim.connected()) {
+		if (now_s >= _connect_deadline_s) {
+			return fail("no simulator at tcp %s:%u within %g s (%s)", _opt.sim_host, _opt.sim_port,
+				    static_cast<double>(_opt.connect_timeout_s),
+				    _sim.lastError()[0] != '\0' ? _sim.lastError() : "no answer");
+		}
+		if (_sim.fd() < 0 && now_s >= _next_connect_s) {
+			_next_connect_s = now_s + kConnectRetry_s;
+			if (_sim.startConnect() == ConnectStart::Connected) {
+				_last_sim_rx_s = now_s;
+			}
+		}
+	} else if (now_s - _last_sim_rx_s > static_cast<double>(_opt.link_timeout_s)) {
+		return fail("simulator link silent for more than %g s after %llu steps",
+			    static_cast<double>(_opt.link_timeout_s), static_cast<unsigned long long>(_bridge.steps()));
+	}
+	if (now_s >= _next_heartbeat_s) {
+		_gcs.sendHeartbeat();
+		_next_heartbeat_s += kHeartbeatPeriod_s;
+		if (_next_heartbeat_s < now_s) {  // the loop was held up: do not burst to catch up
+			_next_heartbeat_s = now_s + kHeartbeatPeriod_s;
+		}
+	}
+	if (now_s >= _next_attitude_s) {
+		if (_bridge.steps() > 0) {
+			_gcs.sendAttitude(_bridge.state(), static_cast<uint32_t>(_bridge.lastSensorTimeUsec() / 1000u));
+		}
+		_next_attitude_s = now_s + kAttitudePeriod_s;
+	}
+	return Flow::Continue;
+}
+
+int SitlLoop::pollTimeoutMs(double now_s) const
+{
+	double wake_s = earliest(_next_heartbeat_s, _next_attitude_s);
+	if (!_sim.connected()) {
+		wake_s = earliest(wake_s, _connect_deadline_s);
+		if (_sim.fd() < 0) {
+			wake_s = earliest(wake_s, _next_connect_s);
+		}
+	} else {
+		wake_s = earliest(wake_s, _last_sim_rx_s + static_cast<double>(_opt.link_timeout_s) + 1e-3);
+	}
+	const double wait_s = wake_s - now_s;
+	return wait_s <= 0.0 ? 0 : static_cast<int>(wait_s * 1000.0) + 1;
+}
+
+void SitlLoop::serviceGcs()
+{
+	while (_gcs_link.receive(_rx)) {
+		for (size_t i = 0; i < _rx.size; ++i) {
+			if (_gcs_framer.feed(_rx.bytes[i])) {
+				_gcs.onMessage(_gcs_framer.message());
+			}
+		}
+	}
+}
+
+SitlLoop::Flow SitlLoop::serviceSim(short revents)
+{
+	const LinkEvent ev = _sim.service(revents, _rx);
+	const double now_s = monotonicSeconds();
+	switch (ev) {
+	case LinkEvent::Connected:
+		_last_sim_rx_s = now_s;
+		std::fprintf(stderr, "ftppc_sitl: connected to the simulator\n");
+		return Flow::Continue;
+	case LinkEvent::Error:
+		if (!_sim.connected()) {
+			return Flow::Continue;  // connect refused or failed: retried until the deadline
+		}
+		return fail("simulator link lost after %llu steps: %s", static_cast<unsigned long long>(_bridge.steps()),
+			    _sim.lastError());
+	case LinkEvent::Closed:
+		return fail("simulator link lost after %llu steps: %s", static_cast<unsigned long long>(_bridge.steps()),
+			    _sim.lastError());
+	case LinkEvent::None:
+		return Flow::Continue;
+	case LinkEvent::Data:
+		break;
+	}
+	_last_sim_rx_s = now_s;
+	for (size_t i = 0; i < _rx.size; ++i) {
+		if (_sim_framer.feed(_rx.bytes[i]) &&
+		    _bridge.onMessage(_sim_framer.message(), _sim_tx) == StepResult::ProtocolError) {
+			return fail("%s", _bridge.lastError());
+		}
+	}
+	// Every step answered in this chunk goes out in one write.
+	const int send_timeout_ms = static_cast<int>(_opt.link_timeout_s * 1000.f);
+	if (_sim_tx.size() > 0 && !_sim.sendAll(_sim_tx, send_timeout_ms)) {
+		return fail("simulator link lost after %llu steps: %s", static_cast<unsigned long long>(_bridge.steps()),
+			    _sim.lastError());
+	}
+	return Flow::Continue;
+}
+
+int SitlLoop::run(const volatile std::sig_atomic_t &stop_signal)
+{
+	const int opened = open();
+	if (opened != kExitOk) {
+		return opened;
+	}
+	while (stop_signal == 0) {
+		if (serviceTimers(monotonicSeconds()) == Flow::Stop) {
+			return _exit_code;
+		}
+		pollfd fds[2] = {{_gcs_link.fd(), POLLIN, 0}, {_sim.fd(), _sim.pollEvents(), 0}};
+		const nfds_t nfds = _sim.fd() >= 0 ? 2 : 1;
+		const int ready = poll(fds, nfds, pollTimeoutMs(monotonicSeconds()));
+		if (ready < 0 && errno != EINTR) {
+			fail("poll: errno %d", errno);
+			return _exit_code;
+		}
+		if (ready <= 0) {
+			continue;  // a timer is due, or a signal arrived
+		}
+		if (fds[0].revents & POLLIN) {
+			serviceGcs();
+		}
+		if (nfds == 2 && fds[1].revents != 0 && serviceSim(fds[1].revents) == Flow::Stop) {
+			return _exit_code;
+		}
+	}
+	std::fprintf(stderr, "ftppc_sitl: stopped by signal %d after %llu steps\n", static_cast<int>(stop_signal),
+		     static_cast<unsigned long long>(_bridge.steps()));
+	return kExitOk;
+}
+
+}  // namespace ftppc_sitl
