@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from ftc_hil.airframe import AEROSONDE
-from ftc_hil.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig, PlantError
+from ftc_hil.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig, PlantError, PlantState
 from ftc_hil.trim import TrimError, TrimResult
 from ftc_hil.wind_axes import wind_axes_angles
 
@@ -41,43 +41,59 @@ class JobConfig:
     initial: InitialCondition = InitialCondition()
 
 
-def _fly(cfg: JobConfig) -> tuple[TrimResult, np.ndarray]:
+def _fly(cfg: JobConfig) -> tuple[TrimResult, dict[str, np.ndarray]]:
+    """Trim, then hold the trim controls for the duration; one row per lockstep tick, from t = 0."""
     plant = JsbsimPlant(PlantConfig(rate_hz=PLANT_HZ))
     trim = plant.start(cfg.initial)
     controls = trim.norm_controls(AEROSONDE.surface_limit_rad)
-    cmd_rad = tuple(c * AEROSONDE.surface_limit_rad for c in controls[:3])
     steps_per_tick = int(round(PLANT_HZ / LOCKSTEP_HZ))
-    rows = []
-    plant.set_controls(*controls)
-    for tick in range(int(round(cfg.duration_s * LOCKSTEP_HZ)) + 1):
-        if tick:  # row 0 is the start state, t = 0
-            plant.set_controls(*controls)
-            plant.step(steps_per_tick)
-        s = plant.state()
-        rows.append((s.time_s, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, *s.rates_body_radps, *s.euler_rad,
-                     s.lat_deg, s.lon_deg, s.alt_msl_m, *s.vel_ned_mps, *cmd_rad, *s.surfaces_rad,
-                     s.throttle, s.density_kgpm3, *s.q_body_to_ned, *s.wind_ned_mps))
-    log = np.array(rows)
-    q, v, wind = log[:, -7:-3], log[:, 16:19], log[:, -3:]
-    w = wind_axes_angles(q, v, wind)  # the judge's reconstruction, on the whole log at once
-    log[:, 1:7] = np.stack([w.mu_rad, w.alpha_rad, w.beta_rad, w.chi_rad, w.gamma_rad, w.airspeed_mps], -1)
-    return trim, log[:, :len(COLUMNS)]
+    states = [plant.state()]
+    for _ in range(int(round(cfg.duration_s * LOCKSTEP_HZ))):
+        plant.set_controls(*controls)
+        plant.step(steps_per_tick)
+        states.append(plant.state())
+    return trim, _columns(states, tuple(c * AEROSONDE.surface_limit_rad for c in controls[:3]))
 
 
-def _write_csv(path: Path, log: np.ndarray) -> None:
+def _columns(states: list[PlantState], cmd_rad: tuple[float, float, float]) -> dict[str, np.ndarray]:
+    """The log's columns (COLUMNS), SI; the wind-axes angles by the judge's reconstruction."""
+    def arr(field: str) -> np.ndarray:
+        return np.array([getattr(s, field) for s in states], dtype=float)
+
+    q, v, wind = arr("q_body_to_ned"), arr("vel_ned_mps"), arr("wind_ned_mps")
+    w = wind_axes_angles(q, v, wind)
+    rates, euler, surfaces = arr("rates_body_radps"), arr("euler_rad"), arr("surfaces_rad")
+    n = len(states)
+    cols = {
+        "time_s": arr("time_s"), "mu_rad": w.mu_rad, "alpha_rad": w.alpha_rad, "beta_rad": w.beta_rad,
+        "chi_rad": w.chi_rad, "gamma_rad": w.gamma_rad, "airspeed_mps": w.airspeed_mps,
+        "p_radps": rates[:, 0], "q_radps": rates[:, 1], "r_radps": rates[:, 2],
+        "phi_rad": euler[:, 0], "theta_rad": euler[:, 1], "psi_rad": euler[:, 2],
+        "lat_deg": arr("lat_deg"), "lon_deg": arr("lon_deg"), "alt_msl_m": arr("alt_msl_m"),
+        "vel_n_mps": v[:, 0], "vel_e_mps": v[:, 1], "vel_d_mps": v[:, 2],
+        "aileron_cmd_rad": np.full(n, cmd_rad[0]), "elevator_cmd_rad": np.full(n, cmd_rad[1]),
+        "rudder_cmd_rad": np.full(n, cmd_rad[2]),
+        "aileron_rad": surfaces[:, 0], "elevator_rad": surfaces[:, 1], "rudder_rad": surfaces[:, 2],
+        "throttle": arr("throttle"), "density_kgpm3": arr("density_kgpm3"),
+    }
+    assert tuple(cols) == COLUMNS
+    return cols
+
+
+def _write_csv(path: Path, cols: dict[str, np.ndarray]) -> None:
+    table = np.column_stack([cols[c] for c in COLUMNS])
     with path.open("w", newline="") as f:
         writer = csv.writer(f)
         writer.writerow(COLUMNS)
-        writer.writerows([f"{x:.10g}" for x in row] for row in log)
+        writer.writerows([f"{x:.10g}" for x in row] for row in table)
 
 
-def _plot(path: Path, log: np.ndarray, trim: TrimResult) -> None:
+def _plot(path: Path, col: dict[str, np.ndarray], trim: TrimResult) -> None:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    t = log[:, 0]
-    col = {name: log[:, i] for i, name in enumerate(COLUMNS)}
+    t = col["time_s"]
     fig, ax = plt.subplots(4, 1, figsize=(8, 9), sharex=True)
     ax[0].plot(t, col["airspeed_mps"])
     ax[0].set_ylabel("airspeed [m/s]")
@@ -122,21 +138,21 @@ def main(argv: list[str] | None = None) -> int:
         print(f"ftc_hil.main_job: {e}", file=sys.stderr)
         return EXIT_BAD_INPUT
     try:
-        trim, log = _fly(cfg)
+        trim, cols = _fly(cfg)
     except (PlantError, TrimError) as e:
         print(f"ftc_hil.main_job: {e}", file=sys.stderr)
         return EXIT_RUN_FAILED
     cfg.out_dir.mkdir(parents=True, exist_ok=True)
     # write beside the targets, then rename: a crash never leaves half a log
     with tempfile.TemporaryDirectory(dir=cfg.out_dir, prefix=".main_job-") as tmp:
-        _write_csv(Path(tmp) / "log.csv", log)
-        _plot(Path(tmp) / "open_loop.png", log, trim)
+        _write_csv(Path(tmp) / "log.csv", cols)
+        _plot(Path(tmp) / "open_loop.png", cols, trim)
         for name in ("log.csv", "open_loop.png"):
             os.replace(Path(tmp) / name, cfg.out_dir / name)
-    dv = np.abs(log[:, COLUMNS.index("airspeed_mps")] - trim.airspeed_mps).max()
-    da = np.degrees(np.abs(log[:, COLUMNS.index("alpha_rad")] - trim.alpha_rad).max())
-    dh = np.abs(log[:, COLUMNS.index("alt_msl_m")] - trim.altitude_m).max()
-    print(f"open_loop_duration {log[-1, 0]:.6g} s")
+    dv = np.abs(cols["airspeed_mps"] - trim.airspeed_mps).max()
+    da = np.degrees(np.abs(cols["alpha_rad"] - trim.alpha_rad).max())
+    dh = np.abs(cols["alt_msl_m"] - trim.altitude_m).max()
+    print(f"open_loop_duration {cols['time_s'][-1]:.6g} s")
     print(f"open_loop_max_airspeed_dev {dv:.6g} m/s")
     print(f"open_loop_max_alpha_dev {da:.6g} deg")
     print(f"open_loop_max_altitude_dev {dh:.6g} m")
