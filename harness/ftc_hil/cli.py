@@ -44,6 +44,9 @@ def _common(p: argparse.ArgumentParser) -> None:
                    help="UDP port the harness listens on as GCS (default: free port; 14540 with --no-spawn)")
     p.add_argument("--serial", default=None, metavar="DEVICE", help="HITL: simulator link on this serial port")
     p.add_argument("--baud", type=int, default=921600, help="serial baud rate")
+    p.add_argument("--gcs-url", default=None, metavar="URL",
+                   help="MAVSDK connection for params and faults instead of udpin on --gcs-port "
+                        "(HITL: e.g. serial:///dev/ttyUSB1:57600 for a telemetry radio)")
     p.add_argument("--connect-timeout-s", type=float, default=10.0)
     p.add_argument("--step-timeout-s", type=float, default=2.0)
     p.add_argument("--no-progress", action="store_true")
@@ -78,7 +81,7 @@ def _options(args: argparse.Namespace, out_dir: Path, progress: bool) -> "object
     return RunOptions(out_dir=out_dir, build_dir=args.build, spawn=spawn,
                       sim_port=args.sim_port if args.sim_port is not None else (0 if spawn else 4560),
                       gcs_port=args.gcs_port if args.gcs_port is not None else (0 if spawn else 14540),
-                      serial_device=args.serial, serial_baud=args.baud,
+                      serial_device=args.serial, serial_baud=args.baud, gcs_url=args.gcs_url,
                       connect_timeout_s=args.connect_timeout_s, step_timeout_s=args.step_timeout_s,
                       progress=progress and not args.no_progress, write_figures=not args.no_figures)
 

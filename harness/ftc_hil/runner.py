@@ -45,6 +45,7 @@ class RunOptions:
     gcs_port: int = 0                   # UDP port the harness listens on as GCS; PX4 SITL sends to 14540
     serial_device: str | None = None    # HITL: sim link over this serial port instead of TCP
     serial_baud: int = 921600
+    gcs_url: str | None = None          # MAVSDK connection URL instead of udpin on gcs_port (e.g. a telemetry radio)
     connect_timeout_s: float = 10.0
     step_timeout_s: float = 2.0
     progress: bool = True
@@ -328,8 +329,8 @@ def run(scenario: Scenario, options: RunOptions) -> RunResult:
                 transport = TcpServerTransport("127.0.0.1" if options.spawn else "0.0.0.0", options.sim_port,
                                                spin_polls=0 if pinned is not None else SPIN_POLLS)
             gcs_port = options.gcs_port or free_udp_port()
-            gcs = Gcs(GcsConfig(f"udpin://{'127.0.0.1' if options.spawn else '0.0.0.0'}:{gcs_port}",
-                                options.connect_timeout_s))
+            url = options.gcs_url or f"udpin://{'127.0.0.1' if options.spawn else '0.0.0.0'}:{gcs_port}"
+            gcs = Gcs(GcsConfig(url, options.connect_timeout_s))
             if options.spawn:
                 if options.serial_device is not None:
                     raise RunNotPossible("a serial (HITL) link needs --no-spawn: the autopilot is the board")

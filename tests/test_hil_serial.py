@@ -1,0 +1,65 @@
+"""HITL path: the harness's simulator link over a serial tty, with the real ftppc_sitl on the far end.
+
+A pseudo-terminal stands in for the Pixhawk's USB serial port; a small relay joins its other
+end to ftppc_sitl's TCP simulator link (the board would speak the same bytes on its UART).
+"""
+from __future__ import annotations
+
+import os
+import select
+import socket
+import subprocess
+import threading
+from pathlib import Path
+
+from ftc_hil import paths
+from ftc_hil.autopilot_process import find_binary, free_udp_port
+from test_hil_support import build_dir, ftc_hil
+
+
+def _relay(master_fd: int, server: socket.socket, stop: threading.Event) -> None:
+    server.settimeout(20.0)
+    conn, _ = server.accept()
+    with conn:
+        while not stop.is_set():
+            ready, _, _ = select.select([master_fd, conn], [], [], 0.2)
+            try:
+                if master_fd in ready:
+                    conn.sendall(os.read(master_fd, 65536))
+                if conn in ready:
+                    data = conn.recv(65536)
+                    if not data:
+                        return
+                    os.write(master_fd, data)
+            except OSError:
+                return
+
+
+def test_run_over_a_serial_port(cpp_build_dir: Path, tmp_path: Path) -> None:
+    master, slave = os.openpty()
+    server = socket.socket()
+    server.bind(("127.0.0.1", 0))
+    server.listen(1)
+    gcs_port = free_udp_port()
+    stop = threading.Event()
+    relay = threading.Thread(target=_relay, args=(master, server, stop), daemon=True)
+    relay.start()
+    board = subprocess.Popen([str(find_binary(build_dir(cpp_build_dir))), "--sim-port", str(server.getsockname()[1]),
+                              "--gcs-local-port", str(free_udp_port()), "--gcs-remote-port", str(gcs_port),
+                              "--connect-timeout-s", "20", "--link-timeout-s", "5"],
+                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        r = ftc_hil(["run", str(paths.SCENARIO_DIR / "paper.toml"), "--no-spawn", "--serial", os.ttyname(slave),
+                     "--gcs-port", str(gcs_port), "--no-figures", "--set", "scenario.duration_s=4", "--set", "fault=[]"],
+                    tmp_path / "out", build_dir(cpp_build_dir), timeout_s=60)
+        assert r.code == 0, (r.stdout, r.stderr)
+        s = r.summary()
+        assert s["steps"] == 1000 and s["reference_source"] == "autopilot FTPPC_STATUS x1d"
+    finally:
+        stop.set()
+        board.terminate()
+        board.wait(5)
+        relay.join(5)
+        server.close()
+        os.close(master)
+        os.close(slave)
