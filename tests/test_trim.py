@@ -54,14 +54,14 @@ def test_jsbsim_trim_equals_eq5_trim_at_the_same_density_and_apparent_gravity(js
     """JSBSim flies on a rotating Earth: in steady flight the accelerometer reads the apparent
     gravity (gravitation minus centrifugal, 9.8075 m/s^2 here), and with that g eq. 5 gives
     JSBSim's trim. With JSBSim's gravitation (9.823) alone alpha would differ by 0.017 deg."""
-    _plant, r, st = jsbsim_trim
+    plant, r, st = jsbsim_trim
     g_apparent = math.sqrt(sum(f * f for f in st.specific_force_body_mps2))
     assert g_apparent == pytest.approx(9.8075, abs=1e-3)
     e = trim.trim_eq5(AEROSONDE, 25.0, 0.0, r.density_kgpm3, gravity_mps2=g_apparent)
     assert math.degrees(e.alpha_rad - r.alpha_rad) == pytest.approx(0.0, abs=1e-3)
     assert math.degrees(e.elevator_rad - r.elevator_rad) == pytest.approx(0.0, abs=1e-3)
     assert e.throttle - r.throttle == pytest.approx(0.0, abs=1e-5)
-    g_gravitation = _plant.fdm["accelerations/gravity-ft_sec2"] * 0.3048
+    g_gravitation = plant.fdm["accelerations/gravity-ft_sec2"] * 0.3048
     e_grav = trim.trim_eq5(AEROSONDE, 25.0, 0.0, r.density_kgpm3, gravity_mps2=g_gravitation)
     assert g_gravitation == pytest.approx(9.823, abs=1e-3)
     assert math.degrees(e_grav.alpha_rad - r.alpha_rad) == pytest.approx(0.017, abs=1e-3)

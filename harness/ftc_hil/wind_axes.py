@@ -74,6 +74,7 @@ def rot_x(a: ArrayLike) -> FloatArray:
 
 
 def rot_y(a: ArrayLike) -> FloatArray:
+    """Passive rotation about y."""
     a = np.asarray(a, dtype=float)
     c, s = np.cos(a), np.sin(a)
     o, z = np.ones_like(a), np.zeros_like(a)
@@ -81,6 +82,7 @@ def rot_y(a: ArrayLike) -> FloatArray:
 
 
 def rot_z(a: ArrayLike) -> FloatArray:
+    """Passive rotation about z."""
     a = np.asarray(a, dtype=float)
     c, s = np.cos(a), np.sin(a)
     o, z = np.ones_like(a), np.zeros_like(a)
