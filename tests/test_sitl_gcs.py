@@ -32,7 +32,7 @@ def list_params(binary) -> list[dict]:
 def autopilot(cpp_build_dir):
     """A running ftppc_sitl (no simulator needed for the GCS link) and its ports."""
     ports = pick_ports()
-    proc = start_sitl(sitl_binary(cpp_build_dir), ports, "--connect-timeout-s", "120")
+    proc = start_sitl(sitl_binary(cpp_build_dir), ports, "--connect-timeout-s", "30")
     yield ports, proc
     stop(proc)
 
