@@ -5,9 +5,11 @@ FTPPC_SITL_BIN points the tests at another build while developing.
 """
 from __future__ import annotations
 
+import ctypes
 import math
 import os
 import select
+import signal
 import socket
 import subprocess
 import time
@@ -49,6 +51,11 @@ def pick_ports() -> SitlPorts:
     return SitlPorts(free_port(socket.SOCK_STREAM), free_port(socket.SOCK_DGRAM), free_port(socket.SOCK_DGRAM))
 
 
+def _die_with_parent() -> None:
+    """The autopilot gets SIGKILL if the test process dies: no strays after a crash."""
+    ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGKILL, 0, 0, 0)  # PR_SET_PDEATHSIG
+
+
 def start_sitl(binary: Path, ports: SitlPorts, *extra: str) -> subprocess.Popen:
     args = [
         str(binary),
@@ -57,7 +64,8 @@ def start_sitl(binary: Path, ports: SitlPorts, *extra: str) -> subprocess.Popen:
         "--gcs-remote-port", str(ports.gcs_remote_udp),
         *extra,
     ]
-    return subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    return subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=_die_with_parent)
 
 
 def stop(proc: subprocess.Popen) -> tuple[int, str]:
