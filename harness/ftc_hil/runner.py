@@ -189,7 +189,7 @@ def _diverged(st: Any) -> str | None:
     return None
 
 
-@dataclass
+@dataclass(frozen=True)
 class _Flight:
     raw_plant: list[tuple[float, ...]]
     status: list[bytes | None]
@@ -239,8 +239,8 @@ def _fly(scenario: Scenario, plant: Any, link: Any, gcs: Any, lock: _Lockstep,
             c = act(actuators)  # time_usec, flags, controls[16], mode
             plant.set_controls(c[2], c[3], c[4], c[5])
             plant.step(sub)
-            if bar is not None and (k & 255) == 0:
-                bar.update(256 if k else 1)
+            if bar is not None and (k & 255) == 255:
+                bar.update(k + 1 - bar.n)
         else:
             k = n
     except LinkError as err:
@@ -306,77 +306,106 @@ def _pin_one_cpu() -> set[int] | None:
         return None
 
 
+class _Session:
+    """The links and the autopilot for one run; close() releases all of them, on every exit path."""
+
+    def __init__(self, scenario: Scenario, options: RunOptions, lock: _Lockstep) -> None:
+        from ftc_hil.autopilot_process import AutopilotError, AutopilotProcess, find_binary, free_udp_port
+        from ftc_hil.gcs import Gcs, GcsConfig, GcsError
+        from ftc_hil.sim_link import SPIN_POLLS, LinkError, SerialTransport, SimLink, TcpServerTransport
+
+        self.transport: Any = None
+        self.autopilot: AutopilotProcess | None = None
+        self.gcs: Gcs | None = None
+        self._pinned = _pin_one_cpu() if options.spawn and options.pin_cpu else None
+        try:
+            if options.serial_device is not None:
+                if options.spawn:
+                    raise RunNotPossible("a serial (HITL) link needs --no-spawn: the autopilot is the board")
+                self.transport = SerialTransport(options.serial_device, options.serial_baud)
+            else:
+                self.transport = TcpServerTransport("127.0.0.1" if options.spawn else "0.0.0.0", options.sim_port,
+                                                    spin_polls=0 if self._pinned is not None else SPIN_POLLS)
+            gcs_port = options.gcs_port or free_udp_port()
+            url = options.gcs_url or f"udpin://{'127.0.0.1' if options.spawn else '0.0.0.0'}:{gcs_port}"
+            self.gcs = Gcs(GcsConfig(url, options.connect_timeout_s))
+            if options.spawn:
+                self.autopilot = AutopilotProcess(find_binary(options.build_dir), self.transport.port, gcs_port,
+                                                  scenario.run.controller, options.connect_timeout_s,
+                                                  options.step_timeout_s)
+                self.autopilot.start()
+            self.gcs.wait_autopilot()
+            _configure_autopilot(scenario, self.gcs)
+            if isinstance(self.transport, TcpServerTransport):
+                self.transport.accept(options.connect_timeout_s, self.alive)
+        except (LinkError, GcsError, AutopilotError) as err:
+            why = ""
+            if self.autopilot is not None and not self.autopilot.alive():
+                why = f" ({self.autopilot.exit_description()})"
+            self.close()
+            raise RunNotPossible(f"{err}{why}") from None
+        except BaseException:
+            self.close()
+            raise
+        self.link = SimLink(self.transport, lock.specs, options.step_timeout_s)
+
+    def alive(self) -> bool:
+        return self.autopilot is None or self.autopilot.alive()
+
+    def close(self) -> None:
+        if self.gcs is not None:
+            self.gcs.close()
+            self.gcs = None
+        if self.autopilot is not None:
+            self.autopilot.stop()
+        if self.transport is not None:
+            self.transport.close()
+            self.transport = None
+        if self._pinned is not None:
+            os.sched_setaffinity(0, self._pinned)
+            self._pinned = None
+
+
+def _start_plant(scenario: Scenario) -> tuple[Any, Any]:
+    """JSBSim trimmed at the scenario's initial condition, then set off trim by its offsets."""
+    from ftc_hil.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig
+
+    plant = JsbsimPlant(PlantConfig(rate_hz=scenario.run.plant_rate_hz,
+                                    turbulence_severity=scenario.environment.turbulence_severity,
+                                    wind_ned_mps=scenario.environment.wind_ned_mps))
+    ini = scenario.initial
+    trim = plant.start(InitialCondition(
+        airspeed_mps=ini.airspeed_mps, altitude_m=ini.altitude_m, gamma_rad=math.radians(ini.gamma_deg),
+        heading_rad=math.radians(ini.heading_deg), lat_deg=ini.lat_deg, lon_deg=ini.lon_deg,
+        mu_offset_rad=math.radians(ini.mu_offset_deg), alpha_offset_rad=math.radians(ini.alpha_offset_deg),
+        beta_offset_rad=math.radians(ini.beta_offset_deg)))
+    return plant, trim
+
+
 def run(scenario: Scenario, options: RunOptions) -> RunResult:
     """Fly the scenario; raises ScenarioError (exit 2) or RunNotPossible (exit 3)."""
     from ftc_hil import judge, mavlink_dialect
-    from ftc_hil.autopilot_process import AutopilotError, AutopilotProcess, find_binary, free_udp_port
-    from ftc_hil.gcs import Gcs, GcsConfig, GcsError
-    from ftc_hil.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig
-    from ftc_hil.sim_link import SPIN_POLLS, LinkError, SerialTransport, SimLink, TcpServerTransport
 
     t_start = time.perf_counter()
     dialect = mavlink_dialect.load()
     lock = _Lockstep(dialect, scenario)
-    transport: Any = None
-    autopilot: AutopilotProcess | None = None
-    gcs: Gcs | None = None
-    pinned = _pin_one_cpu() if options.spawn and options.pin_cpu else None
+    session = _Session(scenario, options, lock)
     try:
-        try:
-            if options.serial_device is not None:
-                transport = SerialTransport(options.serial_device, options.serial_baud)
-            else:
-                transport = TcpServerTransport("127.0.0.1" if options.spawn else "0.0.0.0", options.sim_port,
-                                               spin_polls=0 if pinned is not None else SPIN_POLLS)
-            gcs_port = options.gcs_port or free_udp_port()
-            url = options.gcs_url or f"udpin://{'127.0.0.1' if options.spawn else '0.0.0.0'}:{gcs_port}"
-            gcs = Gcs(GcsConfig(url, options.connect_timeout_s))
-            if options.spawn:
-                if options.serial_device is not None:
-                    raise RunNotPossible("a serial (HITL) link needs --no-spawn: the autopilot is the board")
-                autopilot = AutopilotProcess(find_binary(options.build_dir), transport.port, gcs_port,
-                                             scenario.run.controller, options.connect_timeout_s,
-                                             options.step_timeout_s)
-                autopilot.start()
-            alive = autopilot.alive if autopilot is not None else (lambda: True)
-            gcs.wait_autopilot()
-            _configure_autopilot(scenario, gcs)
-            if isinstance(transport, TcpServerTransport):
-                transport.accept(options.connect_timeout_s, alive)
-        except (LinkError, GcsError, AutopilotError) as err:
-            why = f" ({autopilot.exit_description()})" if autopilot is not None and not autopilot.alive() else ""
-            raise RunNotPossible(f"{err}{why}") from None
-        link = SimLink(transport, lock.specs, options.step_timeout_s)
-
-        plant = JsbsimPlant(PlantConfig(rate_hz=scenario.run.plant_rate_hz,
-                                        turbulence_severity=scenario.environment.turbulence_severity,
-                                        wind_ned_mps=scenario.environment.wind_ned_mps))
-        ini = scenario.initial
-        trim = plant.start(InitialCondition(
-            airspeed_mps=ini.airspeed_mps, altitude_m=ini.altitude_m, gamma_rad=math.radians(ini.gamma_deg),
-            heading_rad=math.radians(ini.heading_deg), lat_deg=ini.lat_deg, lon_deg=ini.lon_deg,
-            mu_offset_rad=math.radians(ini.mu_offset_deg), alpha_offset_rad=math.radians(ini.alpha_offset_deg),
-            beta_offset_rad=math.radians(ini.beta_offset_deg)))
+        plant, trim = _start_plant(scenario)
         commands = reference_commands(scenario, trim.alpha_rad)
-        flight = _fly(scenario, plant, link, gcs, lock, commands, alive, options.progress)
+        flight = _fly(scenario, plant, session.link, session.gcs, lock, commands, session.alive, options.progress)
     finally:
-        if gcs is not None:
-            gcs.close()
-        if autopilot is not None:
-            autopilot.stop()
-        if transport is not None:
-            transport.close()
-        if pinned is not None:
-            os.sched_setaffinity(0, pinned)
+        session.close()
 
-    columns = _assemble(flight.raw_plant, _status_columns(dialect, flight.status), commands)
     if not flight.raw_plant:
         raise RunNotPossible(f"no step was flown ({flight.end_reason})")
+    columns = _assemble(flight.raw_plant, _status_columns(dialect, flight.status), commands)
     judgement = judge.evaluate(scenario, columns, flight.sim_time_s)
     columns.update(judgement.derived)
     summary = judge.summary(scenario, scenario.run.controller, judgement, flight.sim_time_s,
                             flight.wall_time_s, flight.end_reason)
-    summary["trim"] = {"alpha_deg": math.degrees(trim.alpha_rad)}
+    summary["trim"] = {"alpha_deg": math.degrees(trim.alpha_rad), "elevator_deg": math.degrees(trim.elevator_rad),
+                       "throttle": trim.throttle}
     summary["steps"] = len(flight.raw_plant)
     n_status = sum(p is not None for p in flight.status)
     summary["reference_source"] = ("autopilot FTPPC_STATUS x1d" if n_status == len(flight.status)
