@@ -1,5 +1,5 @@
 // Sockets of ftppc_sitl: the simulator link (TCP client, as PX4 SITL) and the GCS/API
-// link (UDP, as PX4 SITL), both non-blocking and driven by one poll() loop in main.cpp.
+// link (UDP, as PX4 SITL), both non-blocking and driven by the poll() loop of SitlLoop.
 // A link moves bytes and frames MAVLink; what the messages mean is decided elsewhere.
 #pragma once
 
