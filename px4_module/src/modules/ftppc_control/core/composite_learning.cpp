@@ -22,6 +22,7 @@ void PidErrorFilter::integrate(const Vec3f &s, float dt_s, const bool hold[3])
 
 void AdaptiveLaw::reset()
 {
+	_updates_since_flush = 0;
 	for (int i = 0; i < 3; i++) {
 		for (int j = 0; j < kRbfMaxNodes; j++) { _w[i][j] = 0.f; }
 	}
@@ -52,6 +53,16 @@ float AdaptiveLaw::update(float dt_s, float k6, float k7, const float phi[kRbfMa
 		for (int j = 0; j < nodes; j++) {
 			_w[i][j] = _w[i][j] * decay + phi[j] * g;
 			sum += _w[i][j] * _w[i][j];
+		}
+	}
+	// The sigma term shrinks unexcited weights geometrically: flush them now and then, long
+	// before they turn denormal (slow on x86, and nothing at float precision anyway).
+	if (++_updates_since_flush >= kFlushEvery) {
+		_updates_since_flush = 0;
+		for (int i = 0; i < 3; i++) {
+			for (int j = 0; j < nodes; j++) {
+				if (std::fabs(_w[i][j]) < kWeightFlush) { _w[i][j] = 0.f; }
+			}
 		}
 	}
 	return std::sqrt(sum);

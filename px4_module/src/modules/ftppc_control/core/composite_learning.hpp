@@ -68,6 +68,7 @@ private:
 };
 
 // W^' = k6 (phi (k5 Y + e)^T - k7 W^)   (eq. 32), W^ is N x 3.
+constexpr float kWeightFlush = 1e-20f;
 class AdaptiveLaw {
 public:
 	void reset();
@@ -83,6 +84,8 @@ public:
 private:
 	// Stored by output column (axis i, node j) so every loop runs over contiguous nodes.
 	float _w[3][kRbfMaxNodes]{};
+	static constexpr int kFlushEvery = 64;  // about 2000 steps pass before a weight could go denormal
+	int _updates_since_flush{0};
 };
 
 }  // namespace ftppc

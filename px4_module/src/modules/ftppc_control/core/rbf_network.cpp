@@ -1,6 +1,17 @@
 #include "rbf_network.hpp"
 
 namespace ftppc {
+namespace {
+
+// exp() clipped to the float range: below e^-80 the node is zero, above e^80 the ratio is
+// capped (the walk zeroes what it overshoots); libm's under/overflow path is slow (errno).
+float expClipped(float x)
+{
+	if (x < -80.f) { return 0.f; }
+	return std::exp(x < 80.f ? x : 80.f);
+}
+
+}  // namespace
 
 void RbfNetwork::configure(int nodes, float width)
 {
@@ -29,7 +40,7 @@ void RbfNetwork::evaluate(const float z[kRbfInputs], float phi[kRbfMaxNodes]) co
 		return -(d2 > 0.f ? d2 : 0.f) * _inv_w2;
 	};
 	if (_nodes == 1) {
-		phi[0] = std::exp(exponent(0));
+		phi[0] = expClipped(exponent(0));
 		return;
 	}
 	// Largest node: the centre nearest sum / n.
@@ -37,12 +48,12 @@ void RbfNetwork::evaluate(const float z[kRbfInputs], float phi[kRbfMaxNodes]) co
 	int jp = static_cast<int>(j_star + 0.5f);
 	jp = jp < 0 ? 0 : (jp >= _nodes ? _nodes - 1 : jp);
 	const float e_p = exponent(jp);
-	phi[jp] = std::exp(e_p);
+	phi[jp] = expClipped(e_p);
 	// D_j = E_(j+1) - E_j = (2 dc sum - n dc (2 c_j + dc)) / w^2, and D_(j+1) - D_j = ln q.
 	auto step = [&](int j) { return (2.f * _dc * sum - n_in * _dc * (2.f * _centre[j] + _dc)) * _inv_w2; };
-	constexpr float kTiny = 1e-30f;  // below this a node is zero (and no denormals are made)
+	constexpr float kTiny = 1e-20f;  // below this a node is zero (and no denormals are made)
 	if (jp + 1 < _nodes) {
-		float ratio = std::exp(step(jp));
+		float ratio = expClipped(step(jp));
 		float v = phi[jp];
 		for (int j = jp + 1; j < _nodes; j++) {
 			v *= ratio;
@@ -52,7 +63,7 @@ void RbfNetwork::evaluate(const float z[kRbfInputs], float phi[kRbfMaxNodes]) co
 		}
 	}
 	if (jp > 0) {
-		float ratio = std::exp(-step(jp - 1));
+		float ratio = expClipped(-step(jp - 1));
 		float v = phi[jp];
 		for (int j = jp - 1; j >= 0; j--) {
 			v *= ratio;

@@ -1,0 +1,86 @@
+"""Core benchmark (part of `make bench`): cost of one ControlStack.update per controller.
+
+The C++ program `ftppc_core_bench` (px4_module/bench/core_bench.cpp) records a 60 s
+flight once and runs one controller over its first STEPS samples. Instructions per
+update come from valgrind callgrind, as the difference of two run lengths divided by
+their difference (recording, start-up and exit cancel, so the figure repeats exactly);
+nanoseconds per update are the best of several native passes over the whole recording.
+
+Run alone: `.venv/bin/python -m ftc_hil.bench --only core`.
+"""
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+CONTROLLERS = ("pidftppc", "pidftppc_literal", "bsc", "bsc_soft", "cascade")
+BENCH_PROGRAM = "ftppc_core_bench"
+TIMEOUT_S = 600.0
+
+
+@dataclass(frozen=True)
+class BenchConfig:
+    short_steps: int = 2500     # 10 s of the recording
+    long_steps: int = 12500     # 50 s: the difference covers 10-50 s, all three faults
+    time_repeats: int = 7
+
+
+class BenchError(RuntimeError):
+    """The bench could not be carried out (program or valgrind missing, run failed)."""
+
+
+def _program(build_dir: Path) -> Path:
+    exe = Path(build_dir) / BENCH_PROGRAM
+    if not exe.is_file():
+        raise BenchError(f"{exe}: not built (run `make cpp`)")
+    return exe
+
+
+def _run(cmd: list[str]) -> str:
+    try:
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=TIMEOUT_S, check=False)
+    except subprocess.TimeoutExpired as exc:
+        raise BenchError(f"{' '.join(cmd)}: no answer within {TIMEOUT_S:.0f} s") from exc
+    if proc.returncode != 0:
+        raise BenchError(f"{' '.join(cmd)}: exit {proc.returncode}: {proc.stderr.strip()[-300:]}")
+    return proc.stdout
+
+
+def _callgrind_total(exe: Path, controller: str, steps: int, work_dir: Path) -> int:
+    out_file = work_dir / f"callgrind.{controller}.{steps}.out"
+    _run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out_file}", str(exe), controller, str(steps)])
+    match = re.search(r"^summary:\s+(\d+)", out_file.read_text(), re.MULTILINE)
+    if match is None:
+        raise BenchError(f"{out_file}: no 'summary:' line")
+    return int(match.group(1))
+
+
+def instructions_per_update(exe: Path, controller: str, cfg: BenchConfig, work_dir: Path) -> float:
+    short = _callgrind_total(exe, controller, cfg.short_steps, work_dir)
+    long = _callgrind_total(exe, controller, cfg.long_steps, work_dir)
+    return (long - short) / (cfg.long_steps - cfg.short_steps)
+
+
+def ns_per_update(exe: Path, controller: str, cfg: BenchConfig) -> float:
+    stdout = _run([str(exe), controller, "0", "--time", str(cfg.time_repeats)])
+    match = re.search(r"^ns_per_update\s+([0-9.]+)", stdout, re.MULTILINE)
+    if match is None:
+        raise BenchError(f"{exe}: no 'ns_per_update' line in its output")
+    return float(match.group(1))
+
+
+def run(build_dir: Path, cfg: BenchConfig = BenchConfig()) -> list[tuple[str, float, str]]:
+    exe = _program(build_dir)
+    if shutil.which("valgrind") is None:
+        raise BenchError("valgrind not found (make deps installs it)")
+    rows: list[tuple[str, float, str]] = []
+    with tempfile.TemporaryDirectory(prefix="ftppc_bench_core_") as tmp:
+        for controller in CONTROLLERS:
+            rows.append((f"{controller}_step_instructions",
+                         round(instructions_per_update(exe, controller, cfg, Path(tmp))), "instr"))
+            rows.append((f"{controller}_step_ns", ns_per_update(exe, controller, cfg), "ns"))
+    return rows
