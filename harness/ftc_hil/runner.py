@@ -82,7 +82,7 @@ LOG_ORDER = [
     "ctrl_mu_rad", "ctrl_alpha_rad", "ctrl_beta_rad", "ctrl_bound_time_s",
     "s_mu", "s_alpha", "s_beta", "e_mu", "e_alpha", "e_beta",
     "d_hat_mu", "d_hat_alpha", "d_hat_beta", "nn_mu", "nn_alpha", "nn_beta", "w_norm",
-    "controller_id", "bound_reached_bits", "saturated_bits",
+    "controller_id", "bound_reached_bits", "saturated_bits", "plant_time_s",
 ]
 
 
@@ -103,10 +103,14 @@ def _status_columns(dialect: Any, payloads: list[bytes | None]) -> dict[str, np.
 
 
 def _assemble(raw_plant: list[tuple[float, ...]], status: dict[str, np.ndarray],
-              commands: list[tuple[float, float, float, float]]) -> dict[str, np.ndarray]:
+              commands: list[tuple[float, float, float, float]], dt_s: float) -> dict[str, np.ndarray]:
     plant = np.asarray(raw_plant, dtype=float).reshape(-1, len(PLANT_COLUMNS))
     cols = {name: plant[:, i] for i, name in enumerate(PLANT_COLUMNS)}
     n = plant.shape[0]
+    # The run's clock is the step count (exact); JSBSim's own clock, which sums 1 ms steps in
+    # floating point, is kept beside it.
+    cols["plant_time_s"] = cols["time_s"]
+    cols["time_s"] = np.arange(n) * dt_s
     cmd = np.asarray(commands[:n], dtype=float).reshape(-1, 4)
     # An autopilot that does not send FTPPC_STATUS (stock PX4) is judged against the command itself.
     x1d = status["x1d_rad"]
@@ -291,6 +295,27 @@ def _write_outputs(out_dir: Path, scenario: Scenario, columns: dict[str, np.ndar
     os.replace(tmp, out_dir / "summary.json")
 
 
+def _cpu_idle_ticks() -> dict[int, int]:
+    ticks = {}
+    with open("/proc/stat") as f:
+        for line in f:
+            if line.startswith("cpu") and line[3].isdigit():
+                name, *values = line.split()
+                ticks[int(name[3:])] = int(values[3]) + int(values[4])  # idle + iowait
+    return ticks
+
+
+def _idlest_cpu(allowed: set[int], window_s: float = 0.05) -> int:
+    """The allowed CPU that was idle longest over a short window (other work may hold one)."""
+    try:
+        before = _cpu_idle_ticks()
+        time.sleep(window_s)
+        after = _cpu_idle_ticks()
+        return max(sorted(allowed), key=lambda c: after.get(c, 0) - before.get(c, 0))
+    except (OSError, ValueError, IndexError):
+        return max(allowed)
+
+
 def _pin_one_cpu() -> set[int] | None:
     """Put the harness (and the autopilot it spawns next) on one CPU; returns the old set.
 
@@ -300,7 +325,8 @@ def _pin_one_cpu() -> set[int] | None:
     """
     try:
         allowed = os.sched_getaffinity(0)
-        os.sched_setaffinity(0, {max(allowed)})
+        if len(allowed) > 1:
+            os.sched_setaffinity(0, {_idlest_cpu(allowed)})
         return allowed
     except (AttributeError, OSError):
         return None
@@ -399,7 +425,8 @@ def run(scenario: Scenario, options: RunOptions) -> RunResult:
 
     if not flight.raw_plant:
         raise RunNotPossible(f"no step was flown ({flight.end_reason})")
-    columns = _assemble(flight.raw_plant, _status_columns(dialect, flight.status), commands)
+    columns = _assemble(flight.raw_plant, _status_columns(dialect, flight.status), commands,
+                        1.0 / scenario.run.controller_rate_hz)
     judgement = judge.evaluate(scenario, columns, flight.sim_time_s)
     columns.update(judgement.derived)
     summary = judge.summary(scenario, scenario.run.controller, judgement, flight.sim_time_s,
