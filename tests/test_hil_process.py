@@ -55,8 +55,27 @@ def test_autopilot_dies_mid_run(cpp_build_dir: Path, tmp_path: Path) -> None:
         assert harness.returncode == 3, err
         assert time.monotonic() - t_kill < 5.0
         lines = err.strip().splitlines()
-        assert len(lines) == 1 and "autopilot" in lines[0] and "t = " in lines[0], lines
+        assert len(lines) == 1 and "ftppc_sitl exited with signal 9" in lines[0] and "t = " in lines[0], lines
         assert not (tmp_path / "out").exists()
+    finally:
+        if harness.poll() is None:
+            harness.kill()
+            harness.wait()
+
+
+def test_autopilot_hangs_mid_run(cpp_build_dir: Path, tmp_path: Path) -> None:
+    """A frozen autopilot (SIGSTOP: the socket stays open, nothing answers): exit 3 after the step timeout."""
+    harness = _start_long_run(build_dir(cpp_build_dir), tmp_path / "out")
+    try:
+        child = _autopilot_child(harness)
+        time.sleep(3.0)
+        os.kill(child, signal.SIGSTOP)
+        t_stop = time.monotonic()
+        _, err = harness.communicate(timeout=20)
+        assert harness.returncode == 3, err
+        assert time.monotonic() - t_stop < 8.0     # 1 s step timeout, then stop() kills the frozen child
+        assert "within 1 s" in err and len(err.strip().splitlines()) == 1, err
+        assert not alive(child) and not (tmp_path / "out").exists()
     finally:
         if harness.poll() is None:
             harness.kill()

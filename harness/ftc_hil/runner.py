@@ -203,7 +203,7 @@ class _Flight:
 
 
 def _fly(scenario: Scenario, plant: Any, link: Any, gcs: Any, lock: _Lockstep,
-         commands: list[tuple[float, float, float, float]], alive: Callable[[], bool],
+         commands: list[tuple[float, float, float, float]], lost_reason: Callable[[], str],
          progress: bool) -> _Flight:
     from ftc_hil.gcs import GcsError
     from ftc_hil.sim_link import LinkError
@@ -248,10 +248,9 @@ def _fly(scenario: Scenario, plant: Any, link: Any, gcs: Any, lock: _Lockstep,
         else:
             k = n
     except LinkError as err:
-        detail = "" if alive() else " (the autopilot process has exited)"
-        raise RunNotPossible(f"{err}{detail} at t = {k * dt_s:.3f} s") from None
+        raise RunNotPossible(f"{err} at t = {k * dt_s:.3f} s{lost_reason()}") from None
     except GcsError as err:
-        raise RunNotPossible(f"{err}") from None
+        raise RunNotPossible(f"{err}{lost_reason()}") from None
     finally:
         if bar is not None:
             bar.close()
@@ -356,9 +355,11 @@ class _Session:
             url = options.gcs_url or f"udpin://{'127.0.0.1' if options.spawn else '0.0.0.0'}:{gcs_port}"
             self.gcs = Gcs(GcsConfig(url, options.connect_timeout_s))
             if options.spawn:
+                # The autopilot's own link timeout is generous: simulated time is held (no HIL_SENSOR)
+                # while faults are injected; a harness that dies takes it along anyway (PDEATHSIG).
                 self.autopilot = AutopilotProcess(find_binary(options.build_dir), self.transport.port, gcs_port,
                                                   scenario.run.controller, options.connect_timeout_s,
-                                                  options.step_timeout_s)
+                                                  max(10.0, options.step_timeout_s))
                 self.autopilot.start()
             self.gcs.wait_autopilot()
             _configure_autopilot(scenario, self.gcs)
@@ -377,6 +378,15 @@ class _Session:
 
     def alive(self) -> bool:
         return self.autopilot is None or self.autopilot.alive()
+
+    def lost_reason(self) -> str:
+        """Why the link went down, if the spawned autopilot has exited (it may take a moment to be reaped)."""
+        if self.autopilot is None:
+            return ""
+        deadline = time.monotonic() + 0.5
+        while self.autopilot.alive() and time.monotonic() < deadline:
+            time.sleep(0.01)
+        return "" if self.autopilot.alive() else f" ({self.autopilot.exit_description()})"
 
     def close(self) -> None:
         if self.gcs is not None:
@@ -419,7 +429,8 @@ def run(scenario: Scenario, options: RunOptions) -> RunResult:
     try:
         plant, trim = _start_plant(scenario)
         commands = reference_commands(scenario, trim.alpha_rad)
-        flight = _fly(scenario, plant, session.link, session.gcs, lock, commands, session.alive, options.progress)
+        flight = _fly(scenario, plant, session.link, session.gcs, lock, commands, session.lost_reason,
+                      options.progress)
     finally:
         session.close()
 
