@@ -27,6 +27,7 @@ class BenchConfig:
     short_steps: int = 2500     # 10 s of the recording
     long_steps: int = 12500     # 50 s: the difference covers 10-50 s, all three faults
     time_repeats: int = 7
+    node_variants: tuple[int, ...] = (9, 49)  # pidftppc cost at other network sizes (default 25)
 
 
 class BenchError(RuntimeError):
@@ -50,18 +51,19 @@ def _run(cmd: list[str]) -> str:
     return proc.stdout
 
 
-def _callgrind_total(exe: Path, controller: str, steps: int, work_dir: Path) -> int:
-    out_file = work_dir / f"callgrind.{controller}.{steps}.out"
-    _run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out_file}", str(exe), controller, str(steps)])
+def _callgrind_total(exe: Path, controller: str, steps: int, work_dir: Path, extra: tuple[str, ...] = ()) -> int:
+    out_file = work_dir / f"callgrind.{controller}.{steps}.{'_'.join(extra)}.out"
+    _run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out_file}", str(exe), controller, str(steps), *extra])
     match = re.search(r"^summary:\s+(\d+)", out_file.read_text(), re.MULTILINE)
     if match is None:
         raise BenchError(f"{out_file}: no 'summary:' line")
     return int(match.group(1))
 
 
-def instructions_per_update(exe: Path, controller: str, cfg: BenchConfig, work_dir: Path) -> float:
-    short = _callgrind_total(exe, controller, cfg.short_steps, work_dir)
-    long = _callgrind_total(exe, controller, cfg.long_steps, work_dir)
+def instructions_per_update(exe: Path, controller: str, cfg: BenchConfig, work_dir: Path,
+                            extra: tuple[str, ...] = ()) -> float:
+    short = _callgrind_total(exe, controller, cfg.short_steps, work_dir, extra)
+    long = _callgrind_total(exe, controller, cfg.long_steps, work_dir, extra)
     return (long - short) / (cfg.long_steps - cfg.short_steps)
 
 
@@ -83,4 +85,7 @@ def run(build_dir: Path, cfg: BenchConfig = BenchConfig()) -> list[tuple[str, fl
             rows.append((f"{controller}_step_instructions",
                          round(instructions_per_update(exe, controller, cfg, Path(tmp))), "instr"))
             rows.append((f"{controller}_step_ns", ns_per_update(exe, controller, cfg), "ns"))
+        for nodes in cfg.node_variants:
+            per_step = instructions_per_update(exe, "pidftppc", cfg, Path(tmp), ("--nodes", str(nodes)))
+            rows.append((f"pidftppc_n{nodes}_step_instructions", round(per_step), "instr"))
     return rows

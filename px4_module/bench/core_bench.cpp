@@ -1,6 +1,6 @@
 // Bench of ControlStack::update for one controller over a recorded-like input sequence.
 //
-//   ftppc_core_bench CONTROLLER STEPS [--time REPEATS]
+//   ftppc_core_bench CONTROLLER STEPS [--time REPEATS] [--nodes N]
 //
 // First a 60 s flight is recorded once (the core's reduced model, 250 Hz, pidftppc
 // flying, bank and alpha commands changing, the paper's three surface faults, wind,
@@ -8,7 +8,8 @@
 // CONTROLLER runs update() over the first STEPS samples. Under callgrind, the
 // difference between two STEPS values divided by their difference is the cost of one
 // update (ftc_hil.bench_core does that). With --time it also prints the best of
-// REPEATS wall-clock passes over the whole recording, in ns per update.
+// REPEATS wall-clock passes over the whole recording, in ns per update. --nodes sets the
+// RBF network size of the benched stack (FTC_NN_NODES; the recording is unchanged).
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -94,10 +95,11 @@ void record()
 	}
 }
 
-float runSteps(ControllerType type, int steps)
+float runSteps(ControllerType type, int steps, int nodes)
 {
 	StackParams p;
 	p.controller = static_cast<int32_t>(type);
+	if (nodes > 0) { p.pid.nn_nodes = nodes; }
 	ControlStack stack;
 	stack.setParams(p);
 	stack.reset();
@@ -129,15 +131,29 @@ int main(int argc, char **argv)
 		return 2;
 	}
 	int repeats = 0;
-	if (argc >= 5 && std::strcmp(argv[3], "--time") == 0) { repeats = std::atoi(argv[4]); }
+	int nodes = 0;
+	for (int a = 3; a + 1 < argc; a += 2) {
+		if (std::strcmp(argv[a], "--time") == 0) {
+			repeats = std::atoi(argv[a + 1]);
+		} else if (std::strcmp(argv[a], "--nodes") == 0) {
+			nodes = std::atoi(argv[a + 1]);
+			if (nodes < 1 || nodes > kRbfMaxNodes) {
+				std::fprintf(stderr, "--nodes must be in 1..%d, got '%s'\n", kRbfMaxNodes, argv[a + 1]);
+				return 2;
+			}
+		} else {
+			std::fprintf(stderr, "unknown option '%s'\n", argv[a]);
+			return 2;
+		}
+	}
 	record();
-	const float checksum = runSteps(type, steps);
+	const float checksum = runSteps(type, steps, nodes);
 	std::printf("controller %s\nsteps %d\nchecksum %.6g\n", controllerName(type), steps, static_cast<double>(checksum));
 	if (repeats > 0) {
 		double best_ns = 1e30;
 		for (int r = 0; r < repeats; r++) {
 			const auto t0 = std::chrono::steady_clock::now();
-			const float c = runSteps(type, kRecordSteps);
+			const float c = runSteps(type, kRecordSteps, nodes);
 			const auto t1 = std::chrono::steady_clock::now();
 			const double ns = static_cast<double>(std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0).count());
 			if (ns < best_ns) { best_ns = ns; }

@@ -70,6 +70,10 @@ struct RunOptions {
 	int plant_steps_per_control{4};  // 4: control at 250 Hz, 1: at 1 kHz
 	int nn_nodes{25};
 	float nn_width{1.f};
+	float lpf_hz{10.f};
+	float k6{10.f};
+	float fault_effectiveness{0.5f};
+	float fault_bias_deg{2.f};
 };
 
 struct RunResult {
@@ -92,6 +96,10 @@ RunResult run(const RunOptions &o)
 	p.pid.feedforward = o.feedforward ? 1 : 0;
 	p.pid.nn_nodes = o.nn_nodes;
 	p.pid.nn_width = o.nn_width;
+	p.pid.lpf_cutoff_hz = o.lpf_hz;
+	p.pid.k6 = o.k6;
+	p.fault.effectiveness = Vec3f{1.f, 1.f, 1.f} * o.fault_effectiveness;
+	p.fault.bias_deg = Vec3f{1.f, 1.f, 1.f} * o.fault_bias_deg;
 	ControlStack stack;
 	stack.setParams(p);
 	stack.reset();
@@ -311,4 +319,85 @@ TEST(ClosedLoop, ComparisonControllers)
 	EXPECT_TRUE(faulty[1].exit_lower[1]);
 	EXPECT_GE(faulty[1].first_exit_s[1], 30.f);
 	EXPECT_LT(faulty[1].first_exit_s[1], 31.f);
+}
+
+// The open choices of control-law.md, measured on this reduced model through the paper's
+// three faults (DESIGN.md quotes these lines). Asserts only what the choice rests on.
+namespace {
+void printChoice(const char *label, const RunResult &r)
+{
+	std::printf("[open choice] %-40s max |err|/bound after 15 s: mu %.3f alpha %.3f beta %.3f%s\n", label,
+		    static_cast<double>(r.max_ratio_after[0]), static_cast<double>(r.max_ratio_after[1]),
+		    static_cast<double>(r.max_ratio_after[2]), r.finite ? "" : "  (not finite)");
+}
+float worst(const RunResult &r) { return std::fmax(r.max_ratio_after[0], std::fmax(r.max_ratio_after[1], r.max_ratio_after[2])); }
+}  // namespace
+
+TEST(OpenChoices, NetworkSizeAndWidth)
+{
+	float chosen = 0.f;
+	for (int nodes : {9, 25, 49}) {
+		for (float width : {0.5f, 1.f, 2.f}) {
+			RunOptions o;
+			o.faults = true;
+			o.nn_nodes = nodes;
+			o.nn_width = width;
+			const RunResult r = run(o);
+			char label[64];
+			std::snprintf(label, sizeof label, "network N %d width %.1f", nodes, static_cast<double>(width));
+			printChoice(label, r);
+			if (nodes == 25 && width == 1.f) { chosen = worst(r); }
+		}
+	}
+	RunOptions off;
+	off.faults = true;
+	off.k6 = 0.f;
+	const RunResult r = run(off);
+	printChoice("network off (k6 = 0), observer only", r);
+	EXPECT_LT(chosen, 1.f);
+}
+
+TEST(OpenChoices, LoopRateAndFilterCutoff)
+{
+	for (int steps : {10, 4, 2, 1}) {
+		RunOptions o;
+		o.faults = true;
+		o.plant_steps_per_control = steps;
+		const RunResult r = run(o);
+		char label[64];
+		std::snprintf(label, sizeof label, "loop rate %d Hz (forward Euler)", 1000 / steps);
+		printChoice(label, r);
+		EXPECT_TRUE(r.finite);
+		EXPECT_LT(worst(r), 1.f) << label;
+	}
+	for (float hz : {5.f, 10.f, 20.f, 40.f}) {
+		RunOptions o;
+		o.faults = true;
+		o.lpf_hz = hz;
+		const RunResult r = run(o);
+		char label[64];
+		std::snprintf(label, sizeof label, "Butterworth cutoff %.0f Hz", static_cast<double>(hz));
+		printChoice(label, r);
+	}
+}
+
+TEST(OpenChoices, FaultSeverity)
+{
+	const float sizes[][2] = {{0.7f, 1.f}, {0.5f, 2.f}, {0.3f, 3.f}, {0.2f, 4.f}};
+	for (ControllerType c : {ControllerType::Pidftppc, ControllerType::PidftppcLiteral, ControllerType::Bsc,
+				 ControllerType::Cascade}) {
+		for (const auto &sz : sizes) {
+			RunOptions o;
+			o.controller = c;
+			o.faults = true;
+			o.fault_effectiveness = sz[0];
+			o.fault_bias_deg = sz[1];
+			const RunResult r = run(o);
+			char label[64];
+			std::snprintf(label, sizeof label, "%s, faults %.1f / %.0f deg", controllerName(c),
+				      static_cast<double>(sz[0]), static_cast<double>(sz[1]));
+			printChoice(label, r);
+			EXPECT_TRUE(r.finite) << label;
+		}
+	}
 }
