@@ -29,6 +29,7 @@ def _case(tmp_path: Path, text: str | None) -> Path:
     ("unknown override key", PAPER, ["--set", "environment.gusts=1"], "environment.gusts"),
     ("no such autopilot parameter", PAPER.replace("FTC_K1 = 20.0", "FTC_NOT_A_PARAM = 1.0"), [],
      "params.FTC_NOT_A_PARAM"),
+    ("integer parameter given a fraction", PAPER.replace("FTC_K1 = 20.0", "FTC_FF_EN = 0.5"), [], "params.FTC_FF_EN"),
 ])
 def test_bad_input_exits_2_with_one_line_and_writes_nothing(cpp_build_dir: Path, tmp_path: Path, name: str,
                                                             text: str | None, extra: list[str], key: str) -> None:

@@ -33,6 +33,10 @@ class UnknownParamError(GcsError):
         self.name = name
 
 
+class ParamValueError(GcsError):
+    """The value does not fit the parameter's type (bad input, not a link failure)."""
+
+
 @dataclass(frozen=True)
 class GcsConfig:
     listen_url: str             # e.g. udpin://127.0.0.1:14540
@@ -76,14 +80,13 @@ class Gcs:
         if not self._int_params and not self._float_params:
             raise GcsError("the autopilot reported no parameters")
 
-    def has_param(self, name: str) -> bool:
-        return name in self._int_params or name in self._float_params
-
     def set_param(self, name: str, value: float) -> None:
         assert self._param is not None
         try:
             if name in self._int_params:
-                self._param.set_param_int(name, int(round(value)))
+                if value != int(value):
+                    raise ParamValueError(f"{name} is an integer parameter, {value:g} is not an integer")
+                self._param.set_param_int(name, int(value))
             elif name in self._float_params:
                 self._param.set_param_float(name, float(value))
             else:

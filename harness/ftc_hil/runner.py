@@ -262,7 +262,7 @@ def _fly(scenario: Scenario, plant: Any, link: Any, gcs: Any, lock: _Lockstep,
 
 def _configure_autopilot(scenario: Scenario, gcs: Any) -> None:
     """Controller, prescribed performance, scenario params, failure injection enable: all by MAVLink."""
-    from ftc_hil.gcs import UnknownParamError
+    from ftc_hil.gcs import ParamValueError, UnknownParamError
 
     settings: list[tuple[str, float, str]] = [("FTC_CTRL", float(CONTROLLERS.index(scenario.run.controller)),
                                                "scenario.controller")]
@@ -273,8 +273,8 @@ def _configure_autopilot(scenario: Scenario, gcs: Any) -> None:
     for name, value, key in settings:
         try:
             gcs.set_param(name, value)
-        except UnknownParamError:
-            raise ScenarioError(str(scenario.path), key, f"the autopilot has no parameter {name}") from None
+        except (UnknownParamError, ParamValueError) as err:
+            raise ScenarioError(str(scenario.path), key, str(err)) from None
 
 
 def _write_outputs(out_dir: Path, scenario: Scenario, columns: dict[str, np.ndarray], summary: dict[str, Any],
