@@ -26,7 +26,7 @@ TIMEOUT_S = 600.0
 class BenchConfig:
     short_steps: int = 2500     # 10 s of the recording
     long_steps: int = 12500     # 50 s: the difference covers 10-50 s, all three faults
-    time_repeats: int = 7
+    time_repeats: int = 25      # best of: the machine is shared, the minimum is the stable figure
     node_variants: tuple[int, ...] = (9, 49)  # pidftppc cost at other network sizes (default 25)
 
 

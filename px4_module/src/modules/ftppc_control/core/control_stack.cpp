@@ -39,17 +39,38 @@ ControlStack::ControlStack()
 	reset();
 }
 
+namespace {
+template <typename T>
+bool same(const T &a, const T &b) { return std::memcmp(&a, &b, sizeof(T)) == 0; }  // plain 4-byte fields
+}  // namespace
+
 void ControlStack::setParams(const StackParams &p)
 {
-	const int32_t old_type = _params.controller;
+	const StackParams old = _params;
 	_params = p;
-	applyParams();
-	if (p.controller != old_type) { reset(); }
+	if (p.controller != old.controller) {
+		applyParams();
+		reset();
+		return;
+	}
+	// Re-initialise only what a change touches: the fault sizes are the output stage's,
+	// the airspeed hold and the shaper keep their state, a controller restarts (its
+	// learning, integrators, filters) only when one of its own inputs changed.
+	const bool shared = !same(p.airframe, old.airframe) || !same(p.ppf, old.ppf)
+			    || p.surface_limit_deg != old.surface_limit_deg;
+	_speed.setParams(p.speed);
+	_shaper.setOmega(p.ref_omega_radps);
+	if (shared || !same(p.pid, old.pid) || !same(p.bsc, old.bsc) || !same(p.cascade, old.cascade)) {
+		const bool pid_changed = shared || !same(p.pid, old.pid);
+		const bool bsc_changed = shared || !same(p.bsc, old.bsc);
+		const bool cascade_changed = shared || !same(p.cascade, old.cascade);
+		applyParams(pid_changed, bsc_changed, cascade_changed);
+	}
 }
 
 const StackParams &ControlStack::params() const { return _params; }
 
-void ControlStack::applyParams()
+void ControlStack::applyParams(bool pid, bool bsc, bool cascade)
 {
 	const StackParams &p = _params;
 	const int32_t c = p.controller;
@@ -69,19 +90,21 @@ void ControlStack::applyParams()
 
 	_shaper.setOmega(p.ref_omega_radps);
 
-	PidftppcConfig pc = _type == ControllerType::PidftppcLiteral ? PidftppcConfig::literal(p.pid)
-								     : PidftppcConfig::corrected(p.pid);
-	pc.u_scale_rad = _limit_rad;
-	_pid.setConfig(pc);
-
-	BscConfig bc;
-	const bool soft = _type == ControllerType::BscSoft;
-	bc.k1 = soft ? p.bsc.soft_k : p.bsc.k1;
-	bc.k2 = soft ? p.bsc.soft_k : p.bsc.k2;
-	bc.tau_s = p.bsc.tau_s;
-	_bsc.setConfig(bc);
-
-	_cascade.setConfig(p.cascade);
+	if (pid) {
+		PidftppcConfig pc = _type == ControllerType::PidftppcLiteral ? PidftppcConfig::literal(p.pid)
+									     : PidftppcConfig::corrected(p.pid);
+		pc.u_scale_rad = _limit_rad;
+		_pid.setConfig(pc);
+	}
+	if (bsc) {
+		BscConfig bc;
+		const bool soft = _type == ControllerType::BscSoft;
+		bc.k1 = soft ? p.bsc.soft_k : p.bsc.k1;
+		bc.k2 = soft ? p.bsc.soft_k : p.bsc.k2;
+		bc.tau_s = p.bsc.tau_s;
+		_bsc.setConfig(bc);
+	}
+	if (cascade) { _cascade.setConfig(p.cascade); }
 	_speed.setParams(p.speed);
 }
 

@@ -105,7 +105,10 @@ bool setParam(StackParams &p, size_t index, float value); // false if out of ran
 class ControlStack {
 public:
 	ControlStack();
-	void setParams(const StackParams &p);   // takes effect next update; may reset states
+	// Takes effect next update. A new FTC_CTRL re-engages (reset()); a changed gain restarts
+	// only the controller it belongs to (the bounds' clock runs on); FTC_FLT_* changes
+	// nothing here (the SurfaceFaultStage reads them); an identical table changes nothing.
+	void setParams(const StackParams &p);
 	const StackParams &params() const;
 	void reset();                           // re-engage: prescribed-bound clock to zero
 	// One control step. dt_s > 0. Never returns non-finite output.
@@ -120,7 +123,7 @@ public:
 	bool attitudeValid() const { return _attitude_valid; }  // false: last angles held (V too low)
 
 private:
-	void applyParams();
+	void applyParams(bool pid = true, bool bsc = true, bool cascade = true);
 	AttitudeController &active();
 
 	StackParams _params{};
