@@ -93,6 +93,10 @@ def test_paper_outputs_follow_the_contract(paper_runs: dict) -> None:
         assert applied == pytest.approx(0.5 * cmd + math.radians(2.0), abs=1e-5)
         early = rows[int(t_s * 250) - 10]
         assert float(early[f"{surface}_autopilot_rad"]) == pytest.approx(float(early[f"{surface}_cmd_rad"]), abs=1e-6)
+    # what the autopilot sent is what the plant's surfaces did during that step (channel map, scaling)
+    for surface in ("da", "de", "dr"):
+        worst = max(abs(float(row[f"{surface}_applied_rad"]) - float(row[f"{surface}_autopilot_rad"])) for row in rows)
+        assert worst < 1e-6, surface
     cases = ET.parse(r.out_dir / "junit.xml").getroot().findall(".//testcase")
     assert [c.get("name") for c in cases] == [c["name"] for c in s["criteria"]]
     for name in ("angles.png", "errors.png", "deflections.png"):

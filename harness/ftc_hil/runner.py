@@ -103,10 +103,15 @@ def _status_columns(dialect: Any, payloads: list[bytes | None]) -> dict[str, np.
 
 
 def _assemble(raw_plant: list[tuple[float, ...]], status: dict[str, np.ndarray],
-              commands: list[tuple[float, float, float, float]], dt_s: float) -> dict[str, np.ndarray]:
+              commands: list[tuple[float, float, float, float]], dt_s: float,
+              surfaces_after_rad: tuple[float, float, float]) -> dict[str, np.ndarray]:
     plant = np.asarray(raw_plant, dtype=float).reshape(-1, len(PLANT_COLUMNS))
     cols = {name: plant[:, i] for i, name in enumerate(PLANT_COLUMNS)}
     n = plant.shape[0]
+    # Row k holds the state at step k and the autopilot's answer to it, which the plant applies
+    # during step k -> k+1: so the deflection applied in row k is what state k+1 shows.
+    for i, s in enumerate(("da", "de", "dr")):
+        cols[f"{s}_applied_rad"] = np.append(cols[f"{s}_applied_rad"][1:], surfaces_after_rad[i])
     # The run's clock is the step count (exact); JSBSim's own clock, which sums 1 ms steps in
     # floating point, is kept beside it.
     cols["plant_time_s"] = cols["time_s"]
@@ -200,6 +205,7 @@ class _Flight:
     sim_time_s: float
     wall_time_s: float
     end_reason: str
+    surfaces_after_rad: tuple[float, float, float]
 
 
 def _fly(scenario: Scenario, plant: Any, link: Any, gcs: Any, lock: _Lockstep,
@@ -255,7 +261,10 @@ def _fly(scenario: Scenario, plant: Any, link: Any, gcs: Any, lock: _Lockstep,
         if bar is not None:
             bar.close()
     wall = time.perf_counter() - t0
-    return _Flight(raw_plant, status, len(raw_plant) * dt_s, wall, end_reason)
+    # The surfaces a state shows were applied during the step before it: the state after the last
+    # logged step closes the series (see _assemble).
+    final = plant.state() if end_reason == "completed" else st
+    return _Flight(raw_plant, status, len(raw_plant) * dt_s, wall, end_reason, tuple(final.surfaces_rad))
 
 
 # ---------------------------------------------------------------- set-up and reports
@@ -437,7 +446,7 @@ def run(scenario: Scenario, options: RunOptions) -> RunResult:
     if not flight.raw_plant:
         raise RunNotPossible(f"no step was flown ({flight.end_reason})")
     columns = _assemble(flight.raw_plant, _status_columns(dialect, flight.status), commands,
-                        1.0 / scenario.run.controller_rate_hz)
+                        1.0 / scenario.run.controller_rate_hz, flight.surfaces_after_rad)
     judgement = judge.evaluate(scenario, columns, flight.sim_time_s)
     columns.update(judgement.derived)
     summary = judge.summary(scenario, scenario.run.controller, judgement, flight.sim_time_s,
