@@ -78,8 +78,8 @@ def plot(out_dir: Path, scenario: Scenario, runs: list[tuple[str, dict[str, np.n
                     label=f"{label} applied")
         ax.set_ylabel(ylabel)
         _mark_faults(ax, scenario)
-    axs[0].legend(fontsize=7, loc="best")
+    axs[0].legend(fontsize=6, loc="lower left", ncol=len(runs))
     axs[-1].set_xlabel("time (s)")
-    fig.suptitle(f"{scenario.run.name}: surface deflections", fontsize=9)
+    fig.suptitle(f"{scenario.run.name}: surface deflections, commanded (solid) and applied (dashed)", fontsize=9)
     _save(fig, paths[2])
     return paths

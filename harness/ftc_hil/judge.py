@@ -41,6 +41,7 @@ class Judgement:
     axes: dict[str, AxisMetrics]
     saturation_time_s: float
     derived: dict[str, np.ndarray]   # columns the judge adds to the log (errors, bounds, truth mu)
+    clamp_time_s: dict[str, float]   # time the controller reported its transform clamp active, per axis
 
 
 def prescribed_bounds(time_s: np.ndarray, perf: PerformanceSection) -> tuple[np.ndarray, np.ndarray]:
@@ -126,8 +127,10 @@ def evaluate(scenario: Scenario, log: dict[str, np.ndarray], completed_s: float)
     criteria.append(Criterion("max_body_rate", r_max <= crit.max_abs_rate_radps, r_max, crit.max_abs_rate_radps,
                               "body rates bounded (no divergence)"))
     sat = log["saturated_bits"].astype(np.int64) != 0
+    clamp = log["bound_reached_bits"].astype(np.int64) if "bound_reached_bits" in log else np.zeros(time_s.size, int)
     return Judgement(passed=all(c.passed for c in criteria), criteria=tuple(criteria), axes=axes,
-                     saturation_time_s=float(sat.sum()) * dt_s, derived=derived)
+                     saturation_time_s=float(sat.sum()) * dt_s, derived=derived,
+                     clamp_time_s={a: float(np.count_nonzero(clamp & (1 << i))) * dt_s for i, a in enumerate(AXES)})
 
 
 def _json_number(x: float) -> float | str:
@@ -152,7 +155,8 @@ def summary(scenario: Scenario, controller: str, judgement: Judgement, sim_time_
                   "max_abs_error_deg": _json_number(m.max_abs_error_deg),
                   "max_bound_ratio": _json_number(m.max_bound_ratio),
                   "time_outside_bounds_s": m.time_outside_bounds_s,
-                  "first_exit_s": m.first_exit_s}
+                  "first_exit_s": m.first_exit_s,
+                  "controller_clamp_time_s": judgement.clamp_time_s[a]}
     out["saturation_time_s"] = judgement.saturation_time_s
     out["sim_time_s"] = sim_time_s
     out["wall_time_s"] = wall_time_s

@@ -134,9 +134,11 @@ def _assemble(raw_plant: list[tuple[float, ...]], status: dict[str, np.ndarray],
         cols[f"{s}_autopilot_rad"] = status["u_applied_rad"][:, i]
     cols["ctrl_bound_time_s"] = status["bound_time_s"][:, 0]
     cols["w_norm"] = status["w_norm"][:, 0]
-    for name in ("controller", "bound_reached", "saturated"):
+    controller = status["controller"][:, 0]
+    cols["controller_id"] = np.where(np.isfinite(controller), controller, -1)   # -1: no FTPPC_STATUS
+    for name in ("bound_reached", "saturated"):
         v = status[name][:, 0]
-        cols[{"controller": "controller_id"}.get(name, f"{name}_bits")] = np.where(np.isfinite(v), v, -1)
+        cols[f"{name}_bits"] = np.where(np.isfinite(v), v, 0)
     return cols
 
 
