@@ -1,0 +1,131 @@
+"""What PX4 needs from a simulator, computed from one plant state (ftc_hil.jsbsim_plant.PlantState).
+
+Each *_fields function returns the values of one MAVLink message after time_usec, in the
+order of the message's wire layout (pymavlink's ordered_fieldnames, the order of
+`cls.unpacker.format`), so `struct.pack` / `Encoder.frame(spec, time_usec, *fields)` takes
+them as they are:
+
+- HIL_SENSOR: accelerometer = specific force (what an IMU at the CG reads), gyro = body
+  rates, magnetometer = a fixed Earth field at the home location rotated into the body,
+  absolute pressure [hPa], differential pressure = dynamic pressure qbar [hPa] (what a pitot
+  tube reads at these speeds), ISA pressure altitude, temperature [degC], fields_updated;
+- HIL_GPS: lat/lon [degE7], alt MSL [mm], ground speed and NED velocity [cm/s], course
+  over ground [cdeg], fix 3 (3-D), satellites;
+- HIL_STATE_QUATERNION: attitude, rates, position, velocity [cm/s], indicated and true
+  airspeed [cm/s], acceleration [mG].
+
+Pure Python (math only): it runs 250 times per simulated second.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+# ISA (ICAO Doc 7488) troposphere, the model PX4's baro altitude uses.
+ISA_P0_PA = 101325.0
+ISA_T0_K = 288.15
+ISA_LAPSE_KPM = 0.0065
+ISA_R_JPKGK = 287.05287
+G0_MPS2 = 9.80665
+ISA_RHO0_KGPM3 = 1.225
+ISA_EXPONENT = ISA_R_JPKGK * ISA_LAPSE_KPM / G0_MPS2  # 0.190263
+
+# HIL_SENSOR.fields_updated bits (MAVLink HIL_SENSOR_UPDATED_FLAGS): accel 0-2, gyro 3-5,
+# mag 6-8, abs pressure 9, diff pressure 10, pressure altitude 11, temperature 12.
+FIELDS_IMU = 0x003F
+FIELDS_MAG = 0x01C0
+FIELDS_BARO = 0x0200 | 0x0800 | 0x1000
+FIELDS_DIFF_PRESSURE = 0x0400
+FIELDS_ALL = FIELDS_IMU | FIELDS_MAG | FIELDS_BARO | FIELDS_DIFF_PRESSURE
+
+GPS_FIX_3D = 3
+INT16_MAX = 32767
+UINT16_MAX = 65535
+
+
+@dataclass(frozen=True)
+class SensorConfig:
+    # Earth field at PX4's SITL home (47.3977 N, 8.5456 E), WMM: about 0.48 G total,
+    # inclination 63.5 deg, declination 3 deg, as NED components.
+    mag_field_ned_gauss: tuple[float, float, float] = (0.2139, 0.0112, 0.4296)
+    satellites: int = 10
+    eph: int = 100  # HDOP x 100 (1.0)
+    epv: int = 100  # VDOP x 100
+    sensor_id: int = 0
+
+
+DEFAULT_CONFIG = SensorConfig()
+
+
+def ned_to_body(q: tuple[float, float, float, float], v: tuple[float, float, float]) -> tuple[float, float, float]:
+    """v in body axes for a body-to-NED quaternion (w, x, y, z): R^T v."""
+    w, x, y, z = q
+    n = w * w + x * x + y * y + z * z
+    s = 2.0 / n if n > 0.0 else 0.0
+    r00 = 1.0 - s * (y * y + z * z)
+    r01 = s * (x * y - w * z)
+    r02 = s * (x * z + w * y)
+    r10 = s * (x * y + w * z)
+    r11 = 1.0 - s * (x * x + z * z)
+    r12 = s * (y * z - w * x)
+    r20 = s * (x * z - w * y)
+    r21 = s * (y * z + w * x)
+    r22 = 1.0 - s * (x * x + y * y)
+    a, b, c = v
+    return (r00 * a + r10 * b + r20 * c, r01 * a + r11 * b + r21 * c, r02 * a + r12 * b + r22 * c)
+
+
+def isa_pressure_altitude_m(pressure_pa: float) -> float:
+    """Altitude of the ISA troposphere at this static pressure."""
+    return ISA_T0_K / ISA_LAPSE_KPM * (1.0 - (pressure_pa / ISA_P0_PA) ** ISA_EXPONENT)
+
+
+def indicated_airspeed_mps(true_airspeed_mps: float, density_kgpm3: float) -> float:
+    """Equivalent airspeed (what a pitot calibrated at sea level shows at these speeds)."""
+    return true_airspeed_mps * math.sqrt(max(density_kgpm3, 0.0) / ISA_RHO0_KGPM3)
+
+
+def _i16(v: float) -> int:
+    return max(-INT16_MAX, min(INT16_MAX, int(round(v))))
+
+
+def _u16(v: float) -> int:
+    return max(0, min(UINT16_MAX - 1, int(round(v))))
+
+
+def hil_sensor_fields(st: Any, cfg: SensorConfig = DEFAULT_CONFIG) -> tuple:
+    """HIL_SENSOR after time_usec: xacc yacc zacc xgyro ygyro zgyro xmag ymag zmag
+    abs_pressure diff_pressure pressure_alt temperature fields_updated id."""
+    f = st.specific_force_body_mps2
+    w = st.rates_body_radps
+    m = ned_to_body(st.q_body_to_ned, cfg.mag_field_ned_gauss)
+    return (f[0], f[1], f[2], w[0], w[1], w[2], m[0], m[1], m[2],
+            st.pressure_pa * 0.01, st.qbar_pa * 0.01, isa_pressure_altitude_m(st.pressure_pa),
+            st.temperature_k - 273.15, FIELDS_ALL, cfg.sensor_id)
+
+
+def hil_gps_fields(st: Any, cfg: SensorConfig = DEFAULT_CONFIG) -> tuple:
+    """HIL_GPS after time_usec: lat lon alt eph epv vel vn ve vd cog fix_type
+    satellites_visible id yaw (yaw 0: not available)."""
+    vn, ve, vd = st.vel_ned_mps
+    ground_mps = math.hypot(vn, ve)
+    cog_cdeg = math.degrees(math.atan2(ve, vn)) % 360.0 * 100.0
+    return (int(round(st.lat_deg * 1e7)), int(round(st.lon_deg * 1e7)), int(round(st.alt_msl_m * 1000.0)),
+            cfg.eph, cfg.epv, _u16(ground_mps * 100.0), _i16(vn * 100.0), _i16(ve * 100.0), _i16(vd * 100.0),
+            _u16(cog_cdeg) % 36000, GPS_FIX_3D, cfg.satellites, cfg.sensor_id, 0)
+
+
+def hil_state_quaternion_fields(st: Any, cfg: SensorConfig = DEFAULT_CONFIG) -> tuple:
+    """HIL_STATE_QUATERNION after time_usec: q[4] rollspeed pitchspeed yawspeed lat lon alt
+    vx vy vz ind_airspeed true_airspeed xacc yacc zacc (acceleration = specific force, mG)."""
+    q = st.q_body_to_ned
+    w = st.rates_body_radps
+    v = st.vel_ned_mps
+    f = st.specific_force_body_mps2
+    to_mg = 1000.0 / G0_MPS2
+    return (q[0], q[1], q[2], q[3], w[0], w[1], w[2],
+            int(round(st.lat_deg * 1e7)), int(round(st.lon_deg * 1e7)), int(round(st.alt_msl_m * 1000.0)),
+            _i16(v[0] * 100.0), _i16(v[1] * 100.0), _i16(v[2] * 100.0),
+            _u16(indicated_airspeed_mps(st.airspeed_mps, st.density_kgpm3) * 100.0), _u16(st.airspeed_mps * 100.0),
+            _i16(f[0] * to_mg), _i16(f[1] * to_mg), _i16(f[2] * to_mg))
