@@ -103,8 +103,13 @@ def test_paper_outputs_follow_the_contract(paper_runs: dict) -> None:
         assert (r.out_dir / name).stat().st_size > 10_000
 
 
-def test_same_scenario_twice_gives_byte_identical_logs(build: Path, tmp_path: Path) -> None:
-    args = ["run", PAPER, *SHORT, "--no-figures"]
+@pytest.mark.parametrize("scenario, extra", [
+    ("paper", SHORT),
+    ("turbulence", ["--set", "scenario.duration_s=10", "--set", "fault=[]"]),   # JSBSim's gusts repeat too
+])
+def test_same_scenario_twice_gives_byte_identical_logs(build: Path, tmp_path: Path, scenario: str,
+                                                       extra: list[str]) -> None:
+    args = ["run", str(paths.SCENARIO_DIR / f"{scenario}.toml"), *extra, "--no-figures"]
     a = ftc_hil(args, tmp_path / "a", build)
     b = ftc_hil(args, tmp_path / "b", build)
     assert a.code in (0, 1) and b.code == a.code, (a.stderr, b.stderr)
