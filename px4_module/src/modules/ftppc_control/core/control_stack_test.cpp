@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "control_stack.hpp"
@@ -125,4 +126,11 @@ TEST(ControlStack, ChiAndGammaRatesFromMeasuredAcceleration)
 	stack.update(m, Setpoint{0.f, 0.0935f, 0.f, 25.f}, 0.004f, out);
 	EXPECT_NEAR(stack.status().chi_dot_radps, 0.1f, 1e-5f);
 	EXPECT_NEAR(stack.status().gamma_dot_radps, 0.5f / 25.f, 1e-5f);
+}
+
+TEST(ControlStack, FixedSizeNoHeap)
+{
+	std::printf("[control stack] sizeof(ControlStack) %zu bytes, sizeof(StackParams) %zu bytes, %zu parameters\n",
+		    sizeof(ControlStack), sizeof(StackParams), paramCount());
+	EXPECT_LT(sizeof(ControlStack), 4096u);  // fits any autopilot task stack or static
 }

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <random>
 
 #include "wind_axes.hpp"
@@ -90,4 +91,19 @@ TEST(WindAxes, UndefinedBelowMinimumAirspeedOrBadInput)
 	EXPECT_FALSE(flightPathRates(Vec3f{0.f, 0.f, -20.f}, Vec3f{1.f, 1.f, 1.f}, cd, gd));  // vertical: chi undefined
 	EXPECT_EQ(cd, 0.f);
 	EXPECT_EQ(gd, 0.f);
+}
+
+// control-law.md's check "beta = 0, level: mu equals roll" is exact only at alpha = 0.
+TEST(WindAxes, BankEqualsRollOnlyAtZeroAlpha)
+{
+	const float mu = 30.f * kDegToRad, alpha = 5.36f * kDegToRad;
+	Quatf q;
+	Vec3f v;
+	stateFromWindAxes(0.4f, 0.f, mu, alpha, 0.f, 25.f, Vec3f{}, q, v);
+	const Mat3f r = q.toDcm();  // body to NED
+	const float roll = std::atan2(r(2, 1), r(2, 2));
+	std::printf("[wind axes] mu 30 deg, alpha 5.36 deg, beta = gamma = 0: roll %.3f deg\n",
+		    static_cast<double>(roll * kRadToDeg));
+	EXPECT_NEAR(roll, std::atan2(std::sin(mu), std::cos(alpha) * std::cos(mu)), 1e-5f);
+	EXPECT_GT(std::fabs(roll - mu), 0.05f * kDegToRad);
 }
