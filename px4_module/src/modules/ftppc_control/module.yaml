@@ -36,7 +36,7 @@ parameters:
             max: 50.0
             unit: rad/s
             decimal: 2
-            default: 8.0
+            default: 4.0
         FTC_K1:
             description:
                 short: "PID-type filter k1 (double pole of s)"

@@ -74,11 +74,14 @@ struct RunOptions {
 	float k6{10.f};
 	float fault_effectiveness{0.5f};
 	float fault_bias_deg{2.f};
+	float bank_step_time_s{-1.f};   // command mu = bank_step_deg from this time on
+	float bank_step_deg{0.f};
+	float ref_omega_radps{-1.f};    // > 0: override FTC_REF_OMEGA
 };
 
 struct RunResult {
 	float max_ratio[3]{0.f, 0.f, 0.f};         // max |error| / bound on its side
-	float max_ratio_after[3]{0.f, 0.f, 0.f};   // same, from the first fault on
+	float max_ratio_after[3]{0.f, 0.f, 0.f};   // same, from the first fault (or the bank step) on
 	int clamp_steps[3]{0, 0, 0};
 	float first_exit_s[3]{-1.f, -1.f, -1.f};   // first time |error| > bound, -1 if never
 	bool exit_lower[3]{false, false, false};    // that first exit was through the lower bound
@@ -97,6 +100,7 @@ RunResult run(const RunOptions &o)
 	p.pid.nn_nodes = o.nn_nodes;
 	p.pid.nn_width = o.nn_width;
 	p.pid.lpf_cutoff_hz = o.lpf_hz;
+	if (o.ref_omega_radps > 0.f) { p.ref_omega_radps = o.ref_omega_radps; }
 	p.pid.k6 = o.k6;
 	p.fault.effectiveness = Vec3f{1.f, 1.f, 1.f} * o.fault_effectiveness;
 	p.fault.bias_deg = Vec3f{1.f, 1.f, 1.f} * o.fault_bias_deg;
@@ -109,7 +113,7 @@ RunResult run(const RunOptions &o)
 	const Vec3f x1d{0.f, kAlphaTrimRad, 0.f};
 	plant.x1 = x1d + Vec3f{0.57f, -1.43f, 0.57f} * kDegToRad;  // paper's initial errors
 	plant.x2 = Vec3f{};
-	const Setpoint sp{x1d.x, x1d.y, x1d.z, kAirspeed};
+	Setpoint sp{x1d.x, x1d.y, x1d.z, kAirspeed};
 	const float fault_time[3] = {15.f, 30.f, 45.f};
 	bool fault_on[3] = {false, false, false};
 	bool kicked = false;
@@ -131,6 +135,7 @@ RunResult run(const RunOptions &o)
 			plant.x2 += o.rate_kick_radps;
 			kicked = true;
 		}
+		if (o.bank_step_time_s >= 0.f && t >= o.bank_step_time_s) { sp.mu_rad = o.bank_step_deg * kDegToRad; }
 		StackOutput out;
 		stack.update(plant.measure(), sp, dt, out);
 		const ControllerStatus &st = stack.status();
@@ -139,7 +144,10 @@ RunResult run(const RunOptions &o)
 			const float bound = err >= 0.f ? st.bound_upper_rad(i) : -st.bound_lower_rad(i);
 			const float ratio = std::fabs(err) / bound;
 			r.max_ratio[i] = std::fmax(r.max_ratio[i], ratio);
-			if (o.faults && t >= fault_time[0]) { r.max_ratio_after[i] = std::fmax(r.max_ratio_after[i], ratio); }
+			const float after_s = o.bank_step_time_s >= 0.f ? o.bank_step_time_s : fault_time[0];
+			if ((o.faults || o.bank_step_time_s >= 0.f) && t >= after_s) {
+				r.max_ratio_after[i] = std::fmax(r.max_ratio_after[i], ratio);
+			}
 			if (st.bound_reached[i]) { r.clamp_steps[i]++; }
 			if (ratio > 1.f && r.first_exit_s[i] < 0.f) {
 				r.first_exit_s[i] = t;
@@ -326,7 +334,7 @@ TEST(ClosedLoop, ComparisonControllers)
 namespace {
 void printChoice(const char *label, const RunResult &r)
 {
-	std::printf("[open choice] %-40s max |err|/bound after 15 s: mu %.3f alpha %.3f beta %.3f%s\n", label,
+	std::printf("[open choice] %-44s worst |err|/bound after the event: mu %.3f alpha %.3f beta %.3f%s\n", label,
 		    static_cast<double>(r.max_ratio_after[0]), static_cast<double>(r.max_ratio_after[1]),
 		    static_cast<double>(r.max_ratio_after[2]), r.finite ? "" : "  (not finite)");
 }
@@ -400,4 +408,55 @@ TEST(OpenChoices, FaultSeverity)
 			EXPECT_TRUE(r.finite) << label;
 		}
 	}
+}
+
+// A 20 deg bank command at 5 s (through the shaper at its default omega), no fault:
+// pidftppc (with and without the feed-forward) and bsc stay inside the prescribed bounds.
+TEST(ClosedLoop, BankStepTracking)
+{
+	for (int c = 0; c < static_cast<int>(ControllerType::Count); c++) {
+		for (bool ff : {false, true}) {
+			RunOptions o;
+			o.controller = static_cast<ControllerType>(c);
+			o.feedforward = ff;
+			o.duration_s = 10.f;
+			o.bank_step_time_s = 5.f;
+			o.bank_step_deg = 20.f;
+			if (ff && (o.controller != ControllerType::Pidftppc && o.controller != ControllerType::PidftppcLiteral)) {
+				continue;  // the option belongs to the pidftppc forms
+			}
+			const RunResult r = run(o);
+			char label[64];
+			std::snprintf(label, sizeof label, "%s%s, 20 deg bank step", controllerName(o.controller), ff ? " + ff" : "");
+			print(label, r);
+			ASSERT_TRUE(r.finite);
+			if (o.controller == ControllerType::Pidftppc || o.controller == ControllerType::Bsc) {
+				for (int i = 0; i < 3; i++) { EXPECT_LT(r.max_ratio[i], 1.f) << label << " axis " << i; }
+			}
+		}
+	}
+}
+// Reference shaper speed: a 20 deg bank step at 5 s, worst ratio from the step on.
+TEST(OpenChoices, ReferenceShaperOmega)
+{
+	float at_default = 0.f, fast_no_ff = 0.f;
+	for (float omega : {2.f, 4.f, 8.f}) {
+		for (bool ff : {false, true}) {
+			RunOptions o;
+			o.feedforward = ff;
+			o.duration_s = 10.f;
+			o.bank_step_time_s = 5.f;
+			o.bank_step_deg = 20.f;
+			o.ref_omega_radps = omega;
+			const RunResult r = run(o);
+			char label[64];
+			std::snprintf(label, sizeof label, "pidftppc%s, bank step, shaper %.0f rad/s", ff ? " + ff" : "",
+				      static_cast<double>(omega));
+			printChoice(label, r);
+			if (!ff && omega == StackParams{}.ref_omega_radps) { at_default = worst(r); }
+			if (!ff && omega == 8.f) { fast_no_ff = worst(r); }
+		}
+	}
+	EXPECT_LT(at_default, 0.5f);
+	EXPECT_GT(fast_no_ff, 1.f);  // why the default is not faster: the paper's law leaves the bound
 }

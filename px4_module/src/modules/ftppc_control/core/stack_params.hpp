@@ -78,7 +78,7 @@ struct FaultParams {
 struct StackParams {
 	int32_t controller{0};                 // ControllerType value
 	float surface_limit_deg{25.f};
-	float ref_omega_radps{8.f};            // critically damped reference shaper
+	float ref_omega_radps{4.f};            // critically damped reference shaper (DESIGN.md 5)
 	PpfParams ppf;
 	PidftppcParams pid;
 	BscParams bsc;
