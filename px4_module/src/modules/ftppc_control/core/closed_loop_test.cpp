@@ -23,12 +23,16 @@ constexpr double kPlantDt = 0.001;
 struct Plant {
 	AirframeModel model;
 	Vec3f x1, x2;
+	bool turn{false};   // level coordinated turn: chi' = g tan(mu) / V (else chi' = 0)
+	float chi{0.f};
 
+	float chiDot(const Vec3f &a) const { return turn ? 9.80665f * std::tan(a.x) / kAirspeed : 0.f; }
 	FlightState state(const Vec3f &a, const Vec3f &b) const
 	{
 		FlightState s;
 		s.x1_rad = a;
 		s.x2_radps = b;
+		s.chi_dot_radps = chiDot(a);
 		s.airspeed_mps = kAirspeed;
 		s.air_density_kgpm3 = kRho;
 		return s;
@@ -46,13 +50,15 @@ struct Plant {
 		deriv(x1 + a1 * (0.5f * h), x2 + b1 * (0.5f * h), u, a2, b2);
 		deriv(x1 + a2 * (0.5f * h), x2 + b2 * (0.5f * h), u, a3, b3);
 		deriv(x1 + a3 * h, x2 + b3 * h, u, a4, b4);
+		chi += chiDot(x1) * h;
 		x1 += (a1 + a2 * 2.f + a3 * 2.f + a4) * (h / 6.f);
 		x2 += (b1 + b2 * 2.f + b3 * 2.f + b4) * (h / 6.f);
 	}
 	Measurement measure() const
 	{
 		Measurement m{};
-		stateFromWindAxes(0.f, 0.f, x1.x, x1.y, x1.z, kAirspeed, Vec3f{}, m.q_body_to_ned, m.vel_ned_mps);
+		stateFromWindAxes(chi, 0.f, x1.x, x1.y, x1.z, kAirspeed, Vec3f{}, m.q_body_to_ned, m.vel_ned_mps);
+		m.accel_ned_mps2 = Vec3f{-m.vel_ned_mps.y, m.vel_ned_mps.x, 0.f} * chiDot(x1);  // centripetal
 		m.rates_body_radps = x2;
 		m.airspeed_mps = kAirspeed;
 		m.air_density_kgpm3 = kRho;
@@ -77,6 +83,9 @@ struct RunOptions {
 	float bank_step_time_s{-1.f};   // command mu = bank_step_deg from this time on
 	float bank_step_deg{0.f};
 	float ref_omega_radps{-1.f};    // > 0: override FTC_REF_OMEGA
+	float k4{1.5f};
+	float turn_bank_deg{0.f};       // != 0: ramp into a level turn at this bank over 2-6 s
+					// (alpha + 1.6 deg), faults at 15/25/35 s
 };
 
 struct RunResult {
@@ -102,6 +111,7 @@ RunResult run(const RunOptions &o)
 	p.pid.lpf_cutoff_hz = o.lpf_hz;
 	if (o.ref_omega_radps > 0.f) { p.ref_omega_radps = o.ref_omega_radps; }
 	p.pid.k6 = o.k6;
+	p.pid.k4 = o.k4;
 	p.fault.effectiveness = Vec3f{1.f, 1.f, 1.f} * o.fault_effectiveness;
 	p.fault.bias_deg = Vec3f{1.f, 1.f, 1.f} * o.fault_bias_deg;
 	ControlStack stack;
@@ -110,11 +120,12 @@ RunResult run(const RunOptions &o)
 	SurfaceFaultStage faults;
 
 	Plant plant;
+	plant.turn = o.turn_bank_deg != 0.f;
 	const Vec3f x1d{0.f, kAlphaTrimRad, 0.f};
 	plant.x1 = x1d + Vec3f{0.57f, -1.43f, 0.57f} * kDegToRad;  // paper's initial errors
 	plant.x2 = Vec3f{};
 	Setpoint sp{x1d.x, x1d.y, x1d.z, kAirspeed};
-	const float fault_time[3] = {15.f, 30.f, 45.f};
+	const float fault_time[3] = {15.f, plant.turn ? 25.f : 30.f, plant.turn ? 35.f : 45.f};
 	bool fault_on[3] = {false, false, false};
 	bool kicked = false;
 
@@ -136,6 +147,11 @@ RunResult run(const RunOptions &o)
 			kicked = true;
 		}
 		if (o.bank_step_time_s >= 0.f && t >= o.bank_step_time_s) { sp.mu_rad = o.bank_step_deg * kDegToRad; }
+		if (plant.turn) {
+			const float ramp = clampf((t - 2.f) / 4.f, 0.f, 1.f);
+			sp.mu_rad = o.turn_bank_deg * kDegToRad * ramp;
+			sp.alpha_rad = x1d.y + 1.6f * kDegToRad * ramp;
+		}
 		StackOutput out;
 		stack.update(plant.measure(), sp, dt, out);
 		const ControllerStatus &st = stack.status();
@@ -459,4 +475,61 @@ TEST(OpenChoices, ReferenceShaperOmega)
 	}
 	EXPECT_LT(at_default, 0.5f);
 	EXPECT_GT(fast_no_ff, 1.f);  // why the default is not faster: the paper's law leaves the bound
+}
+
+// The paper's three faults in a level 30 deg turn (faults at 15/25/35 s). In the turn the
+// rudder trims at about -2.8 deg, so the rudder fault (0.5 u0 + 2 deg) is a 3.4 deg step of
+// the surface that carries most of the bank pseudo-control: the observer at the paper's
+// k4 = 1.5 /s is too slow to keep the 0.34 deg bank bound. ftc-hil's turn_faults scenario
+// shows the same in the JSBSim plant (first exit 35.1 s there too).
+TEST(OpenChoices, ObserverGainInATurn)
+{
+	float paper = 0.f, fast = 0.f;
+	for (float k4 : {1.5f, 5.f, 15.f}) {
+		RunOptions o;
+		o.faults = true;
+		o.duration_s = 45.f;
+		o.turn_bank_deg = 30.f;
+		o.k4 = k4;
+		const RunResult r = run(o);
+		char label[64];
+		std::snprintf(label, sizeof label, "pidftppc, 30 deg turn, faults, k4 %.1f", static_cast<double>(k4));
+		printChoice(label, r);
+		EXPECT_TRUE(r.finite);
+		if (k4 == 1.5f) { paper = worst(r); }
+		if (k4 == 15.f) { fast = worst(r); }
+	}
+	for (float bank : {10.f, -30.f}) {
+		RunOptions o;
+		o.faults = true;
+		o.duration_s = 45.f;
+		o.turn_bank_deg = bank;
+		const RunResult r = run(o);
+		char label[64];
+		std::snprintf(label, sizeof label, "pidftppc, %.0f deg turn, faults, k4 1.5", static_cast<double>(bank));
+		printChoice(label, r);
+	}
+	for (float k4 : {1.5f, 15.f}) {
+		for (float eff : {0.5f, 0.3f}) {
+			RunOptions o;  // straight flight, the paper's profile
+			o.faults = true;
+			o.k4 = k4;
+			o.fault_effectiveness = eff;
+			o.fault_bias_deg = eff < 0.4f ? 3.f : 2.f;
+			const RunResult r = run(o);
+			char label[64];
+			std::snprintf(label, sizeof label, "pidftppc, straight, faults %.1f / %.0f deg, k4 %.1f",
+				      static_cast<double>(eff), static_cast<double>(o.fault_bias_deg), static_cast<double>(k4));
+			printChoice(label, r);
+			if (eff == 0.5f) { EXPECT_LT(worst(r), 1.f) << label; }
+		}
+	}
+	RunOptions b;
+	b.controller = ControllerType::Bsc;
+	b.faults = true;
+	b.duration_s = 45.f;
+	b.turn_bank_deg = 30.f;
+	printChoice("bsc, 30 deg turn, faults", run(b));
+	EXPECT_GT(paper, 1.f);
+	EXPECT_LT(fast, 1.f);
 }
