@@ -170,6 +170,15 @@ parameters:
             unit: Hz
             decimal: 2
             default: 10.0
+        FTC_RECOV_RATE:
+            description:
+                short: "Bound recovery: controller envelope shrink rate (0 off)"
+            type: float
+            min: 0.0
+            max: 10.0
+            unit: 1/s
+            decimal: 2
+            default: 1.0
         FTC_AW_SHARE:
             description:
                 short: "Anti-windup: hold Int(s_i) above this saturated share"

@@ -22,6 +22,7 @@ struct ControlInput {
 	PpfEnvelope env;            // eps(t) and its derivatives
 	PpfTransform tr;            // transform of x1 - x1d
 	const AirframeModel *model{nullptr};
+	const PrescribedPerformance *ppf{nullptr};  // kl, ku, clamp margin (for a controller's own envelope)
 	float limit_rad{0.436f};    // surface saturation
 };
 

@@ -84,6 +84,7 @@ struct RunOptions {
 	float bank_step_deg{0.f};
 	float ref_omega_radps{-1.f};    // > 0: override FTC_REF_OMEGA
 	float k4{1.5f};
+	float recovery_rate_per_s{StackParams{}.pid.recovery_rate_per_s};
 	float turn_bank_deg{0.f};       // != 0: ramp into a level turn at this bank over 2-6 s
 					// (alpha + 1.6 deg), faults at 15/25/35 s
 };
@@ -112,6 +113,7 @@ RunResult run(const RunOptions &o)
 	if (o.ref_omega_radps > 0.f) { p.ref_omega_radps = o.ref_omega_radps; }
 	p.pid.k6 = o.k6;
 	p.pid.k4 = o.k4;
+	p.pid.recovery_rate_per_s = o.recovery_rate_per_s;
 	p.fault.effectiveness = Vec3f{1.f, 1.f, 1.f} * o.fault_effectiveness;
 	p.fault.bias_deg = Vec3f{1.f, 1.f, 1.f} * o.fault_bias_deg;
 	ControlStack stack;
@@ -532,4 +534,38 @@ TEST(OpenChoices, ObserverGainInATurn)
 	printChoice("bsc, 30 deg turn, faults", run(b));
 	EXPECT_GT(paper, 1.f);
 	EXPECT_LT(fast, 1.f);
+}
+
+// Recovery after the bound (FTC_RECOV_RATE, DESIGN.md): inside 0.9 of the bound it changes
+// nothing; past it, the controller keeps a barrier and the excursion stays small.
+TEST(OpenChoices, RecoveryAfterTheBound)
+{
+	struct Case { const char *name; float bank_deg; float eff; float bias_deg; };
+	const Case cases[] = {{"straight, faults 0.5 / 2 deg", 0.f, 0.5f, 2.f},
+			      {"30 deg turn, faults 0.5 / 2 deg", 30.f, 0.5f, 2.f},
+			      {"straight, faults 0.3 / 3 deg", 0.f, 0.3f, 3.f}};
+	for (const Case &c : cases) {
+		float by_rate[4] = {};
+		const float rates[4] = {0.f, 0.5f, 1.f, 2.f};
+		for (int k = 0; k < 4; k++) {
+			RunOptions o;
+			o.faults = true;
+			o.duration_s = c.bank_deg != 0.f ? 45.f : 60.f;
+			o.turn_bank_deg = c.bank_deg;
+			o.fault_effectiveness = c.eff;
+			o.fault_bias_deg = c.bias_deg;
+			o.recovery_rate_per_s = rates[k];
+			const RunResult r = run(o);
+			char label[80];
+			std::snprintf(label, sizeof label, "pidftppc, %s, recovery %.1f /s", c.name, static_cast<double>(rates[k]));
+			printChoice(label, r);
+			ASSERT_TRUE(r.finite);
+			by_rate[k] = worst(r);
+		}
+		if (by_rate[0] < 0.9f) {
+			for (int k = 1; k < 4; k++) { EXPECT_EQ(by_rate[k], by_rate[0]) << c.name; }  // never engaged
+		} else {
+			EXPECT_LT(by_rate[2], 0.6f * by_rate[0]) << c.name;
+		}
+	}
 }

@@ -171,6 +171,7 @@ void ControlStack::update(const Measurement &m, const Setpoint &sp, float dt_s, 
 	const Vec3f error = fs.x1_rad - in.ref.x1d_rad;
 	_ppf.transform(error, in.env, in.tr);
 	in.model = &_model;
+	in.ppf = &_ppf;
 	in.limit_rad = _limit_rad;
 
 	ControlOutput co;

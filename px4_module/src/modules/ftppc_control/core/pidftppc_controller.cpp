@@ -16,6 +16,7 @@ PidftppcConfig PidftppcConfig::literal(const PidftppcParams &g)
 	c.physical_units = false;
 	c.initial_values = false;
 	c.clipped_to_learning = false;
+	c.gains.recovery_rate_per_s = 0.f;  // the paper has no recovery after the bound
 	return c;
 }
 
@@ -27,7 +28,8 @@ void PidftppcController::setConfig(const PidftppcConfig &c)
 	_started = false;
 }
 
-Vec3f PidftppcController::nominalF(const ControlInput &in, float k2, const Vec3f &w)
+Vec3f PidftppcController::nominalF(const ControlInput &in, const PpfEnvelope &env, const PpfTransform &tr, float k2,
+				   const Vec3f &w)
 {
 	const Vec3f error = in.state.x1_rad - in.ref.x1d_rad;
 	const Vec3f error_dot = in.x1_dot_radps - in.ref.x1d_dot_radps;
@@ -40,11 +42,11 @@ Vec3f PidftppcController::nominalF(const ControlInput &in, float k2, const Vec3f
 	const Vec3f g1f2 = in.g1 * in.model->f2(in.state);
 	Vec3f f;
 	for (int i = 0; i < 3; i++) {
-		const float eps = in.env.eps(i);
-		const float r1 = in.env.eps_dot(i) / eps;
-		const float xi = in.tr.xi(i);
-		const float xi_dot = -r1 * xi + in.tr.dxi_dv(i) * w(i) / eps;
-		f(i) = k2 * (xi_dot * w(i) + xi * (-error_dot(i) * r1 - error(i) * (in.env.eps_ddot(i) / eps - r1 * r1))
+		const float eps = env.eps(i);
+		const float r1 = env.eps_dot(i) / eps;
+		const float xi = tr.xi(i);
+		const float xi_dot = -r1 * xi + tr.dxi_dv(i) * w(i) / eps;
+		f(i) = k2 * (xi_dot * w(i) + xi * (-error_dot(i) * r1 - error(i) * (env.eps_ddot(i) / eps - r1 * r1))
 			     + xi * (kin_dot(i) + g1f2(i)));
 	}
 	return f;
@@ -54,12 +56,44 @@ void PidftppcController::update(const ControlInput &in, ControlOutput &out)
 {
 	const PidftppcParams &g = _c.gains;
 	const float k1 = g.k1, k2 = g.k2;
-	const Vec3f &s = in.tr.s;
-	const Vec3f &xi = in.tr.xi;
 	const Vec3f error = in.state.x1_rad - in.ref.x1d_rad;
 	const Vec3f error_dot = in.x1_dot_radps - in.ref.x1d_dot_radps;
+
+	// The controller's envelope: eps(t), or with recovery on, eps(t) widened just enough to
+	// keep the error at 0.9 of it and shrinking back at the recovery rate, so the barrier
+	// (and with it the transform's feedback) survives an excursion past the prescribed bound.
+	PpfEnvelope env_own;
+	PpfTransform tr_own;
+	const bool recover = g.recovery_rate_per_s > 0.f && in.ppf != nullptr;
+	if (recover) {
+		const PpfConfig &pc = in.ppf->config();
+		const float rho = g.recovery_rate_per_s;
+		const float decay = std::exp(-rho * in.dt_s);
+		for (int i = 0; i < 3; i++) {
+			const float prev = (_started && !in.first) ? _scale(i) : 1.f;
+			float sc = 1.f + (prev - 1.f) * decay;
+			const float k = error(i) >= 0.f ? pc.ku(i) : pc.kl(i);
+			const float need = std::fabs(error(i)) / (0.9f * k * in.env.eps(i));
+			if (need > sc) { sc = need; }
+			const float sc_dot = (_started && !in.first) ? (sc - prev) / in.dt_s : 0.f;
+			const float sc_ddot = need > sc - 1e-6f ? 0.f : rho * rho * (sc - 1.f);
+			_scale(i) = sc;
+			env_own.eps(i) = in.env.eps(i) * sc;
+			env_own.eps_dot(i) = in.env.eps_dot(i) * sc + in.env.eps(i) * sc_dot;
+			env_own.eps_ddot(i) = in.env.eps_ddot(i) * sc + 2.f * in.env.eps_dot(i) * sc_dot + in.env.eps(i) * sc_ddot;
+			env_own.lower_rad(i) = -pc.kl(i) * env_own.eps(i);
+			env_own.upper_rad(i) = pc.ku(i) * env_own.eps(i);
+		}
+		in.ppf->transform(error, env_own, tr_own);
+	} else {
+		_scale = Vec3f{1.f, 1.f, 1.f};
+	}
+	const PpfEnvelope &env = recover ? env_own : in.env;
+	const PpfTransform &tr = recover ? tr_own : in.tr;
+	const Vec3f &s = tr.s;
+	const Vec3f &xi = tr.xi;
 	// s' = xi (x~' - x~ eps'/eps)   (eq. 24)
-	const Vec3f w = error_dot - error.emult(in.env.eps_dot).edivide(in.env.eps);
+	const Vec3f w = error_dot - error.emult(env.eps_dot).edivide(env.eps);
 	const Vec3f s_dot = xi.emult(w);
 
 	if (!_started || in.first) {
@@ -100,7 +134,7 @@ void PidftppcController::update(const ControlInput &in, ControlOutput &out)
 	const Vec3f nn = _c.physical_units ? _w.scaleAndOutput(ratio, phi, n) : _w.output(phi, n);
 	const Vec3f d_hat = _observer.estimate(e, g.k4);
 
-	const Vec3f f_nom = g.feedforward != 0 ? nominalF(in, k2, w) : Vec3f{};
+	const Vec3f f_nom = g.feedforward != 0 ? nominalF(in, env, tr, k2, w) : Vec3f{};
 	// Known part of e' without the control: 2 k1 k2 s' + k1^2 k2 s - k2 xi x1d'' (+ nominal F).
 	const Vec3f known_free = s_dot * (2.f * k1 * k2) + s * (k1 * k1 * k2) - xi.emult(in.ref.x1d_ddot_radps2) * k2 + f_nom;
 
@@ -148,6 +182,7 @@ void PidftppcController::update(const ControlInput &in, ControlOutput &out)
 	_status.e_hat = _predictor.eHat();
 	_status.f_nominal = f_nom;
 	_status.integral = _filter.integral();
+	_status.envelope_scale = _scale;
 }
 
 }  // namespace ftppc

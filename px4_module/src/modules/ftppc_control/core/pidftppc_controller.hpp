@@ -29,6 +29,7 @@ struct PidftppcStatus {
 	Vec3f e_hat;
 	Vec3f f_nominal;      // fed-forward nominal part of F (zero if off)
 	Vec3f integral;       // Int(s)
+	Vec3f envelope_scale; // recovery: the controller's eps is eps(t) times this (1 = the paper's)
 	bool integral_held[3];
 	bool inverse_failed;  // k2 xi g1 g2 singular this step: last command kept
 };
@@ -44,7 +45,8 @@ public:
 
 	// The nominal part of F (the xi/eps terms of k2 s'' and k2 xi (f1' + g1' x2 + g1 f2)),
 	// public for the tests.
-	static Vec3f nominalF(const ControlInput &in, float k2, const Vec3f &w);
+	static Vec3f nominalF(const ControlInput &in, const PpfEnvelope &env, const PpfTransform &tr, float k2,
+			      const Vec3f &w);
 
 private:
 	PidftppcConfig _c{};
@@ -57,6 +59,7 @@ private:
 	Vec3f _u0_filtered;
 	Vec3f _xi_prev;
 	Vec3f _u_last;
+	Vec3f _scale{1.f, 1.f, 1.f};
 	bool _started{false};
 	PidftppcStatus _status{};
 };

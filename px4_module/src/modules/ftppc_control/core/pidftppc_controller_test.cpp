@@ -99,7 +99,7 @@ TEST(Pidftppc, NominalFeedForwardEqualsModelPartOfK2SDoubleDot)
 		in.model = &p.model;
 		const Vec3f err = p.x1 - x1d;
 		const Vec3f w = in.x1_dot_radps - err.emult(env.eps_dot).edivide(env.eps);
-		const Vec3f f_nom = PidftppcController::nominalF(in, k2, w);
+		const Vec3f f_nom = PidftppcController::nominalF(in, env, tr, k2, w);
 		const Mat3f b = (AirframeModel::g1(p.x1) * p.model.g2(in.state)).scaleRows(tr.xi * k2);
 		const Vec3f predicted = f_nom + b * u;
 		for (int i = 0; i < 3; i++) {

@@ -44,6 +44,7 @@ const Row kRows[] = {
 	FTC_PF("FTC_NN_SDOT_SC", "RBF input scale of s' (s' is divided by it)", pid.nn_sdot_scale, 0.01f, 1000.f, "1/s"),
 	FTC_PF("FTC_NN_RATE_SC", "RBF input scale of body rates", pid.nn_rate_scale_radps, 0.01f, 10.f, "rad/s"),
 	FTC_PF("FTC_LPF_HZ", "Butterworth cutoff of u0 before the network", pid.lpf_cutoff_hz, 0.1f, 100.f, "Hz"),
+	FTC_PF("FTC_RECOV_RATE", "Bound recovery: controller envelope shrink rate (0 off)", pid.recovery_rate_per_s, 0.f, 10.f, "1/s"),
 	FTC_PF("FTC_AW_SHARE", "Anti-windup: hold Int(s_i) above this saturated share", pid.antiwindup_share, 0.f, 1.f, ""),
 
 	FTC_PF("FTC_ETA_MU", "Prescribed bound decay rate eta, bank", ppf.eta_per_s.x, 0.f, 10.f, "1/s"),

@@ -41,6 +41,9 @@ struct PidftppcParams {
 	float nn_rate_scale_radps{0.5f};
 	float lpf_cutoff_hz{10.f};    // Butterworth on u0 before it enters the network
 	float antiwindup_share{0.05f};// hold Int(s_i) if a saturated surface carries > this of axis i
+	float recovery_rate_per_s{1.f};// > 0: the controller's own envelope widens to keep the error
+	                               // at 0.9 of it, then shrinks back to eps(t) at this rate
+	                               // (pidftppc only; the literal form never recovers)
 };
 
 struct BscParams {
