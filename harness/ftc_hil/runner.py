@@ -50,7 +50,6 @@ class RunOptions:
     step_timeout_s: float = 2.0
     progress: bool = True
     write_figures: bool = True
-    pin_cpu: bool = True                # spawned autopilot and harness share one CPU (see _pin_one_cpu)
 
 
 @dataclass(frozen=True)
@@ -305,63 +304,24 @@ def _write_outputs(out_dir: Path, scenario: Scenario, columns: dict[str, np.ndar
     os.replace(tmp, out_dir / "summary.json")
 
 
-def _cpu_idle_ticks() -> dict[int, int]:
-    ticks = {}
-    with open("/proc/stat") as f:
-        for line in f:
-            if line.startswith("cpu") and line[3].isdigit():
-                name, *values = line.split()
-                ticks[int(name[3:])] = int(values[3]) + int(values[4])  # idle + iowait
-    return ticks
-
-
-def _idlest_cpu(allowed: set[int], window_s: float = 0.05) -> int:
-    """The allowed CPU that was idle longest over a short window (other work may hold one)."""
-    try:
-        before = _cpu_idle_ticks()
-        time.sleep(window_s)
-        after = _cpu_idle_ticks()
-        return max(sorted(allowed), key=lambda c: after.get(c, 0) - before.get(c, 0))
-    except (OSError, ValueError, IndexError):
-        return max(allowed)
-
-
-def _pin_one_cpu() -> set[int] | None:
-    """Put the harness (and the autopilot it spawns next) on one CPU; returns the old set.
-
-    Lockstep is a strict ping-pong: harness and autopilot never compute at the same time, so one
-    CPU costs nothing, and it saves the cross-CPU wake-up of every exchange (measured round trip
-    14 us on one CPU vs 20-85 us spread over two on this 2-core machine).
-    """
-    try:
-        allowed = os.sched_getaffinity(0)
-        if len(allowed) > 1:
-            os.sched_setaffinity(0, {_idlest_cpu(allowed)})
-        return allowed
-    except (AttributeError, OSError):
-        return None
-
-
 class _Session:
     """The links and the autopilot for one run; close() releases all of them, on every exit path."""
 
     def __init__(self, scenario: Scenario, options: RunOptions, lock: _Lockstep) -> None:
         from ftc_hil.autopilot_process import AutopilotError, AutopilotProcess, find_binary, free_udp_port
         from ftc_hil.gcs import Gcs, GcsConfig, GcsError
-        from ftc_hil.sim_link import SPIN_POLLS, LinkError, SerialTransport, SimLink, TcpServerTransport
+        from ftc_hil.sim_link import LinkError, SerialTransport, SimLink, TcpServerTransport
 
         self.transport: Any = None
         self.autopilot: AutopilotProcess | None = None
         self.gcs: Gcs | None = None
-        self._pinned = _pin_one_cpu() if options.spawn and options.pin_cpu else None
         try:
             if options.serial_device is not None:
                 if options.spawn:
                     raise RunNotPossible("a serial (HITL) link needs --no-spawn: the autopilot is the board")
                 self.transport = SerialTransport(options.serial_device, options.serial_baud)
             else:
-                self.transport = TcpServerTransport("127.0.0.1" if options.spawn else "0.0.0.0", options.sim_port,
-                                                    spin_polls=0 if self._pinned is not None else SPIN_POLLS)
+                self.transport = TcpServerTransport("127.0.0.1" if options.spawn else "0.0.0.0", options.sim_port)
             gcs_port = options.gcs_port or free_udp_port()
             url = options.gcs_url or f"udpin://{'127.0.0.1' if options.spawn else '0.0.0.0'}:{gcs_port}"
             self.gcs = Gcs(GcsConfig(url, options.connect_timeout_s))
@@ -408,9 +368,6 @@ class _Session:
         if self.transport is not None:
             self.transport.close()
             self.transport = None
-        if self._pinned is not None:
-            os.sched_setaffinity(0, self._pinned)
-            self._pinned = None
 
 
 def _start_plant(scenario: Scenario) -> tuple[Any, Any]:

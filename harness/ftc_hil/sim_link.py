@@ -27,7 +27,12 @@ MAGIC_V2 = 0xFD
 MAGIC_V1 = 0xFE
 HEADER_V2 = struct.Struct("<BBBBBBBHB")  # magic len incompat compat seq sys comp msgid(lo16) msgid(hi8)
 SIGNATURE_LEN = 13
-SPIN_POLLS = 200  # non-blocking recv attempts (~0.3 us each) before sleeping in select()
+# Non-blocking recv attempts, each followed by sched_yield(), before sleeping in select(). The
+# answer comes within ~15 us; select()'s wake-up would add 5-70 us on this loaded 2-core machine
+# (measured: round trip 19-32 us without spinning, 14-15 us with). The yield lets the autopilot
+# run if it shares our CPU. (Pinning both to one CPU was tried: 14 us when that CPU is free,
+# but 1.2 ms per step when another job holds it.)
+SPIN_POLLS = 200
 
 
 class LinkError(Exception):
@@ -137,8 +142,6 @@ class TcpServerTransport:
     """Listens on host:port; accept() waits (with a timeout) for the autopilot to connect."""
 
     def __init__(self, host: str = "127.0.0.1", port: int = 4560, spin_polls: int = SPIN_POLLS) -> None:
-        # spin_polls: 0 when harness and autopilot share one CPU (spinning would only delay the
-        # autopilot); a few hundred when they run on different CPUs.
         self._spin_polls = spin_polls
         self._server = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
         self._server.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
@@ -194,14 +197,12 @@ class TcpServerTransport:
         assert self._conn is not None
         recv = self._conn.recv
         try:
-            # The answer usually comes within tens of microseconds: poll briefly before sleeping
-            # in select(), whose wake-up latency would cost more than the wait itself.
             for _ in range(self._spin_polls):
                 try:
                     data = recv(65536)
                     break
                 except BlockingIOError:
-                    continue
+                    os.sched_yield()
             else:
                 data = recv(65536)
         except BlockingIOError:
