@@ -35,7 +35,7 @@ PX4_UNITS = {
     "normalized_thrust", "norm", "SD", "dBHz",
 }
 # Parameters the PX4 shell alone reads (FtppcControl.hpp DEFINE_PARAMETERS).
-SHELL_ONLY = {"FTC_ENG_VMIN", "FTC_SP_MU_MAX", "FTC_SP_AL_MIN", "FTC_SP_AL_MAX"}
+SHELL_ONLY = {"FTC_ENG_VMIN", "FTC_ENG_VERR", "FTC_SP_MU_MAX", "FTC_SP_AL_MIN", "FTC_SP_AL_MAX"}
 # In ftppc_sitl's table but defined by PX4 itself (src/lib/systemlib/system_params.c):
 # module.yaml must not define them again.
 PX4_OWNED = {"SYS_FAILURE_EN"}

@@ -215,6 +215,8 @@ bool FtppcControl::buildMeasurement(ftppc::Measurement &m)
 	const float air_rel_mps = (m.vel_ned_mps - m.wind_ned_mps).norm();
 	const bool tas_ok = fresh(_airspeed_validated.timestamp, now) && PX4_ISFINITE(_airspeed_validated.true_airspeed_m_s);
 	m.airspeed_mps = tas_ok ? _airspeed_validated.true_airspeed_m_s : air_rel_mps;
+	_airspeed_consistent = ftppc_shell::airspeedConsistent(air_rel_mps, _airspeed_validated.true_airspeed_m_s, tas_ok,
+			       _param_ftc_eng_verr.get());
 
 	const bool rho_ok = fresh(_vehicle_air_data.timestamp, now) && PX4_ISFINITE(_vehicle_air_data.rho)
 			    && _vehicle_air_data.rho > 0.f;
@@ -323,6 +325,7 @@ void FtppcControl::Run()
 		in.attitude_enabled = _vehicle_control_mode.flag_control_attitude_enabled;
 		in.setpoint_fresh = fresh(_vehicle_attitude_setpoint.timestamp, now);
 		in.state_valid = reference_ok;
+		in.airspeed_consistent = _airspeed_consistent;
 		in.airspeed_mps = m.airspeed_mps;
 		in.engage_airspeed_mps = _param_ftc_eng_vmin.get();
 
@@ -407,7 +410,8 @@ int FtppcControl::print_status()
 	PX4_INFO("controller: %s (FTC_CTRL %d), %s, engaged %u times", ftppc::controllerName(type),
 		 static_cast<int>(_stack_params.controller), _engaged ? "ENGAGED" : "standby",
 		 static_cast<unsigned>(_engage_count));
-	PX4_INFO("time since engage: %.2f s", static_cast<double>(st.time_s));
+	PX4_INFO("time since engage: %.2f s, ground velocity - wind %s the airspeed sensor",
+		 static_cast<double>(st.time_s), _airspeed_consistent ? "agrees with" : "DISAGREES with");
 
 	const char *axis[3] = {"mu   ", "alpha", "beta "};
 

@@ -119,6 +119,7 @@ private:
 	ftppc::Vec3f _surfaces_applied_rad{};
 	ftppc::Vec3f _axis_signs{1.f, 1.f, 1.f};
 
+	bool _airspeed_consistent{false};
 	bool _engaged{false};
 	bool _param_table_ok{true};
 	uint32_t _engage_count{0};
@@ -129,6 +130,7 @@ private:
 
 	DEFINE_PARAMETERS(
 		(ParamFloat<px4::params::FTC_ENG_VMIN>) _param_ftc_eng_vmin,
+		(ParamFloat<px4::params::FTC_ENG_VERR>) _param_ftc_eng_verr,
 		(ParamFloat<px4::params::FTC_SP_MU_MAX>) _param_ftc_sp_mu_max,
 		(ParamFloat<px4::params::FTC_SP_AL_MIN>) _param_ftc_sp_al_min,
 		(ParamFloat<px4::params::FTC_SP_AL_MAX>) _param_ftc_sp_al_max

@@ -82,7 +82,16 @@ FailureDecision decodeInjectFailure(float param1, float param2, float param3, bo
 bool shouldEngage(const EngageInputs &in)
 {
 	return in.fixed_wing && in.armed && in.attitude_enabled && in.setpoint_fresh && in.state_valid
-	       && std::isfinite(in.airspeed_mps) && in.airspeed_mps >= in.engage_airspeed_mps;
+	       && in.airspeed_consistent && std::isfinite(in.airspeed_mps) && in.airspeed_mps >= in.engage_airspeed_mps;
+}
+
+bool airspeedConsistent(float air_relative_speed_mps, float sensor_airspeed_mps, bool sensor_valid,
+			float tolerance_mps)
+{
+	if (!sensor_valid) {
+		return std::isfinite(air_relative_speed_mps);
+	}
+	return std::fabs(air_relative_speed_mps - sensor_airspeed_mps) <= tolerance_mps;
 }
 
 }  // namespace ftppc_shell

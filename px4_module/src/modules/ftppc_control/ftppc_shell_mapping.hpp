@@ -74,9 +74,17 @@ struct EngageInputs {
 	bool attitude_enabled;      // flag_control_attitude_enabled (stabilized, position, auto)
 	bool setpoint_fresh;        // vehicle_attitude_setpoint younger than the timeout
 	bool state_valid;           // attitude, rates, velocity fresh and the angles defined
+	bool airspeed_consistent;   // airspeedConsistent() below
 	float airspeed_mps;
 	float engage_airspeed_mps;  // FTC_ENG_VMIN
 };
 bool shouldEngage(const EngageInputs &in);
+
+// The core's angles come from ground velocity - wind estimate. While an estimator is still
+// converging (in-air start, wind estimate not yet learnt) that air velocity can be far from
+// what the airspeed sensor reads, and the angles are then wrong: the core must not engage on
+// them. True when |v_ground - wind| is within tolerance of the sensor, or there is no sensor.
+bool airspeedConsistent(float air_relative_speed_mps, float sensor_airspeed_mps, bool sensor_valid,
+			float tolerance_mps);
 
 }  // namespace ftppc_shell

@@ -121,7 +121,7 @@ TEST(ShellMapping, InjectFailureDecoding)
 
 TEST(ShellMapping, EngagesOnlyWhenEverythingHolds)
 {
-	EngageInputs in{true, true, true, true, true, 20.f, 10.f};
+	EngageInputs in{true, true, true, true, true, true, 20.f, 10.f};
 	EXPECT_TRUE(shouldEngage(in));
 	EngageInputs slow = in;
 	slow.airspeed_mps = 9.f;
@@ -138,4 +138,18 @@ TEST(ShellMapping, EngagesOnlyWhenEverythingHolds)
 	EngageInputs mc = in;
 	mc.fixed_wing = false;
 	EXPECT_FALSE(shouldEngage(mc));
+	EngageInputs wind_unknown = in;
+	wind_unknown.airspeed_consistent = false;
+	EXPECT_FALSE(shouldEngage(wind_unknown));
+}
+
+// Seen in PX4 SITL started in the air: before EKF2 has learnt a 25 m/s wind, ground velocity
+// minus the wind estimate is near zero while the pitot reads 25 m/s.
+TEST(ShellMapping, AirspeedConsistency)
+{
+	EXPECT_TRUE(airspeedConsistent(24.f, 25.f, true, 4.f));
+	EXPECT_FALSE(airspeedConsistent(0.5f, 25.f, true, 4.f));
+	EXPECT_FALSE(airspeedConsistent(NAN, 25.f, true, 4.f));
+	EXPECT_TRUE(airspeedConsistent(18.f, NAN, false, 4.f));  // no sensor: nothing to compare
+	EXPECT_FALSE(airspeedConsistent(NAN, NAN, false, 4.f));
 }

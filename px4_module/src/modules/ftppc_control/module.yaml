@@ -1,7 +1,7 @@
 # Parameters of ftppc_control, in PX4's module configuration format (validation/module_schema.yaml).
 # One entry per row of the core's parameter table (core/stack_params.cpp, printed by
 # `ftppc_sitl --list-params=json`): same name, type, default, min, max, unit. The FTC_SP_* and
-# FTC_ENG_VMIN entries belong to the PX4 shell only. tests/test_px4_params.py checks all of it.
+# FTC_ENG_* entries belong to the PX4 shell only. tests/test_px4_params.py checks all of it.
 
 module_name: ftppc_control
 
@@ -854,6 +854,19 @@ parameters:
             unit: m/s
             decimal: 2
             default: 10.0
+        FTC_ENG_VERR:
+            description:
+                short: "Max gap between ground velocity - wind and the airspeed sensor"
+                long: |
+                    The core's angles come from ground velocity minus the wind estimate; while
+                    that speed and the airspeed sensor disagree by more than this (wind
+                    estimate still converging), the core does not engage.
+            type: float
+            min: 0.5
+            max: 50.0
+            unit: m/s
+            decimal: 2
+            default: 4.0
         FTC_SP_MU_MAX:
             description:
                 short: "Bank reference limit (from vehicle_attitude_setpoint)"
