@@ -9,7 +9,7 @@ from pathlib import Path
 
 from ftc_hil import paths
 from ftc_hil.autopilot_process import free_udp_port
-from test_hil_support import FTC_HIL, alive, build_dir, children, command_name, ftc_hil
+from test_hil_support import FTC_HIL, alive, build_dir, children, command_name, cpu_ticks, ftc_hil
 
 PAPER = str(paths.SCENARIO_DIR / "paper.toml")
 
@@ -43,11 +43,19 @@ def _autopilot_child(harness: subprocess.Popen, timeout_s: float = 20.0) -> int:
     raise AssertionError("ftppc_sitl was not started")
 
 
+def _wait_for_lockstep(child: int, timeout_s: float = 30.0) -> None:
+    """Until the autopilot has computed for a while: it only does so once the lockstep loop runs."""
+    deadline = time.monotonic() + timeout_s
+    while cpu_ticks(child) < 20 and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert cpu_ticks(child) >= 20, "the lockstep loop did not start"
+
+
 def test_autopilot_dies_mid_run(cpp_build_dir: Path, tmp_path: Path) -> None:
     harness = _start_long_run(build_dir(cpp_build_dir), tmp_path / "out")
     try:
         child = _autopilot_child(harness)
-        time.sleep(3.0)                      # well into the lockstep loop
+        _wait_for_lockstep(child)
         assert harness.poll() is None
         os.kill(child, signal.SIGKILL)
         t_kill = time.monotonic()
@@ -68,7 +76,7 @@ def test_autopilot_hangs_mid_run(cpp_build_dir: Path, tmp_path: Path) -> None:
     harness = _start_long_run(build_dir(cpp_build_dir), tmp_path / "out")
     try:
         child = _autopilot_child(harness)
-        time.sleep(3.0)
+        _wait_for_lockstep(child)
         os.kill(child, signal.SIGSTOP)
         t_stop = time.monotonic()
         _, err = harness.communicate(timeout=20)

@@ -67,3 +67,13 @@ def command_name(pid: int) -> str:
             return f.read().strip()
     except OSError:
         return ""
+
+
+def cpu_ticks(pid: int) -> int:
+    """User + system CPU time of pid in clock ticks (0 if it is gone)."""
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            fields = f.read().rsplit(")", 1)[1].split()
+    except OSError:
+        return 0
+    return int(fields[11]) + int(fields[12])
