@@ -38,3 +38,16 @@ target_include_directories(ftppc_shell_mapping_test PRIVATE ${FTPPC_MODULE_DIR})
 target_link_libraries(ftppc_shell_mapping_test PRIVATE ftppc_core GTest::gtest GTest::gtest_main)
 target_compile_options(ftppc_shell_mapping_test PRIVATE -Wall -Wextra -Wshadow -Wdouble-promotion -Werror)
 gtest_discover_tests(ftppc_shell_mapping_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS px4_shell)
+
+# The core inside PX4 is compiled with PX4's flags, which are stricter than the core's own
+# (-Wfloat-equal, -Wlogical-op, -Wcast-align ...). Checked as a test rather than in the
+# default build, so a core change that PX4 would reject fails `make test` with the offending
+# line without stopping everyone's build.
+file(GLOB FTPPC_CORE_SOURCES_FOR_PX4 CONFIGURE_DEPENDS ${FTPPC_CORE_DIR}/*.cpp)
+list(FILTER FTPPC_CORE_SOURCES_FOR_PX4 EXCLUDE REGEX "_test\\.cpp$")
+add_library(ftppc_core_px4_flags_check OBJECT EXCLUDE_FROM_ALL ${FTPPC_CORE_SOURCES_FOR_PX4})
+target_include_directories(ftppc_core_px4_flags_check PRIVATE ${FTPPC_CORE_DIR})
+target_compile_options(ftppc_core_px4_flags_check PRIVATE ${FTPPC_PX4_FLAGS})
+add_test(NAME px4_flags.core_compiles
+         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target ftppc_core_px4_flags_check)
+set_tests_properties(px4_flags.core_compiles PROPERTIES LABELS px4_shell TIMEOUT 600)
