@@ -4,7 +4,7 @@
 //
 // First a 60 s flight is recorded once (the core's reduced model, 250 Hz, pidftppc
 // flying, bank and alpha commands changing, the paper's three surface faults, wind,
-// sensor noise from a fixed seed): identical in every run. Then a fresh stack of
+// estimator-grade noise from a fixed seed): identical in every run. Then a fresh stack of
 // CONTROLLER runs update() over the first STEPS samples. Under callgrind, the
 // difference between two STEPS values divided by their difference is the cost of one
 // update (ftc_hil.bench_core does that). With --time it also prints the best of
@@ -48,14 +48,16 @@ void record()
 	stack.setParams(p);
 	Noise noise;
 	const float alpha_trim = 5.359f * kDegToRad;
-	Vec3f x1{0.01f, alpha_trim - 0.025f, 0.01f}, x2{};
+	Vec3f x1{0.01f, alpha_trim - 0.025f, 0.01f}, x2{};  // the paper's initial errors
 	float chi = 0.f;
 	const Vec3f wind{3.f, -2.f, 0.f};
 	for (int k = 0; k < kRecordSteps; k++) {
 		const float t = static_cast<float>(k) * kDt;
-		// Bank command steps between -20 and 20 deg every 5 s, alpha +-1 deg every 7 s.
-		const float mu_cmd = (static_cast<int>(t / 5.f) % 3 - 1) * 20.f * kDegToRad;
-		const float alpha_cmd = alpha_trim + ((static_cast<int>(t / 7.f) % 2) ? 1.f : -1.f) * kDegToRad;
+		// Bank commands 0, 20, 0, -20 deg changing every 5 s; alpha trim, +1, trim, -1 deg every 7 s.
+		const float bank_deg[4] = {0.f, 20.f, 0.f, -20.f};
+		const float dalpha_deg[4] = {0.f, 1.f, 0.f, -1.f};
+		const float mu_cmd = bank_deg[static_cast<int>(t / 5.f) % 4] * kDegToRad;
+		const float alpha_cmd = alpha_trim + dalpha_deg[static_cast<int>(t / 7.f) % 4] * kDegToRad;
 		g_sp[k] = Setpoint{mu_cmd, alpha_cmd, 0.f, 25.f};
 		for (int i = 0; i < 3; i++) {
 			if (std::fabs(t - 15.f * static_cast<float>(i + 1)) < 0.5f * kDt) {
@@ -64,16 +66,18 @@ void record()
 		}
 		Measurement &m = g_meas[k];
 		stateFromWindAxes(chi, 0.f, x1.x, x1.y, x1.z, 25.f, wind, m.q_body_to_ned, m.vel_ned_mps);
-		const float n_att = 0.002f;
+		// Estimator-grade noise: attitude about 0.03 deg, gyro 0.002 rad/s, velocity-derived
+		// acceleration 0.05 m/s^2 (uniform bounds); larger than the 0.17 deg sideslip bound it is not.
+		const float n_att = 0.00025f;
 		m.q_body_to_ned = (m.q_body_to_ned * Quatf{1.f, n_att * noise.next(), n_att * noise.next(), n_att * noise.next()}).normalized();
-		m.rates_body_radps = x2 + Vec3f{noise.next(), noise.next(), noise.next()} * 0.005f;
+		m.rates_body_radps = x2 + Vec3f{noise.next(), noise.next(), noise.next()} * 0.002f;
 		m.wind_ned_mps = wind;
 		m.airspeed_mps = 25.f + 0.2f * noise.next();
 		m.air_density_kgpm3 = 1.2682f;
 		// Coordinated-turn acceleration of the level flight: chi' = g tan(mu) / V.
 		const float chi_dot = 9.81f * std::tan(x1.x) / 25.f;
 		const Vec3f v_air = m.vel_ned_mps - wind;
-		m.accel_ned_mps2 = Vec3f{-v_air.y, v_air.x, 0.f} * chi_dot + Vec3f{noise.next(), noise.next(), noise.next()} * 0.1f;
+		m.accel_ned_mps2 = Vec3f{-v_air.y, v_air.x, 0.f} * chi_dot + Vec3f{noise.next(), noise.next(), noise.next()} * 0.05f;
 		StackOutput out;
 		stack.update(m, g_sp[k], kDt, out);
 		Vec3f applied;

@@ -6,8 +6,11 @@ file(GLOB FTPPC_CORE_SOURCES CONFIGURE_DEPENDS ${FTPPC_CORE_DIR}/*.cpp)
 list(FILTER FTPPC_CORE_SOURCES EXCLUDE REGEX "_test\\.cpp$")
 file(GLOB FTPPC_CORE_TESTS CONFIGURE_DEPENDS ${FTPPC_CORE_DIR}/*_test.cpp)
 
-# What the core promises: C++17, float, no exceptions, no RTTI, no warnings.
-set(FTPPC_CORE_WARNINGS -Wall -Wextra -Wpedantic -Wdouble-promotion -Wshadow -Werror)
+# What the core promises: C++17, float, no exceptions, no RTTI, no warnings, also under
+# PX4's own warning set (px4_standin.cmake compiles it with PX4's exact flags as a test).
+set(FTPPC_CORE_WARNINGS -Wall -Wextra -Wpedantic -Wdouble-promotion -Wshadow -Werror
+    -Wfloat-equal -Wlogical-op -Wcast-align -Wpointer-arith -Winit-self -Wformat-security
+    -Wuninitialized -Wunknown-pragmas -Warray-bounds)
 
 add_library(ftppc_core STATIC ${FTPPC_CORE_SOURCES})
 target_include_directories(ftppc_core PUBLIC ${FTPPC_CORE_DIR})

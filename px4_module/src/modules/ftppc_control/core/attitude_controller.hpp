@@ -20,7 +20,8 @@ struct ControlInput {
 	Vec3f x1_dot_radps;         // f1 + g1 x2
 	ReferenceOutput ref;        // x1d, x1d', x1d''
 	PpfEnvelope env;            // eps(t) and its derivatives
-	PpfTransform tr;            // transform of x1 - x1d
+	PpfTransform tr;            // bound check of x1 - x1d (v, ratio, flags; s and xi are the
+	                            // controller's to compute, PrescribedPerformance::transform)
 	const AirframeModel *model{nullptr};
 	const PrescribedPerformance *ppf{nullptr};  // kl, ku, clamp margin (for a controller's own envelope)
 	float limit_rad{0.436f};    // surface saturation

@@ -23,6 +23,7 @@ void PidErrorFilter::integrate(const Vec3f &s, float dt_s, const bool hold[3])
 void AdaptiveLaw::reset()
 {
 	_updates_since_flush = 0;
+	_col_sq[0] = _col_sq[1] = _col_sq[2] = 0.f;
 	for (int i = 0; i < 3; i++) {
 		for (int j = 0; j < kRbfMaxNodes; j++) { _w[i][j] = 0.f; }
 	}
@@ -31,47 +32,61 @@ void AdaptiveLaw::reset()
 
 Vec3f AdaptiveLaw::scaleAndOutput(const Vec3f &ratio, const float phi[kRbfMaxNodes], int nodes)
 {
-	float o[3] = {0.f, 0.f, 0.f};
+	float o[3];
 	for (int i = 0; i < 3; i++) {
 		const float r = ratio(i);
-		for (int j = 0; j < nodes; j++) {
-			_w[i][j] *= r;
-			o[i] += _w[i][j] * phi[j];
+		float *w = _w[i];
+		for (int j = 0; j < nodes; j++) { w[j] *= r; }
+		// Four partial sums in a fixed order: the same result on every compiler, SIMD-friendly.
+		float a0 = 0.f, a1 = 0.f, a2 = 0.f, a3 = 0.f;
+		int j = 0;
+		for (; j + 4 <= nodes; j += 4) {
+			a0 += w[j] * phi[j];
+			a1 += w[j + 1] * phi[j + 1];
+			a2 += w[j + 2] * phi[j + 2];
+			a3 += w[j + 3] * phi[j + 3];
 		}
+		for (; j < nodes; j++) { a0 += w[j] * phi[j]; }
+		o[i] = (a0 + a1) + (a2 + a3);
+		_col_sq[i] *= r * r;
 	}
 	return {o[0], o[1], o[2]};
 }
 
 float AdaptiveLaw::update(float dt_s, float k6, float k7, const float phi[kRbfMaxNodes], int nodes,
-			  const Vec3f &k5y_plus_e)
+			  const Vec3f &k5y_plus_e, const Vec3f &nn_out)
 {
 	// Forward Euler of W' = k6 (phi g^T - k7 W): W <- W (1 - k6 k7 dt) + k6 dt phi g^T.
 	const float decay = 1.f - k6 * k7 * dt_s;
-	float sum = 0.f;
+	float phi_sq = 0.f;
+	for (int j = 0; j < nodes; j++) { phi_sq += phi[j] * phi[j]; }
 	for (int i = 0; i < 3; i++) {
 		const float g = k5y_plus_e(i) * (k6 * dt_s);
-		for (int j = 0; j < nodes; j++) {
-			_w[i][j] = _w[i][j] * decay + phi[j] * g;
-			sum += _w[i][j] * _w[i][j];
-		}
+		for (int j = 0; j < nodes; j++) { _w[i][j] = _w[i][j] * decay + phi[j] * g; }
+		const float c = decay * decay * _col_sq[i] + 2.f * decay * g * nn_out(i) + g * g * phi_sq;
+		_col_sq[i] = c > 0.f ? c : 0.f;
 	}
 	// The sigma term shrinks unexcited weights geometrically: flush them now and then, long
 	// before they turn denormal (slow on x86, and nothing at float precision anyway).
 	if (++_updates_since_flush >= kFlushEvery) {
 		_updates_since_flush = 0;
 		for (int i = 0; i < 3; i++) {
+			float c = 0.f;
 			for (int j = 0; j < nodes; j++) {
 				if (std::fabs(_w[i][j]) < kWeightFlush) { _w[i][j] = 0.f; }
+				c += _w[i][j] * _w[i][j];
 			}
+			_col_sq[i] = c;
 		}
 	}
-	return std::sqrt(sum);
+	return std::sqrt(_col_sq[0] + _col_sq[1] + _col_sq[2]);
 }
 
 void AdaptiveLaw::scaleColumns(const Vec3f &ratio, int nodes)
 {
 	for (int i = 0; i < 3; i++) {
 		for (int j = 0; j < nodes; j++) { _w[i][j] *= ratio(i); }
+		_col_sq[i] *= ratio(i) * ratio(i);
 	}
 }
 

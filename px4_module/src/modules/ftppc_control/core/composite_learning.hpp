@@ -75,8 +75,12 @@ public:
 	Vec3f output(const float phi[kRbfMaxNodes], int nodes) const;  // W^T phi
 	// Column i *= ratio_i, then W^T phi, in one pass over W.
 	Vec3f scaleAndOutput(const Vec3f &ratio, const float phi[kRbfMaxNodes], int nodes);
-	// One Euler step; returns the Frobenius norm of the new W^ (same pass).
-	float update(float dt_s, float k6, float k7, const float phi[kRbfMaxNodes], int nodes, const Vec3f &k5y_plus_e);
+	// One Euler step; nn_out = W^T phi of the W^ being updated. Returns the Frobenius norm of
+	// the new W^, kept by the identity |decay w + g phi|^2 = decay^2 |w|^2 + 2 decay g (w.phi)
+	// + g^2 |phi|^2 per column (so the weight loop has no reduction), resynchronised exactly
+	// at every flush pass.
+	float update(float dt_s, float k6, float k7, const float phi[kRbfMaxNodes], int nodes, const Vec3f &k5y_plus_e,
+		     const Vec3f &nn_out);
 	void scaleColumns(const Vec3f &ratio, int nodes);
 	float frobeniusNorm(int nodes) const;
 	float weight(int j, int i) const { return _w[i][j]; }
@@ -86,6 +90,7 @@ private:
 	float _w[3][kRbfMaxNodes]{};
 	static constexpr int kFlushEvery = 64;  // about 2000 steps pass before a weight could go denormal
 	int _updates_since_flush{0};
+	float _col_sq[3]{0.f, 0.f, 0.f};
 };
 
 }  // namespace ftppc

@@ -79,7 +79,8 @@ TEST(AdaptiveLaw, WeightsStayBounded)
 		// Adversarial: the sign of g follows the weights so they are pushed outward.
 		const float sgn = w.weight(0, 0) >= 0.f ? 1.f : -1.f;
 		const Vec3f g{sgn * big_g, -big_g * u01(rng), big_g * (2.f * u01(rng) - 1.f)};
-		w.update(dt, k6, k7, phi, n, g);
+		const float norm = w.update(dt, k6, k7, phi, n, g, w.output(phi, n));
+		EXPECT_NEAR(norm, w.frobeniusNorm(n), 1e-3f * w.frobeniusNorm(n) + 1e-6f);  // the running norm
 		for (int j = 0; j < n; j++) {
 			for (int i = 0; i < 3; i++) { max_w = std::fmax(max_w, std::fabs(w.weight(j, i))); }
 		}
@@ -90,7 +91,7 @@ TEST(AdaptiveLaw, WeightsStayBounded)
 	// With no excitation the weights decay at k6 k7.
 	for (int j = 0; j < n; j++) { phi[j] = 0.f; }
 	const float before = w.frobeniusNorm(n);
-	for (int k = 0; k < 250; k++) { w.update(dt, k6, k7, phi, n, Vec3f{}); }
+	for (int k = 0; k < 250; k++) { w.update(dt, k6, k7, phi, n, Vec3f{}, w.output(phi, n)); }
 	EXPECT_NEAR(w.frobeniusNorm(n) / before, std::pow(1.f - k6 * k7 * dt, 250.f), 1e-4f);
 	EXPECT_NEAR(w.frobeniusNorm(n) / before, std::exp(-k6 * k7 * 1.f), 0.01f);
 }

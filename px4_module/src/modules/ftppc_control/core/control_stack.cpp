@@ -57,7 +57,7 @@ void ControlStack::setParams(const StackParams &p)
 	// the airspeed hold and the shaper keep their state, a controller restarts (its
 	// learning, integrators, filters) only when one of its own inputs changed.
 	const bool shared = !same(p.airframe, old.airframe) || !same(p.ppf, old.ppf)
-			    || p.surface_limit_deg != old.surface_limit_deg;
+			    || !same(p.surface_limit_deg, old.surface_limit_deg);
 	_speed.setParams(p.speed);
 	_shaper.setOmega(p.ref_omega_radps);
 	if (shared || !same(p.pid, old.pid) || !same(p.bsc, old.bsc) || !same(p.cascade, old.cascade)) {
@@ -142,7 +142,7 @@ void ControlStack::update(const Measurement &m, const Setpoint &sp, float dt_s, 
 
 	// Wind-axes attitude; below the minimum airspeed keep the last valid angles.
 	WindAxesAttitude wa;
-	_attitude_valid = windAxesFromState(m.q_body_to_ned, m.vel_ned_mps, m.wind_ned_mps, wa);
+	_attitude_valid = windAxesFromState(m.q_body_to_ned, m.vel_ned_mps, m.wind_ned_mps, wa, false);
 	if (_attitude_valid) { _wind_axes = wa; }
 
 	FlightState fs;
@@ -167,9 +167,14 @@ void ControlStack::update(const Measurement &m, const Setpoint &sp, float dt_s, 
 	in.g2 = _model.g2(fs);
 	in.x1_dot_radps = in.f1 + in.g1 * fs.x2_radps;
 	_shaper.update(command, dt, in.ref);
-	_ppf.envelope(_time_s, in.env);
+	if (first) {
+		_ppf.restartDecay();
+	} else {
+		_ppf.advanceDecay(dt);
+	}
+	_ppf.envelopeFromDecay(in.env);  // = envelope(time_s), one exp per loop rate
 	const Vec3f error = fs.x1_rad - in.ref.x1d_rad;
-	_ppf.transform(error, in.env, in.tr);
+	_ppf.check(error, in.env, in.tr);  // pidftppc runs the full transform itself
 	in.model = &_model;
 	in.ppf = &_ppf;
 	in.limit_rad = _limit_rad;

@@ -118,7 +118,12 @@ struct Mat3f {
 	bool inverse(Mat3f &out) const
 	{
 		float scale = 0.f;
-		for (int i = 0; i < 3; i++) { for (int j = 0; j < 3; j++) { scale = std::fmax(scale, std::fabs(m[i][j])); } }
+		for (int i = 0; i < 3; i++) {
+			for (int j = 0; j < 3; j++) {
+				const float a = std::fabs(m[i][j]);
+				scale = a > scale ? a : scale;
+			}
+		}
 		const float det = determinant();
 		if (!(scale > 0.f) || !std::isfinite(det) || std::fabs(det) <= 1e-12f * scale * scale * scale) {
 			return false;

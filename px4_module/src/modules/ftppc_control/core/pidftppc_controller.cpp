@@ -23,6 +23,7 @@ PidftppcConfig PidftppcConfig::literal(const PidftppcParams &g)
 void PidftppcController::setConfig(const PidftppcConfig &c)
 {
 	_c = c;
+	_decay_dt = -1.f;
 	_net.configure(c.gains.nn_nodes, c.gains.nn_width);
 	_filter.setGains(c.gains.k1, c.gains.k2);
 	_started = false;
@@ -64,11 +65,15 @@ void PidftppcController::update(const ControlInput &in, ControlOutput &out)
 	// (and with it the transform's feedback) survives an excursion past the prescribed bound.
 	PpfEnvelope env_own;
 	PpfTransform tr_own;
-	const bool recover = g.recovery_rate_per_s > 0.f && in.ppf != nullptr;
-	if (recover) {
+	bool recover = false;
+	if (g.recovery_rate_per_s > 0.f && in.ppf != nullptr) {
 		const PpfConfig &pc = in.ppf->config();
 		const float rho = g.recovery_rate_per_s;
-		const float decay = std::exp(-rho * in.dt_s);
+		if (std::fabs(in.dt_s - _decay_dt) > 1e-9f) {  // exp once per loop rate, not per step
+			_decay_dt = in.dt_s;
+			_decay = std::exp(-rho * in.dt_s);
+		}
+		const float decay = _decay;
 		for (int i = 0; i < 3; i++) {
 			const float prev = (_started && !in.first) ? _scale(i) : 1.f;
 			float sc = 1.f + (prev - 1.f) * decay;
@@ -78,18 +83,24 @@ void PidftppcController::update(const ControlInput &in, ControlOutput &out)
 			const float sc_dot = (_started && !in.first) ? (sc - prev) / in.dt_s : 0.f;
 			const float sc_ddot = need > sc - 1e-6f ? 0.f : rho * rho * (sc - 1.f);
 			_scale(i) = sc;
+			recover = recover || sc > 1.f || std::fabs(sc_dot) > 0.f;  // sc >= 1 always
 			env_own.eps(i) = in.env.eps(i) * sc;
 			env_own.eps_dot(i) = in.env.eps_dot(i) * sc + in.env.eps(i) * sc_dot;
 			env_own.eps_ddot(i) = in.env.eps_ddot(i) * sc + 2.f * in.env.eps_dot(i) * sc_dot + in.env.eps(i) * sc_ddot;
 			env_own.lower_rad(i) = -pc.kl(i) * env_own.eps(i);
 			env_own.upper_rad(i) = pc.ku(i) * env_own.eps(i);
 		}
-		in.ppf->transform(error, env_own, tr_own);
 	} else {
 		_scale = Vec3f{1.f, 1.f, 1.f};
 	}
+	// Inside 0.9 of every bound the envelope is the prescribed one.
 	const PpfEnvelope &env = recover ? env_own : in.env;
-	const PpfTransform &tr = recover ? tr_own : in.tr;
+	if (in.ppf != nullptr) {
+		in.ppf->transform(error, env, tr_own);
+	} else {
+		tr_own = in.tr;  // a caller without a PrescribedPerformance supplies the transform
+	}
+	const PpfTransform &tr = tr_own;
 	const Vec3f &s = tr.s;
 	const Vec3f &xi = tr.xi;
 	// s' = xi (x~' - x~ eps'/eps)   (eq. 24)
@@ -150,12 +161,12 @@ void PidftppcController::update(const ControlInput &in, ControlOutput &out)
 
 	_predictor.update(in.dt_s, g.k3, nn, d_hat, known, y);
 	_observer.update(in.dt_s, g.k4, g.k5, nn, known, e, y);
-	const float w_norm = _w.update(in.dt_s, g.k6, g.k7, phi, n, y * g.k5 + e);
+	const float w_norm = _w.update(in.dt_s, g.k6, g.k7, phi, n, y * g.k5 + e, nn);
 
 	// Per-axis anti-windup (control-law.md 4.4): hold Int(s_i) while a saturated surface j
 	// carries more than the set share of axis i's pseudo-control.
 	bool hold[3] = {false, false, false};
-	if (!_status.inverse_failed) {
+	if (!_status.inverse_failed && (sat[0] || sat[1] || sat[2])) {
 		for (int i = 0; i < 3; i++) {
 			for (int j = 0; j < 3; j++) {
 				if (sat[j] && std::fabs(b_inv(j, i) * b(i, j)) > g.antiwindup_share) { hold[i] = true; }

@@ -60,6 +60,8 @@ private:
 	Vec3f _xi_prev;
 	Vec3f _u_last;
 	Vec3f _scale{1.f, 1.f, 1.f};
+	float _decay_dt{-1.f};
+	float _decay{1.f};
 	bool _started{false};
 	PidftppcStatus _status{};
 };

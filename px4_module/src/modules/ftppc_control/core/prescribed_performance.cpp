@@ -2,19 +2,37 @@
 
 namespace ftppc {
 
+void PrescribedPerformance::fill(int i, float decay, PpfEnvelope &out) const
+{
+	const float eta = _c.eta_per_s(i);
+	const float span = _c.eps0_rad(i) - _c.epsinf_rad(i);
+	out.eps(i) = span * decay + _c.epsinf_rad(i);
+	out.eps_dot(i) = -eta * span * decay;
+	out.eps_ddot(i) = eta * eta * span * decay;
+	out.lower_rad(i) = -_c.kl(i) * out.eps(i);
+	out.upper_rad(i) = _c.ku(i) * out.eps(i);
+}
+
 void PrescribedPerformance::envelope(float t_s, PpfEnvelope &out) const
 {
 	const float t = t_s > 0.f ? t_s : 0.f;
-	for (int i = 0; i < 3; i++) {
-		const float eta = _c.eta_per_s(i);
-		const float span = _c.eps0_rad(i) - _c.epsinf_rad(i);
-		const float decay = std::exp(-eta * t);
-		out.eps(i) = span * decay + _c.epsinf_rad(i);
-		out.eps_dot(i) = -eta * span * decay;
-		out.eps_ddot(i) = eta * eta * span * decay;
-		out.lower_rad(i) = -_c.kl(i) * out.eps(i);
-		out.upper_rad(i) = _c.ku(i) * out.eps(i);
+	for (int i = 0; i < 3; i++) { fill(i, std::exp(-_c.eta_per_s(i) * t), out); }
+}
+
+void PrescribedPerformance::restartDecay() { _decay = Vec3f{1.f, 1.f, 1.f}; }
+
+void PrescribedPerformance::advanceDecay(float dt_s)
+{
+	if (std::fabs(dt_s - _step_dt) > 1e-9f) {
+		_step_dt = dt_s;
+		for (int i = 0; i < 3; i++) { _step_factor(i) = std::exp(-_c.eta_per_s(i) * dt_s); }
 	}
+	_decay = _decay.emult(_step_factor);
+}
+
+void PrescribedPerformance::envelopeFromDecay(PpfEnvelope &out) const
+{
+	for (int i = 0; i < 3; i++) { fill(i, _decay(i), out); }
 }
 
 bool PrescribedPerformance::transformAxis(float error, float eps, float kl, float ku, float delta,
@@ -45,6 +63,25 @@ float PrescribedPerformance::lambda(float s, float kl, float ku)
 	const float ep = std::exp(s + sigma);
 	const float em = std::exp(-(s + sigma));
 	return (ku * ep - kl * em) / (ep + em);
+}
+
+void PrescribedPerformance::check(const Vec3f &error_rad, const PpfEnvelope &env, PpfTransform &out) const
+{
+	for (int i = 0; i < 3; i++) {
+		const float eps_safe = env.eps(i) > 1e-9f ? env.eps(i) : 1e-9f;
+		const float v_raw = error_rad(i) / eps_safe;
+		const float v_lo = -_c.kl(i) * (1.f - _c.clamp_delta);
+		const float v_hi = _c.ku(i) * (1.f - _c.clamp_delta);
+		const bool clamped = !(v_raw > v_lo) || !(v_raw < v_hi);
+		out.v(i) = !(v_raw > v_lo) ? v_lo : (!(v_raw < v_hi) ? v_hi : v_raw);
+		out.s(i) = 0.f;
+		out.xi(i) = 0.f;
+		out.dxi_dv(i) = 0.f;
+		const float bound = error_rad(i) >= 0.f ? env.upper_rad(i) : -env.lower_rad(i);
+		const float r = std::fabs(error_rad(i)) / (bound > 1e-9f ? bound : 1e-9f);
+		out.ratio(i) = std::isfinite(r) ? r : 1e9f;
+		out.bound_reached[i] = clamped;
+	}
 }
 
 void PrescribedPerformance::transform(const Vec3f &error_rad, const PpfEnvelope &env, PpfTransform &out) const

@@ -36,12 +36,20 @@ struct PpfTransform {
 
 class PrescribedPerformance {
 public:
-	void setConfig(const PpfConfig &c) { _c = c; }
+	void setConfig(const PpfConfig &c) { _c = c; _step_dt = -1.f; }
 	const PpfConfig &config() const { return _c; }
 
 	void envelope(float t_s, PpfEnvelope &out) const;
+	// The same from a running decay exp(-eta t): restart() at t = 0, then advance(dt) per step
+	// (one exp per axis per loop rate instead of per step).
+	void restartDecay();
+	void advanceDecay(float dt_s);
+	void envelopeFromDecay(PpfEnvelope &out) const;
 	// Transform the tracking error x1 - x1d at envelope env. Always finite.
 	void transform(const Vec3f &error_rad, const PpfEnvelope &env, PpfTransform &out) const;
+	// Only v (clamped), ratio and bound_reached, no logarithms (s, xi, dxi_dv set to 0):
+	// what the logs and the judge need from every controller.
+	void check(const Vec3f &error_rad, const PpfEnvelope &env, PpfTransform &out) const;
 
 	// One axis, exposed for the unit tests. Returns true if the clamp was active.
 	static bool transformAxis(float error, float eps, float kl, float ku, float delta,
@@ -50,7 +58,12 @@ public:
 	static float lambda(float s, float kl, float ku);
 
 private:
+	void fill(int i, float decay, PpfEnvelope &out) const;
+
 	PpfConfig _c{};
+	Vec3f _decay{1.f, 1.f, 1.f};
+	Vec3f _step_factor{1.f, 1.f, 1.f};
+	float _step_dt{-1.f};
 };
 
 }  // namespace ftppc

@@ -52,8 +52,10 @@ void RbfNetwork::evaluate(const float z[kRbfInputs], float phi[kRbfMaxNodes]) co
 	// D_j = E_(j+1) - E_j = (2 dc sum - n dc (2 c_j + dc)) / w^2, and D_(j+1) - D_j = ln q.
 	auto step = [&](int j) { return (2.f * _dc * sum - n_in * _dc * (2.f * _centre[j] + _dc)) * _inv_w2; };
 	constexpr float kTiny = 1e-20f;  // below this a node is zero (and no denormals are made)
+	// exp(D_jp) walks up; exp(-D_(jp-1)) = q / exp(D_jp) walks down (one exp for both).
+	const float up = expClipped(step(jp));
 	if (jp + 1 < _nodes) {
-		float ratio = expClipped(step(jp));
+		float ratio = up;
 		float v = phi[jp];
 		for (int j = jp + 1; j < _nodes; j++) {
 			v *= ratio;
@@ -63,7 +65,7 @@ void RbfNetwork::evaluate(const float z[kRbfInputs], float phi[kRbfMaxNodes]) co
 		}
 	}
 	if (jp > 0) {
-		float ratio = expClipped(-step(jp - 1));
+		float ratio = up > 1e-30f ? _q / up : expClipped(-step(jp - 1));
 		float v = phi[jp];
 		for (int j = jp - 1; j >= 0; j--) {
 			v *= ratio;

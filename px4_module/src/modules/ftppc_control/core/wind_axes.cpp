@@ -10,7 +10,7 @@ Mat3f bodyFromWind(float alpha_rad, float beta_rad)
 }
 
 bool windAxesFromState(const Quatf &q_body_to_ned, const Vec3f &vel_ned_mps, const Vec3f &wind_ned_mps,
-		       WindAxesAttitude &out)
+		       WindAxesAttitude &out, bool with_heading)
 {
 	const Vec3f v_air = vel_ned_mps - wind_ned_mps;
 	const float speed = v_air.norm();
@@ -30,7 +30,7 @@ bool windAxesFromState(const Quatf &q_body_to_ned, const Vec3f &vel_ned_mps, con
 	const Mat3f r_wn = r_bw.transpose() * r_bn;
 	out.alpha_rad = alpha;
 	out.beta_rad = beta;
-	out.chi_rad = std::atan2(r_wn(0, 1), r_wn(0, 0));
+	out.chi_rad = with_heading ? std::atan2(r_wn(0, 1), r_wn(0, 0)) : 0.f;
 	out.gamma_rad = -std::asin(clampf(r_wn(0, 2), -1.f, 1.f));
 	out.mu_rad = std::atan2(r_wn(1, 2), r_wn(2, 2));
 	out.airspeed_mps = speed;

@@ -26,8 +26,9 @@ Mat3f bodyFromWind(float alpha_rad, float beta_rad);
 
 // Returns false (out untouched) if the air-relative speed is below kMinAirspeedForAnglesMps
 // or an input is not finite.
+// with_heading = false leaves chi_rad at 0 (the control law never needs it; saves an atan2).
 bool windAxesFromState(const Quatf &q_body_to_ned, const Vec3f &vel_ned_mps, const Vec3f &wind_ned_mps,
-		       WindAxesAttitude &out);
+		       WindAxesAttitude &out, bool with_heading = true);
 
 // chi' and gamma' from the air-relative velocity and acceleration in NED. Returns false
 // (outputs zero) when the horizontal speed is too small for chi to be defined.
