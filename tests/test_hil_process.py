@@ -21,7 +21,7 @@ def test_no_autopilot_ever_connects(cpp_build_dir: Path, tmp_path: Path) -> None
                  "--connect-timeout-s", "1.5"], tmp_path / "out", build_dir(cpp_build_dir), timeout_s=30)
     assert r.code == 3, (r.stdout, r.stderr)
     assert time.monotonic() - t0 < 10.0
-    assert "no autopilot" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+    assert "did not connect" in r.stderr and len(r.stderr.strip().splitlines()) == 1
     assert not (tmp_path / "out").exists()
 
 

@@ -52,9 +52,13 @@ def test_run_over_a_serial_port(cpp_build_dir: Path, tmp_path: Path) -> None:
         r = ftc_hil(["run", str(paths.SCENARIO_DIR / "paper.toml"), "--no-spawn", "--serial", os.ttyname(slave),
                      "--gcs-port", str(gcs_port), "--no-figures", "--set", "scenario.duration_s=4", "--set", "fault=[]"],
                     tmp_path / "out", build_dir(cpp_build_dir), timeout_s=60)
-        assert r.code == 0, (r.stdout, r.stderr)
+        # Carried out and judged. Not asserted to pass: an external autopilot's controller already
+        # runs while the plant is held during set-up (held_steps_before_run, a wall-time-dependent
+        # count), so its start differs from the spawned lockstep runs.
+        assert r.code in (0, 1), (r.stdout, r.stderr)
         s = r.summary()
         assert s["steps"] == 1000 and s["reference_source"] == "autopilot FTPPC_STATUS x1d"
+        assert s["unanswered_steps"] == 0 and s["held_steps_before_run"] > 0
     finally:
         stop.set()
         board.terminate()

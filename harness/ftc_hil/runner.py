@@ -16,6 +16,7 @@ import math
 import os
 import struct
 import sys
+import threading
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -159,11 +160,14 @@ class _Lockstep:
         dt_s = 1.0 / scenario.run.controller_rate_hz
         self.dt_us = int(round(dt_s * 1e6))
         self.gps_every = max(1, int(round(scenario.run.controller_rate_hz / scenario.run.gps_rate_hz)))
+        self.sent_steps = 0
 
     def frames(self, k: int, st: Any, cmd: tuple[float, float, float, float]) -> bytes:
+        """Step k's frames; time_usec counts every step sent (held steps included, see _HoldFeeder)."""
         sp, enc, sensors = self.specs, self.enc, self.sensors
+        self.sent_steps += 1
         # time_usec starts at one step, not zero: PX4 treats a zero timestamp as "no data".
-        t_us = (k + 1) * self.dt_us
+        t_us = self.sent_steps * self.dt_us
         parts = [
             enc.frame(sp.hil_state_quaternion, t_us, *sensors.hil_state_quaternion_fields(st)),
             enc.frame(sp.reference, t_us, cmd[0], cmd[1], cmd[2], cmd[3]),
@@ -209,9 +213,37 @@ class _Flight:
     surfaces_after_rad: tuple[float, float, float]
 
 
-def _fly(scenario: Scenario, plant: Any, link: Any, gcs: Any, lock: _Lockstep,
+class _Silence:
+    """Consecutive unanswered steps of an external autopilot, bounded in wall time."""
+
+    ANSWER_WAIT_S = 0.2   # per step; only a step the autopilot really skips costs this
+
+    def __init__(self, limit_s: float) -> None:
+        self.limit_s = limit_s
+        self.since: float | None = None
+        self.unanswered = 0
+
+
+def _lenient_exchange(link: Any, outgoing: bytes, time_usec: int,
+                      silence: _Silence) -> tuple[bytes | None, bytes | None]:
+    """External autopilots (PX4) may skip an answer: the previous controls stay, the plant goes on."""
+    from ftc_hil.sim_link import LinkError
+
+    status, actuators = link.offer(outgoing, time_usec, silence.ANSWER_WAIT_S)
+    if actuators is not None:
+        silence.since = None
+        return status, actuators
+    silence.unanswered += 1
+    now = time.monotonic()
+    silence.since = silence.since or now
+    if now - silence.since > silence.limit_s:
+        raise LinkError(f"no HIL_ACTUATOR_CONTROLS from the autopilot for {silence.limit_s:g} s")
+    return status, None
+
+
+def _fly(scenario: Scenario, plant: Any, link: Any, inject: Callable[[Any, Any, Any], None], lock: _Lockstep,
          commands: list[tuple[float, float, float, float]], lost_reason: Callable[[], str],
-         progress: bool) -> _Flight:
+         progress: bool, strict: bool, silence: _Silence) -> _Flight:
     from ftc_hil.gcs import GcsError
     from ftc_hil.sim_link import LinkError
 
@@ -234,21 +266,26 @@ def _fly(scenario: Scenario, plant: Any, link: Any, gcs: Any, lock: _Lockstep,
     k = 0
     try:
         for k in range(n):
-            faults_now = fault_steps.get(k)
-            if faults_now:
-                # Simulated time is held here until each COMMAND_ACK: the fault acts from this step on.
-                for f in faults_now:
-                    gcs.inject(f)
             st = plant.state()
             reason = _diverged(st)
             if reason is not None:
                 end_reason = reason
                 break
-            status_payload, actuators = link.exchange(lock.frames(k, st, commands[k]))
+            faults_now = fault_steps.get(k)
+            if faults_now:
+                # The plant waits here until each COMMAND_ACK: the fault acts from this step on.
+                for f in faults_now:
+                    inject(f, st, commands[k])
+            if strict:
+                status_payload, actuators = link.exchange(lock.frames(k, st, commands[k]))
+            else:
+                frames = lock.frames(k, st, commands[k])
+                status_payload, actuators = _lenient_exchange(link, frames, lock.sent_steps * lock.dt_us, silence)
             raw_plant.append(_plant_row(st))
             status.append(status_payload)
-            c = act(actuators)  # time_usec, flags, controls[16], mode
-            plant.set_controls(c[2], c[3], c[4], c[5])
+            if actuators is not None:
+                c = act(actuators)  # time_usec, flags, controls[16], mode
+                plant.set_controls(c[2], c[3], c[4], c[5])
             plant.step(sub)
             if bar is not None and (k & 255) == 255:
                 bar.update(k + 1 - bar.n)
@@ -304,10 +341,55 @@ def _write_outputs(out_dir: Path, scenario: Scenario, columns: dict[str, np.ndar
     os.replace(tmp, out_dir / "summary.json")
 
 
+class _HoldFeeder:
+    """Keeps an external autopilot's clock running while the harness waits on MAVLink.
+
+    PX4 in lockstep runs its MAVLink threads on simulated time: with no HIL_SENSOR it never sends
+    a heartbeat, answers a PARAM_SET or ACKs a command. While the harness waits for such an answer
+    it keeps sending the plant's current state (the plant held, not stepped) with time advancing,
+    at most at HOLD_RATE_FACTOR x real time. ftppc_sitl answers on wall time, so spawned runs never
+    need this (and stay deterministic).
+    """
+
+    HOLD_RATE_FACTOR = 10.0
+
+    def __init__(self, link: Any, lock: _Lockstep, state: Any, command: tuple[float, float, float, float]) -> None:
+        self._link, self._lock, self._state, self._command = link, lock, state, command
+        self._stop = threading.Event()
+        self._error: BaseException | None = None
+        self._thread = threading.Thread(target=self._feed, name="hold-feeder", daemon=True)
+        self.held_steps = 0
+
+    def _feed(self) -> None:
+        pace_s = self._lock.dt_us * 1e-6 / self.HOLD_RATE_FACTOR
+        try:
+            while not self._stop.is_set():
+                t0 = time.monotonic()
+                frames = self._lock.frames(self.held_steps, self._state, self._command)
+                self._link.offer(frames, self._lock.sent_steps * self._lock.dt_us, pace_s)
+                self.held_steps += 1
+                left = pace_s - (time.monotonic() - t0)
+                if left > 0:
+                    self._stop.wait(left)
+        except BaseException as err:  # handed to the main thread in __exit__
+            self._error = err
+
+    def __enter__(self) -> "_HoldFeeder":
+        self._thread.start()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self._stop.set()
+        self._thread.join(5.0)
+        if self._error is not None and exc[0] is None:
+            raise self._error
+
+
 class _Session:
     """The links and the autopilot for one run; close() releases all of them, on every exit path."""
 
-    def __init__(self, scenario: Scenario, options: RunOptions, lock: _Lockstep) -> None:
+    def __init__(self, scenario: Scenario, options: RunOptions, lock: _Lockstep, initial_state: Any,
+                 initial_command: tuple[float, float, float, float]) -> None:
         from ftc_hil.autopilot_process import AutopilotError, AutopilotProcess, find_binary, free_udp_port
         from ftc_hil.gcs import Gcs, GcsConfig, GcsError
         from ftc_hil.sim_link import LinkError, SerialTransport, SimLink, TcpServerTransport
@@ -315,6 +397,8 @@ class _Session:
         self.transport: Any = None
         self.autopilot: AutopilotProcess | None = None
         self.gcs: Gcs | None = None
+        self._lock = lock
+        self.spawned = options.spawn
         try:
             if options.serial_device is not None:
                 if options.spawn:
@@ -322,6 +406,7 @@ class _Session:
                 self.transport = SerialTransport(options.serial_device, options.serial_baud)
             else:
                 self.transport = TcpServerTransport("127.0.0.1" if options.spawn else "0.0.0.0", options.sim_port)
+            self.link = SimLink(self.transport, lock.specs, options.step_timeout_s)
             gcs_port = options.gcs_port or free_udp_port()
             url = options.gcs_url or f"udpin://{'127.0.0.1' if options.spawn else '0.0.0.0'}:{gcs_port}"
             self.gcs = Gcs(GcsConfig(url, options.connect_timeout_s))
@@ -332,10 +417,16 @@ class _Session:
                                                   scenario.run.controller, options.connect_timeout_s,
                                                   max(10.0, options.step_timeout_s))
                 self.autopilot.start()
-            self.gcs.wait_autopilot()
-            _configure_autopilot(scenario, self.gcs)
-            if isinstance(self.transport, TcpServerTransport):
+                self.gcs.wait_autopilot()
+                _configure_autopilot(scenario, self.gcs)
                 self.transport.accept(options.connect_timeout_s, self.alive)
+            else:
+                # An external autopilot (PX4 SITL) connects first and boots on simulated time.
+                if isinstance(self.transport, TcpServerTransport):
+                    self.transport.accept(options.connect_timeout_s, self.alive)
+                with _HoldFeeder(self.link, lock, initial_state, initial_command):
+                    self.gcs.wait_autopilot()
+                    _configure_autopilot(scenario, self.gcs)
         except (LinkError, GcsError, AutopilotError) as err:
             why = ""
             if self.autopilot is not None and not self.autopilot.alive():
@@ -345,7 +436,15 @@ class _Session:
         except BaseException:
             self.close()
             raise
-        self.link = SimLink(self.transport, lock.specs, options.step_timeout_s)
+
+    def inject(self, fault: Any, state: Any, command: tuple[float, float, float, float]) -> None:
+        """Inject with simulated time held (spawned ftppc_sitl), or with the plant held (external)."""
+        assert self.gcs is not None
+        if self.spawned:
+            self.gcs.inject(fault)
+            return
+        with _HoldFeeder(self.link, self._lock, state, command):
+            self.gcs.inject(fault)
 
     def alive(self) -> bool:
         return self.autopilot is None or self.autopilot.alive()
@@ -393,12 +492,16 @@ def run(scenario: Scenario, options: RunOptions) -> RunResult:
     t_start = time.perf_counter()
     dialect = mavlink_dialect.load()
     lock = _Lockstep(dialect, scenario)
-    session = _Session(scenario, options, lock)
+    plant, trim = _start_plant(scenario)
+    commands = reference_commands(scenario, trim.alpha_rad)
+    session = _Session(scenario, options, lock, plant.state(), commands[0])
     try:
-        plant, trim = _start_plant(scenario)
-        commands = reference_commands(scenario, trim.alpha_rad)
-        flight = _fly(scenario, plant, session.link, session.gcs, lock, commands, session.lost_reason,
-                      options.progress)
+        held_steps = lock.sent_steps
+        # Strict lockstep (one answer per step, else the link is lost) with the spawned ftppc_sitl;
+        # an external autopilot may skip answers (see _lenient_exchange).
+        silence = _Silence(options.step_timeout_s)
+        flight = _fly(scenario, plant, session.link, session.inject, lock, commands, session.lost_reason,
+                      options.progress, strict=options.spawn, silence=silence)
     finally:
         session.close()
 
@@ -413,6 +516,9 @@ def run(scenario: Scenario, options: RunOptions) -> RunResult:
     summary["trim"] = {"alpha_deg": math.degrees(trim.alpha_rad), "elevator_deg": math.degrees(trim.elevator_rad),
                        "throttle": trim.throttle}
     summary["steps"] = len(flight.raw_plant)
+    summary["held_steps_before_run"] = held_steps   # external autopilots only (see _HoldFeeder)
+    summary["held_steps_total"] = lock.sent_steps - len(flight.raw_plant)
+    summary["unanswered_steps"] = silence.unanswered   # external autopilots only
     n_status = sum(p is not None for p in flight.status)
     summary["reference_source"] = ("autopilot FTPPC_STATUS x1d" if n_status == len(flight.status)
                                    else f"command where FTPPC_STATUS was missing ({len(flight.status) - n_status} steps)")

@@ -281,6 +281,14 @@ class SerialTransport:
             self._fd = -1
 
 
+_STAMP = struct.Struct("<Q")
+
+
+def _stamp(payload: bytes) -> int:
+    """time_usec of a HIL_ACTUATOR_CONTROLS payload (its first field)."""
+    return _STAMP.unpack_from(payload)[0]
+
+
 @dataclass(frozen=True)
 class Specs:
     """Every message of the simulator link, pre-resolved from the dialect."""
@@ -331,6 +339,33 @@ class SimLink:
             if left <= 0.0:
                 raise LinkError(f"no HIL_ACTUATOR_CONTROLS from the autopilot within {self._timeout_s:g} s")
             pending.extend(self._decoder.feed(self._t.recv(left)))
+
+    def offer(self, outgoing: bytes, time_usec: int, wait_s: float) -> tuple[bytes | None, bytes | None]:
+        """Send, then wait at most wait_s for the HIL_ACTUATOR_CONTROLS of this step; (status, None) if none came.
+
+        For an autopilot that does not answer every step (PX4 while it boots): silence for a step
+        is not an error here, a closed link still is. An answer stamped before time_usec belongs
+        to an earlier step and is dropped, so a late answer is never applied to the wrong step.
+        """
+        self._t.send(outgoing)
+        status: bytes | None = None
+        deadline = time.monotonic() + wait_s
+        while True:
+            while self._pending:
+                msg_id, payload = self._pending.pop(0)
+                if msg_id == self._status_id:
+                    status = payload
+                elif msg_id == self._actuator_id and _stamp(payload) >= time_usec:
+                    return status, payload
+            left = deadline - time.monotonic()
+            if left <= 0.0:
+                return status, None
+            try:
+                self._pending.extend(self._decoder.feed(self._t.recv(left)))
+            except LinkError as err:
+                if "silent" in str(err):
+                    return status, None
+                raise
 
     def close(self) -> None:
         self._t.close()
