@@ -10,6 +10,9 @@ namespace {
 const char *const kNames[] = {"pidftppc", "pidftppc_literal", "bsc", "bsc_soft", "cascade"};
 
 constexpr float kDefaultDensityKgpm3 = 1.225f;
+constexpr float kMaxRateRadps = 20.f;    // beyond any airframe this core is for
+constexpr float kMaxAccelMps2 = 200.f;
+constexpr float kMaxAirspeedMps = 200.f;
 
 Vec3f degToRad(const Vec3f &d) { return d * kDegToRad; }
 
@@ -147,12 +150,19 @@ void ControlStack::update(const Measurement &m, const Setpoint &sp, float dt_s, 
 
 	FlightState fs;
 	fs.x1_rad = {_wind_axes.mu_rad, _wind_axes.alpha_rad, _wind_axes.beta_rad};
-	fs.x2_radps = m.rates_body_radps.isFinite() ? m.rates_body_radps : Vec3f{};
+	// Physical ranges: a glitch cannot drive the model terms to overflow and poison the states.
+	const Vec3f rates = m.rates_body_radps.isFinite() ? m.rates_body_radps : Vec3f{};
+	fs.x2_radps = {clampf(rates.x, -kMaxRateRadps, kMaxRateRadps), clampf(rates.y, -kMaxRateRadps, kMaxRateRadps),
+		       clampf(rates.z, -kMaxRateRadps, kMaxRateRadps)};
+	const Vec3f accel = m.accel_ned_mps2.isFinite() ? m.accel_ned_mps2 : Vec3f{};
+	const Vec3f accel_clamped{clampf(accel.x, -kMaxAccelMps2, kMaxAccelMps2), clampf(accel.y, -kMaxAccelMps2, kMaxAccelMps2),
+				  clampf(accel.z, -kMaxAccelMps2, kMaxAccelMps2)};
 	fs.gamma_rad = _wind_axes.gamma_rad;
 	// The wind estimate is taken as steady: air-relative acceleration = kinematic acceleration.
-	flightPathRates(_wind_axes.v_air_ned_mps, m.accel_ned_mps2, fs.chi_dot_radps, fs.gamma_dot_radps);
+	flightPathRates(_wind_axes.v_air_ned_mps, accel_clamped, fs.chi_dot_radps, fs.gamma_dot_radps);
 	fs.airspeed_mps = (std::isfinite(m.airspeed_mps) && m.airspeed_mps > kMinAirspeedForAnglesMps)
 			  ? m.airspeed_mps : (_wind_axes.airspeed_mps > kMinAirspeedForAnglesMps ? _wind_axes.airspeed_mps : 1.f);
+	fs.airspeed_mps = fs.airspeed_mps < kMaxAirspeedMps ? fs.airspeed_mps : kMaxAirspeedMps;
 	fs.air_density_kgpm3 = (std::isfinite(m.air_density_kgpm3) && m.air_density_kgpm3 > 0.01f)
 			       ? m.air_density_kgpm3 : kDefaultDensityKgpm3;
 
@@ -181,6 +191,12 @@ void ControlStack::update(const Measurement &m, const Setpoint &sp, float dt_s, 
 
 	ControlOutput co;
 	active().update(in, co);
+	// A non-finite command means a poisoned internal state (it cannot come from the inputs,
+	// which are sanitised above): restart the controller rather than fly zeros forever.
+	if (!co.u_unclipped_rad.isFinite() || !co.e.isFinite() || !co.d_hat.isFinite()) {
+		active().reset();
+		_restarts++;
+	}
 
 	bool sat[3];
 	const Vec3f u = saturate(co.u_rad, _limit_rad, sat);  // final guard: finite and within limits

@@ -121,6 +121,7 @@ public:
 	const CascadeController &cascade() const { return _cascade; }
 	float surfaceLimitRad() const { return _limit_rad; }
 	bool attitudeValid() const { return _attitude_valid; }  // false: last angles held (V too low)
+	uint32_t controllerRestarts() const { return _restarts; }  // after a non-finite internal state
 
 private:
 	void applyParams(bool pid = true, bool bsc = true, bool cascade = true);
@@ -141,6 +142,7 @@ private:
 	bool _engaged{false};
 	bool _attitude_valid{false};
 	float _time_s{0.f};
+	uint32_t _restarts{0};
 };
 
 // Output stage fault injection, applied AFTER the controller (the controller never reads it).

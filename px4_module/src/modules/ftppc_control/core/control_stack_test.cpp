@@ -134,3 +134,34 @@ TEST(ControlStack, FixedSizeNoHeap)
 		    sizeof(ControlStack), sizeof(StackParams), paramCount());
 	EXPECT_LT(sizeof(ControlStack), 4096u);  // fits any autopilot task stack or static
 }
+
+// Finite but absurd rates (clamped to 20 rad/s by the stack) must not leave the state
+// wound up: the controller flies on sanely when the inputs are sane again.
+TEST(ControlStack, SurvivesARateGlitch)
+{
+	for (int c = 0; c < static_cast<int>(ControllerType::Count); c++) {
+		StackParams p;
+		p.controller = c;
+		ControlStack stack;
+		stack.setParams(p);
+		const Setpoint sp{0.05f, 0.0935f, 0.f, 25.f};
+		StackOutput out;
+		for (int k = 0; k < 50; k++) { stack.update(cruise(), sp, 0.004f, out); }
+		Measurement bad = cruise();
+		bad.rates_body_radps = Vec3f{1e20f, -1e20f, 1e20f};
+		stack.update(bad, sp, 0.004f, out);
+		EXPECT_TRUE(finiteOut(out)) << controllerName(static_cast<ControllerType>(c));
+		for (int k = 0; k < 50; k++) { stack.update(cruise(), sp, 0.004f, out); }
+		EXPECT_TRUE(finiteOut(out));
+		EXPECT_TRUE(stack.status().e.isFinite());
+		EXPECT_TRUE(stack.status().u_unclipped_rad.isFinite());
+		// Banked 0.05 rad short of the command: a live controller asks for some aileron/rudder,
+		// and not the saturated nonsense a wound-up state would give.
+		EXPECT_GT(std::fabs(out.surfaces_rad.x) + std::fabs(out.surfaces_rad.z), 1e-4f)
+			<< controllerName(static_cast<ControllerType>(c)) << " restarts " << stack.controllerRestarts();
+		std::printf("[control stack] %s after a 1e20 rad/s glitch: |u unclipped| %.3g rad, |e| %.3g\n",
+			    controllerName(static_cast<ControllerType>(c)), static_cast<double>(stack.status().u_unclipped_rad.norm()),
+			    static_cast<double>(stack.status().e.norm()));
+		EXPECT_LT(stack.status().u_unclipped_rad.norm(), 2.f);
+	}
+}
