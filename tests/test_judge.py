@@ -10,7 +10,7 @@ import pytest
 
 from ftc_hil import junit, paths
 from ftc_hil.judge import bound_ratio, evaluate, prescribed_bounds, summary
-from ftc_hil.runner import PLANT_COLUMNS
+from ftc_hil.run_log import PLANT_COLUMNS
 from ftc_hil.scenario import load
 
 PAPER = paths.SCENARIO_DIR / "paper.toml"

@@ -21,7 +21,8 @@ TARGET_REAL_TIME_FACTOR = 50.0
 
 def run_paper(build_dir: Path, controller: str, out_dir: Path) -> dict:
     scenario = load(paths.SCENARIO_DIR / "paper.toml", (f'scenario.controller="{controller}"',))
-    return runner.run(scenario, runner.RunOptions(out_dir=out_dir, build_dir=build_dir, progress=False, write_figures=False)).summary
+    options = runner.RunOptions(out_dir=out_dir, build_dir=build_dir, progress=False, write_figures=False)
+    return runner.run(scenario, options).summary
 
 
 def run_bench(build_dir: Path) -> list[tuple[str, float, str]]:

@@ -91,14 +91,18 @@ def _check_out_dir(out_dir: Path) -> None:
         raise ScenarioError(str(out_dir), "--out", "exists and is not a directory")
 
 
+def _fmt(value: float | str, digits: int = 3) -> str:
+    return value if isinstance(value, str) else f"{value:.{digits}g}"
+
+
 def _print_result(summary: dict) -> None:
-    axes = ", ".join(f"{a} {summary[a]['max_bound_ratio'] if isinstance(summary[a]['max_bound_ratio'], str) else round(summary[a]['max_bound_ratio'], 3)}"
-                     for a in ("mu", "alpha", "beta"))
+    """One line on stdout: verdict, worst bound ratio per axis, failed criteria, speed."""
+    ratios = ", ".join(f"{a} {_fmt(summary[a]['max_bound_ratio'])}" for a in ("mu", "alpha", "beta"))
     failed = [c["name"] for c in summary["criteria"] if not c["passed"]]
-    rtf = summary["real_time_factor"]
-    print(f"{summary['scenario']} {summary['controller']}: {'PASSED' if summary['passed'] else 'FAILED'} "
-          f"(max bound ratio {axes}; {'failed: ' + ', '.join(failed) if failed else 'all criteria held'}; "
-          f"{rtf if isinstance(rtf, str) else round(rtf, 1)}x real time)", flush=True)
+    verdict = "PASSED" if summary["passed"] else "FAILED"
+    held = "failed: " + ", ".join(failed) if failed else "all criteria held"
+    print(f"{summary['scenario']} {summary['controller']}: {verdict} (max bound ratio {ratios}; {held}; "
+          f"{_fmt(summary['real_time_factor'])}x real time)", flush=True)
 
 
 def _cmd_run(args: argparse.Namespace) -> int:

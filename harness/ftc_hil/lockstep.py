@@ -1,0 +1,224 @@
+"""The lockstep loop: one exchange with the autopilot per controller step, plant stepped between.
+
+The hot loop does only what each step needs: read the plant, pack the step's MAVLink frames
+from pre-resolved structs, one send, wait for HIL_ACTUATOR_CONTROLS, apply, step the plant.
+"""
+from __future__ import annotations
+
+import math
+import struct
+import sys
+import threading
+import time
+from dataclasses import dataclass
+from typing import Any, Callable
+
+from ftc_hil.run_log import plant_row
+from ftc_hil.scenario import Scenario
+
+MAV_SYS_ID, MAV_COMP_ID = 1, 51           # the simulator's own ids on the sim link (not the autopilot's)
+
+
+class RunNotPossible(Exception):
+    """Exit 3: the autopilot did not connect, died, or the link went silent."""
+
+
+class StepFrames:
+    """Packs one step's frames from a plant state, pre-resolved (no per-step lookups or numpy)."""
+
+    def __init__(self, dialect: Any, scenario: Scenario) -> None:
+        from ftc_hil import sensors
+        from ftc_hil.sim_link import Encoder, Specs
+
+        self.specs = Specs.from_dialect(dialect)
+        self.enc = Encoder(MAV_SYS_ID, MAV_COMP_ID)
+        self.sensors = sensors
+        self.wind = scenario.environment.wind_ned_mps
+        # With no turbulence the total wind is the steady one: no need to send it every step.
+        self.true_wind = scenario.environment.wind_estimate == "true" and scenario.environment.turbulence_severity > 0
+        dt_s = 1.0 / scenario.run.controller_rate_hz
+        self.dt_us = int(round(dt_s * 1e6))
+        self.gps_every = max(1, int(round(scenario.run.controller_rate_hz / scenario.run.gps_rate_hz)))
+        self.sent_steps = 0
+
+    def frames(self, k: int, st: Any, cmd: tuple[float, float, float, float]) -> bytes:
+        """Step k's frames; time_usec counts every step sent (held steps included, see HoldFeeder)."""
+        sp, enc, sensors = self.specs, self.enc, self.sensors
+        self.sent_steps += 1
+        # time_usec starts at one step, not zero: PX4 treats a zero timestamp as "no data".
+        t_us = self.sent_steps * self.dt_us
+        parts = [
+            enc.frame(sp.hil_state_quaternion, t_us, *sensors.hil_state_quaternion_fields(st)),
+            enc.frame(sp.reference, t_us, cmd[0], cmd[1], cmd[2], cmd[3]),
+        ]
+        if self.true_wind:
+            w = st.wind_ned_mps
+            parts.append(enc.frame(sp.wind_cov, t_us, w[0], w[1], w[2], 0.0, 0.0, st.alt_msl_m, 0.0, 0.0))
+        if k % self.gps_every == 0:
+            if not self.true_wind:
+                # The steady wind only, as an estimator would know it; constant, so it goes out with
+                # the GPS rather than every step (the autopilot keeps the latest).
+                parts.append(enc.frame(sp.wind_cov, t_us, self.wind[0], self.wind[1], self.wind[2], 0.0, 0.0,
+                                       st.alt_msl_m, 0.0, 0.0))
+            parts.append(enc.frame(sp.hil_gps, t_us, *sensors.hil_gps_fields(st)))
+        parts.append(enc.frame(sp.hil_sensor, t_us, *sensors.hil_sensor_fields(st)))
+        return b"".join(parts)
+
+
+def diverged(st: Any) -> str | None:
+    w = st.rates_body_radps
+    # One isfinite on a sum: a NaN or infinity anywhere makes the sum non-finite.
+    if not math.isfinite(st.alt_msl_m + st.airspeed_mps + st.alpha_rad + st.beta_rad + w[0] + w[1] + w[2]):
+        return "diverged: non-finite plant state"
+    if st.alt_msl_m <= 0.0:
+        return "crashed: altitude reached zero"
+    return None
+
+
+@dataclass(frozen=True)
+class Flight:
+    raw_plant: list[tuple[float, ...]]
+    status: list[bytes | None]
+    sim_time_s: float
+    wall_time_s: float
+    end_reason: str
+    surfaces_after_rad: tuple[float, float, float]
+
+
+class Silence:
+    """Consecutive unanswered steps of an external autopilot, bounded in wall time."""
+
+    ANSWER_WAIT_S = 0.2   # per step; only a step the autopilot really skips costs this
+
+    def __init__(self, limit_s: float) -> None:
+        self.limit_s = limit_s
+        self.since: float | None = None
+        self.unanswered = 0
+
+
+def lenient_exchange(link: Any, outgoing: bytes, time_usec: int,
+                      silence: Silence) -> tuple[bytes | None, bytes | None]:
+    """External autopilots (PX4) may skip an answer: the previous controls stay, the plant goes on."""
+    from ftc_hil.sim_link import LinkError
+
+    status, actuators = link.offer(outgoing, time_usec, silence.ANSWER_WAIT_S)
+    if actuators is not None:
+        silence.since = None
+        return status, actuators
+    silence.unanswered += 1
+    now = time.monotonic()
+    silence.since = silence.since or now
+    if now - silence.since > silence.limit_s:
+        raise LinkError(f"no HIL_ACTUATOR_CONTROLS from the autopilot for {silence.limit_s:g} s")
+    return status, None
+
+
+def fly(scenario: Scenario, plant: Any, link: Any, inject: Callable[[Any, Any, Any], None],
+        step_frames: StepFrames,
+         commands: list[tuple[float, float, float, float]], lost_reason: Callable[[], str],
+         progress: bool, strict: bool, silence: Silence) -> Flight:
+    from ftc_hil.gcs import GcsError
+    from ftc_hil.sim_link import LinkError
+
+    n = scenario.n_steps
+    sub = scenario.plant_steps_per_control
+    dt_s = 1.0 / scenario.run.controller_rate_hz
+    fault_steps = {}
+    for f in scenario.faults:
+        fault_steps.setdefault(int(math.ceil(f.time_s / dt_s - 1e-9)), []).append(f)
+    act = struct.Struct(step_frames.specs.actuator_controls.payload.format).unpack_from
+    raw_plant: list[tuple[float, ...]] = []
+    status: list[bytes | None] = []
+    bar = None
+    if progress and scenario.run.duration_s > 5.0:
+        from tqdm import tqdm
+        bar = tqdm(total=n, unit="step", file=sys.stderr, leave=False, mininterval=0.5,
+                   desc=f"{scenario.run.name}/{scenario.run.controller}")
+    end_reason = "completed"
+    t0 = time.perf_counter()
+    k = 0
+    try:
+        for k in range(n):
+            st = plant.state()
+            reason = diverged(st)
+            if reason is not None:
+                end_reason = reason
+                break
+            faults_now = fault_steps.get(k)
+            if faults_now:
+                # The plant waits here until each COMMAND_ACK: the fault acts from this step on.
+                for f in faults_now:
+                    inject(f, st, commands[k])
+            if strict:
+                status_payload, actuators = link.exchange(step_frames.frames(k, st, commands[k]))
+            else:
+                frames = step_frames.frames(k, st, commands[k])
+                status_payload, actuators = lenient_exchange(link, frames, step_frames.sent_steps * step_frames.dt_us,
+                                                             silence)
+            raw_plant.append(plant_row(st))
+            status.append(status_payload)
+            if actuators is not None:
+                c = act(actuators)  # time_usec, flags, controls[16], mode
+                plant.set_controls(c[2], c[3], c[4], c[5])
+            plant.step(sub)
+            if bar is not None and (k & 255) == 255:
+                bar.update(k + 1 - bar.n)
+        else:
+            k = n
+    except LinkError as err:
+        raise RunNotPossible(f"{err} at t = {k * dt_s:.3f} s{lost_reason()}") from None
+    except GcsError as err:
+        raise RunNotPossible(f"{err}{lost_reason()}") from None
+    finally:
+        if bar is not None:
+            bar.close()
+    wall = time.perf_counter() - t0
+    # The surfaces a state shows were applied during the step before it: the state after the last
+    # logged step closes the series (see _assemble).
+    final = plant.state() if end_reason == "completed" else st
+    return Flight(raw_plant, status, len(raw_plant) * dt_s, wall, end_reason, tuple(final.surfaces_rad))
+
+
+class HoldFeeder:
+    """Keeps an external autopilot's clock running while the harness waits on MAVLink.
+
+    PX4 in lockstep runs its MAVLink threads on simulated time: with no HIL_SENSOR it never sends
+    a heartbeat, answers a PARAM_SET or ACKs a command. While the harness waits for such an answer
+    it keeps sending the plant's current state (the plant held, not stepped) with time advancing,
+    at most at HOLD_RATE_FACTOR x real time. ftppc_sitl answers on wall time, so spawned runs never
+    need this (and stay deterministic).
+    """
+
+    HOLD_RATE_FACTOR = 10.0
+
+    def __init__(self, link: Any, step_frames: StepFrames, state: Any,
+                 command: tuple[float, float, float, float]) -> None:
+        self._link, self._step_frames, self._state, self._command = link, step_frames, state, command
+        self._stop = threading.Event()
+        self._error: BaseException | None = None
+        self._thread = threading.Thread(target=self._feed, name="hold-feeder", daemon=True)
+        self.held_steps = 0
+
+    def _feed(self) -> None:
+        pace_s = self._step_frames.dt_us * 1e-6 / self.HOLD_RATE_FACTOR
+        try:
+            while not self._stop.is_set():
+                t0 = time.monotonic()
+                frames = self._step_frames.frames(self.held_steps, self._state, self._command)
+                self._link.offer(frames, self._step_frames.sent_steps * self._step_frames.dt_us, pace_s)
+                self.held_steps += 1
+                left = pace_s - (time.monotonic() - t0)
+                if left > 0:
+                    self._stop.wait(left)
+        except BaseException as err:  # handed to the main thread in __exit__
+            self._error = err
+
+    def __enter__(self) -> "HoldFeeder":
+        self._thread.start()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self._stop.set()
+        self._thread.join(5.0)
+        if self._error is not None and exc[0] is None:
+            raise self._error

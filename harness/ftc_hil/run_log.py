@@ -1,0 +1,100 @@
+"""The run's log in memory: raw rows from the loop, then named SI columns for judge and files.
+
+The loop keeps only plain tuples and the raw FTPPC_STATUS payloads (cheap per step); this module
+turns them into columns once, after the run.
+"""
+from __future__ import annotations
+
+import struct
+from typing import Any
+
+import numpy as np
+
+from ftc_hil.scenario import AXES
+
+PLANT_COLUMNS = ("time_s", "qw", "qx", "qy", "qz", "p_radps", "q_radps", "r_radps",
+                 "vn_mps", "ve_mps", "vd_mps", "alpha_rad", "beta_rad", "gamma_rad", "airspeed_mps", "alt_m",
+                 "da_applied_rad", "de_applied_rad", "dr_applied_rad", "throttle",
+                 "wind_n_mps", "wind_e_mps", "wind_d_mps")
+
+LOG_ORDER = [
+    "time_s",
+    "mu_rad", "alpha_rad", "beta_rad",
+    "mu_ref_rad", "alpha_ref_rad", "beta_ref_rad",
+    "mu_err_rad", "alpha_err_rad", "beta_err_rad",
+    "mu_lower_rad", "mu_upper_rad", "alpha_lower_rad", "alpha_upper_rad", "beta_lower_rad", "beta_upper_rad",
+    "mu_cmd_rad", "alpha_cmd_rad", "beta_cmd_rad", "airspeed_cmd_mps",
+    "p_radps", "q_radps", "r_radps", "airspeed_mps", "alt_m", "gamma_rad",
+    "qw", "qx", "qy", "qz", "vn_mps", "ve_mps", "vd_mps", "wind_n_mps", "wind_e_mps", "wind_d_mps",
+    "da_cmd_rad", "de_cmd_rad", "dr_cmd_rad",
+    "da_autopilot_rad", "de_autopilot_rad", "dr_autopilot_rad",
+    "da_applied_rad", "de_applied_rad", "dr_applied_rad", "throttle",
+    "ctrl_mu_rad", "ctrl_alpha_rad", "ctrl_beta_rad", "ctrl_bound_time_s",
+    "s_mu", "s_alpha", "s_beta", "e_mu", "e_alpha", "e_beta",
+    "d_hat_mu", "d_hat_alpha", "d_hat_beta", "nn_mu", "nn_alpha", "nn_beta", "w_norm",
+    "controller_id", "bound_reached_bits", "saturated_bits", "plant_time_s",
+]
+
+
+def plant_row(st: Any) -> tuple[float, ...]:
+    q, w, v, s, wind = st.q_body_to_ned, st.rates_body_radps, st.vel_ned_mps, st.surfaces_rad, st.wind_ned_mps
+    return (st.time_s, q[0], q[1], q[2], q[3], w[0], w[1], w[2], v[0], v[1], v[2],
+            st.alpha_rad, st.beta_rad, st.gamma_rad, st.airspeed_mps, st.alt_msl_m,
+            s[0], s[1], s[2], st.throttle, wind[0], wind[1], wind[2])
+
+
+
+def status_columns(dialect: Any, payloads: list[bytes | None]) -> dict[str, np.ndarray]:
+    """Decode every FTPPC_STATUS payload at once into named columns (NaN where one was missing)."""
+    cls = dialect.MAVLink_ftppc_status_message
+    unpack = struct.Struct(cls.unpacker.format).unpack
+    width = sum(max(1, n) for n in cls.array_lengths)
+    rows = np.full((len(payloads), width), np.nan)
+    for k, payload in enumerate(payloads):
+        if payload is not None:
+            rows[k] = unpack(payload)
+    col, out = 0, {}
+    for name, n in zip(cls.ordered_fieldnames, cls.array_lengths):
+        out[name] = rows[:, col:col + max(1, n)]
+        col += max(1, n)
+    return out
+
+
+def assemble(raw_plant: list[tuple[float, ...]], status: dict[str, np.ndarray],
+              commands: list[tuple[float, float, float, float]], dt_s: float,
+              surfaces_after_rad: tuple[float, float, float]) -> dict[str, np.ndarray]:
+    plant = np.asarray(raw_plant, dtype=float).reshape(-1, len(PLANT_COLUMNS))
+    cols = {name: plant[:, i] for i, name in enumerate(PLANT_COLUMNS)}
+    n = plant.shape[0]
+    # Row k holds the state at step k and the autopilot's answer to it, which the plant applies
+    # during step k -> k+1: so the deflection applied in row k is what state k+1 shows.
+    for i, s in enumerate(("da", "de", "dr")):
+        cols[f"{s}_applied_rad"] = np.append(cols[f"{s}_applied_rad"][1:], surfaces_after_rad[i])
+    # The run's clock is the step count (exact); JSBSim's own clock, which sums 1 ms steps in
+    # floating point, is kept beside it.
+    cols["plant_time_s"] = cols["time_s"]
+    cols["time_s"] = np.arange(n) * dt_s
+    cmd = np.asarray(commands[:n], dtype=float).reshape(-1, 4)
+    # An autopilot that does not send FTPPC_STATUS (stock PX4) is judged against the command itself.
+    x1d = status["x1d_rad"]
+    x1d = np.where(np.isfinite(x1d), x1d, cmd[:, :3])
+    for i, a in enumerate(AXES):
+        cols[f"{a}_ref_rad"] = x1d[:, i]
+        cols[f"{a}_cmd_rad"] = cmd[:, i]
+        cols[f"ctrl_{a}_rad"] = status["x1_rad"][:, i]
+        cols[f"s_{a}"] = status["s"][:, i]
+        cols[f"e_{a}"] = status["e"][:, i]
+        cols[f"d_hat_{a}"] = status["d_hat"][:, i]
+        cols[f"nn_{a}"] = status["nn_out"][:, i]
+    cols["airspeed_cmd_mps"] = cmd[:, 3]
+    for i, s in enumerate(("da", "de", "dr")):
+        cols[f"{s}_cmd_rad"] = status["u_cmd_rad"][:, i]
+        cols[f"{s}_autopilot_rad"] = status["u_applied_rad"][:, i]
+    cols["ctrl_bound_time_s"] = status["bound_time_s"][:, 0]
+    cols["w_norm"] = status["w_norm"][:, 0]
+    controller = status["controller"][:, 0]
+    cols["controller_id"] = np.where(np.isfinite(controller), controller, -1)   # -1: no FTPPC_STATUS
+    for name in ("bound_reached", "saturated"):
+        v = status[name][:, 0]
+        cols[f"{name}_bits"] = np.where(np.isfinite(v), v, 0)
+    return cols
