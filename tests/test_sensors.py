@@ -181,3 +181,48 @@ def test_fields_decode_by_name_through_pymavlink(name: str, fields) -> None:
     else:
         assert msg.true_airspeed == round(st.airspeed_mps * 100.0)
         assert list(msg.attitude_quaternion) == pytest.approx(list(st.q_body_to_ned), abs=1e-7)
+
+
+def test_noise_is_zero_mean_with_the_configured_spread() -> None:
+    import random
+    import statistics
+    _, st = _plant()
+    exact = sensors.hil_sensor_fields(st)
+    rng = random.Random(7)
+    noise = sensors.NoiseConfig()
+    samples = [sensors.hil_sensor_fields(st, rng=rng, noise=noise) for _ in range(4000)]
+    for index, sigma in ((0, noise.accel_mps2), (3, noise.gyro_radps), (6, noise.mag_gauss),
+                         (9, noise.abs_pressure_pa / 100.0), (10, noise.diff_pressure_pa / 100.0)):
+        values = [s[index] - exact[index] for s in samples]
+        assert abs(statistics.fmean(values)) < 4.0 * sigma / math.sqrt(len(values))
+        assert statistics.pstdev(values) == pytest.approx(sigma, rel=0.06)
+    # Pressure altitude follows the pressure that was sent, not the exact one.
+    assert all(s[11] == pytest.approx(sensors.isa_pressure_altitude_m(s[9] * 100.0)) for s in samples[:50])
+    assert samples[0][13:] == exact[13:]  # fields_updated and id untouched
+
+
+def test_noise_keeps_steady_flight_readings_from_repeating() -> None:
+    """PX4 fails a baro or pitot whose value repeats exactly (DataValidator STALE, airspeed
+    data-stuck); a trimmed JSBSim flight is exactly steady, so the noise must break ties."""
+    import random
+    import struct
+    plant, _ = _plant()
+    rng = random.Random(3)
+    f32 = struct.Struct("<f")
+    previous = None
+    longest_run = [0, 0, 0]
+    run = [0, 0, 0]
+    for _ in range(500):
+        plant.step(4)
+        s = sensors.hil_sensor_fields(plant.state(), rng=rng)
+        packed = tuple(f32.pack(v) for v in (s[9], s[10], s[6]))  # as float32 on the wire
+        if previous is not None:
+            for i, (a, b) in enumerate(zip(packed, previous)):
+                run[i] = run[i] + 1 if a == b else 0
+                longest_run[i] = max(longest_run[i], run[i])
+        previous = packed
+    # DataValidator flags 100 equal values in a row (VALUE_EQUAL_COUNT_DEFAULT); an occasional
+    # float32 tie of the ~977 hPa baro is harmless.
+    assert max(longest_run) <= 2
+    exact = [sensors.hil_sensor_fields(plant.state())[9] for _ in range(2)]
+    assert exact[0] == exact[1]  # without noise the steady flight does repeat

@@ -14,11 +14,17 @@ them as they are:
 - HIL_STATE_QUATERNION: attitude, rates, position, velocity [cm/s], indicated and true
   airspeed [cm/s], acceleration [mG].
 
+Sensor noise is optional (a seeded random.Random passed in): PX4 needs it, because it
+declares a sensor whose readings repeat exactly as failed (DataValidator: baro "STALE";
+airspeed_selector: "data stuck" after 2 s of constant airspeed), and a trimmed JSBSim
+flight is exactly steady. Without a generator the fields are the plant's exact values.
+
 Pure Python (math only): it runs 250 times per simulated second.
 """
 from __future__ import annotations
 
 import math
+import random
 from dataclasses import dataclass
 from typing import Any
 
@@ -58,6 +64,22 @@ class SensorConfig:
 DEFAULT_CONFIG = SensorConfig()
 
 
+@dataclass(frozen=True)
+class NoiseConfig:
+    """Standard deviations of white noise added per sample (zero turns a channel off).
+    Sizes of a small-UAV MEMS IMU, baro and pitot at 250 Hz; large enough that no two
+    samples are equal in float32, small against what the controller is judged on."""
+    accel_mps2: float = 0.02
+    gyro_radps: float = 0.001
+    mag_gauss: float = 0.0005
+    abs_pressure_pa: float = 0.5
+    diff_pressure_pa: float = 0.5
+    temperature_k: float = 0.01
+
+
+DEFAULT_NOISE = NoiseConfig()
+
+
 def ned_to_body(q: tuple[float, float, float, float], v: tuple[float, float, float]) -> tuple[float, float, float]:
     """v in body axes for a body-to-NED quaternion (w, x, y, z): R^T v."""
     w, x, y, z = q
@@ -94,15 +116,27 @@ def _u16(v: float) -> int:
     return max(0, min(UINT16_MAX - 1, int(round(v))))
 
 
-def hil_sensor_fields(st: Any, cfg: SensorConfig = DEFAULT_CONFIG) -> tuple:
+def hil_sensor_fields(st: Any, cfg: SensorConfig = DEFAULT_CONFIG, rng: random.Random | None = None,
+                      noise: NoiseConfig = DEFAULT_NOISE) -> tuple:
     """HIL_SENSOR after time_usec: xacc yacc zacc xgyro ygyro zgyro xmag ymag zmag
-    abs_pressure diff_pressure pressure_alt temperature fields_updated id."""
+    abs_pressure diff_pressure pressure_alt temperature fields_updated id.
+    With rng, white noise of `noise` is added (pressure altitude follows the noisy pressure)."""
     f = st.specific_force_body_mps2
     w = st.rates_body_radps
     m = ned_to_body(st.q_body_to_ned, cfg.mag_field_ned_gauss)
+    p_pa, qbar_pa, t_k = st.pressure_pa, st.qbar_pa, st.temperature_k
+    if rng is not None:
+        g = rng.gauss
+        na, ng, nm = noise.accel_mps2, noise.gyro_radps, noise.mag_gauss
+        f = (f[0] + g(0.0, na), f[1] + g(0.0, na), f[2] + g(0.0, na))
+        w = (w[0] + g(0.0, ng), w[1] + g(0.0, ng), w[2] + g(0.0, ng))
+        m = (m[0] + g(0.0, nm), m[1] + g(0.0, nm), m[2] + g(0.0, nm))
+        p_pa += g(0.0, noise.abs_pressure_pa)
+        qbar_pa += g(0.0, noise.diff_pressure_pa)
+        t_k += g(0.0, noise.temperature_k)
     return (f[0], f[1], f[2], w[0], w[1], w[2], m[0], m[1], m[2],
-            st.pressure_pa * 0.01, st.qbar_pa * 0.01, isa_pressure_altitude_m(st.pressure_pa),
-            st.temperature_k - 273.15, FIELDS_ALL, cfg.sensor_id)
+            p_pa * 0.01, qbar_pa * 0.01, isa_pressure_altitude_m(p_pa),
+            t_k - 273.15, FIELDS_ALL, cfg.sensor_id)
 
 
 def hil_gps_fields(st: Any, cfg: SensorConfig = DEFAULT_CONFIG) -> tuple:
