@@ -35,7 +35,8 @@ class StepFrames:
         self.sensors = sensors
         self.wind = scenario.environment.wind_ned_mps
         # With no turbulence the total wind is the steady one: no need to send it every step.
-        self.true_wind = scenario.environment.wind_estimate == "true" and scenario.environment.turbulence_severity > 0
+        env = scenario.environment
+        self.true_wind = env.wind_estimate == "true" and env.turbulence_severity > 0
         dt_s = 1.0 / scenario.run.controller_rate_hz
         self.dt_us = int(round(dt_s * 1e6))
         self.gps_every = max(1, int(round(scenario.run.controller_rate_hz / scenario.run.gps_rate_hz)))
@@ -66,6 +67,7 @@ class StepFrames:
 
 
 def diverged(st: Any) -> str | None:
+    """Why the run must stop here (crash or divergence), or None."""
     w = st.rates_body_radps
     # One isfinite on a sum: a NaN or infinity anywhere makes the sum non-finite.
     if not math.isfinite(st.alt_msl_m + st.airspeed_mps + st.alpha_rad + st.beta_rad + w[0] + w[1] + w[2]):
@@ -114,9 +116,9 @@ def lenient_exchange(link: Any, outgoing: bytes, time_usec: int,
 
 
 def fly(scenario: Scenario, plant: Any, link: Any, inject: Callable[[Any, Any, Any], None],
-        step_frames: StepFrames,
-         commands: list[tuple[float, float, float, float]], lost_reason: Callable[[], str],
-         progress: bool, strict: bool, silence: Silence) -> Flight:
+        step_frames: StepFrames, commands: list[tuple[float, float, float, float]],
+        lost_reason: Callable[[], str], progress: bool, strict: bool, silence: Silence) -> Flight:
+    """Fly every step; inject faults at their step; stop early if the plant crashed or diverged."""
     from ftc_hil.gcs import GcsError
     from ftc_hil.sim_link import LinkError
 
@@ -174,7 +176,7 @@ def fly(scenario: Scenario, plant: Any, link: Any, inject: Callable[[Any, Any, A
             bar.close()
     wall = time.perf_counter() - t0
     # The surfaces a state shows were applied during the step before it: the state after the last
-    # logged step closes the series (see _assemble).
+    # logged step closes the series (see run_log.assemble).
     final = plant.state() if end_reason == "completed" else st
     return Flight(raw_plant, status, len(raw_plant) * dt_s, wall, end_reason, tuple(final.surfaces_rad))
 
