@@ -105,6 +105,7 @@ def test_paper_outputs_follow_the_contract(paper_runs: dict) -> None:
 
 @pytest.mark.parametrize("scenario, extra", [
     ("paper", SHORT),
+    ("paper", [*SHORT, "--set", "sensors.noise=true"]),                          # seeded sensor noise
     ("turbulence", ["--set", "scenario.duration_s=10", "--set", "fault=[]"]),   # JSBSim's gusts repeat too
 ])
 def test_same_scenario_twice_gives_byte_identical_logs(build: Path, tmp_path: Path, scenario: str,

@@ -71,6 +71,7 @@ def test_paper_scenario_is_the_papers_experiment() -> None:
     (MINIMAL + "[params]\nftc_k1 = 3.0\n", "params.ftc_k1"),
     (MINIMAL + "[params]\nFTC_FLT_A_EFF = 0.3\n", "params.FTC_FLT_A_EFF"),
     (MINIMAL + "[scenario.extra]\n", "scenario.extra"),
+    (MINIMAL + "[sensors]\nnoise = 1\n", "sensors.noise"),
     (MINIMAL.replace('"t"', '"t"\ncontroller = "pid"'), "scenario.controller"),
     ('[scenario]\nname = "t"\ndescription = "d"\n', "scenario.duration_s"),
     ("x = [1, 2\n", "(syntax)"),

@@ -6,6 +6,7 @@ from pre-resolved structs, one send, wait for HIL_ACTUATOR_CONTROLS, apply, step
 from __future__ import annotations
 
 import math
+import random
 import struct
 import sys
 import threading
@@ -41,6 +42,8 @@ class StepFrames:
         self.dt_us = int(round(dt_s * 1e6))
         self.gps_every = max(1, int(round(scenario.run.controller_rate_hz / scenario.run.gps_rate_hz)))
         self.sent_steps = 0
+        # Seeded: a noisy run repeats exactly too (PX4 rejects exactly repeating baro/pitot samples).
+        self.rng = random.Random(scenario.sensors.seed) if scenario.sensors.noise else None
 
     def frames(self, k: int, st: Any, cmd: tuple[float, float, float, float]) -> bytes:
         """Step k's frames; time_usec counts every step sent (held steps included, see HoldFeeder)."""
@@ -62,7 +65,7 @@ class StepFrames:
                 parts.append(enc.frame(sp.wind_cov, t_us, self.wind[0], self.wind[1], self.wind[2], 0.0, 0.0,
                                        st.alt_msl_m, 0.0, 0.0))
             parts.append(enc.frame(sp.hil_gps, t_us, *sensors.hil_gps_fields(st)))
-        parts.append(enc.frame(sp.hil_sensor, t_us, *sensors.hil_sensor_fields(st)))
+        parts.append(enc.frame(sp.hil_sensor, t_us, *sensors.hil_sensor_fields(st, rng=self.rng)))
         return b"".join(parts)
 
 

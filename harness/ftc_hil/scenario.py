@@ -71,6 +71,13 @@ class EnvironmentSection:
 
 
 @dataclass(frozen=True)
+class SensorsSection:
+    """HIL_SENSOR white noise (ftc_hil.sensors.NoiseConfig sizes), seeded so runs still repeat."""
+    noise: bool = False
+    seed: int = 1
+
+
+@dataclass(frozen=True)
 class PerformanceSection:
     """Prescribed performance functions, per axis (mu, alpha, beta)."""
     eta_per_s: tuple[float, float, float] = (0.2, 0.2, 0.2)
@@ -120,6 +127,7 @@ class Scenario:
     faults: tuple[Fault, ...]
     params: tuple[tuple[str, float], ...]
     criteria: CriteriaSection = field(default_factory=CriteriaSection)
+    sensors: SensorsSection = field(default_factory=SensorsSection)
 
     @property
     def n_steps(self) -> int:
@@ -246,6 +254,21 @@ def _environment_section(ctx: _Ctx, t: dict[str, Any]) -> EnvironmentSection:
         "wind_estimate": lambda v: _string(ctx, f"{p}.wind_estimate", v, WIND_ESTIMATES),
     }
     return EnvironmentSection(**_fields(ctx, p, t, spec))
+
+
+def _sensors_section(ctx: _Ctx, t: dict[str, Any]) -> SensorsSection:
+    p = "sensors"
+
+    def flag(v: Any) -> bool:
+        if not isinstance(v, bool):
+            raise ctx.fail(f"{p}.noise", f"expected true or false, got {type(v).__name__} {v!r}")
+        return v
+
+    spec: dict[str, _Check] = {
+        "noise": flag,
+        "seed": lambda v: _integer(ctx, f"{p}.seed", v, 0, 2**31 - 1),
+    }
+    return SensorsSection(**_fields(ctx, p, t, spec))
 
 
 def _performance_section(ctx: _Ctx, t: dict[str, Any]) -> PerformanceSection:
@@ -391,7 +414,8 @@ def apply_overrides(ctx: _Ctx, raw: dict[str, Any], overrides: tuple[str, ...]) 
 
 # ---------------------------------------------------------------- entry point
 
-TOP_LEVEL = ("scenario", "initial", "environment", "performance", "reference", "fault", "params", "criteria")
+TOP_LEVEL = ("scenario", "initial", "environment", "sensors", "performance", "reference", "fault", "params",
+             "criteria")
 
 
 def load(path: Path | str, overrides: tuple[str, ...] = ()) -> Scenario:
@@ -424,6 +448,7 @@ def load(path: Path | str, overrides: tuple[str, ...] = ()) -> Scenario:
         faults=_faults(ctx, raw.get("fault", []), run.duration_s),
         params=_params(ctx, raw.get("params", {})),
         criteria=_criteria_section(ctx, _table(ctx, "criteria", raw.get("criteria", {}))),
+        sensors=_sensors_section(ctx, _table(ctx, "sensors", raw.get("sensors", {}))),
     )
     return scenario
 
