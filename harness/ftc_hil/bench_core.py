@@ -2,9 +2,13 @@
 
 The C++ program `ftppc_core_bench` (px4_module/bench/core_bench.cpp) records a 60 s
 flight once and runs one controller over its first STEPS samples. Instructions per
-update come from valgrind callgrind, as the difference of two run lengths divided by
-their difference (recording, start-up and exit cancel, so the figure repeats exactly);
-nanoseconds per update are the best of several native passes over the whole recording.
+update come from valgrind callgrind, as the difference between a run over the whole
+flight and a run with STEPS = 0, divided by the step count (recording, start-up and exit
+cancel, so the figure repeats exactly); nanoseconds per update are the best of several
+native passes over the whole recording. The "normal" flight (manoeuvres, then the paper's
+faults, pidftppc inside its bounds) gives the per-controller rows; the "stress" flight
+(manoeuvres through the faults, pidftppc past its bounds and recovering) gives
+`pidftppc_stress_step_instructions`, the dearer path.
 
 Run alone: `.venv/bin/python -m ftc_hil.bench --only core`.
 """
@@ -24,8 +28,8 @@ TIMEOUT_S = 600.0
 
 @dataclass(frozen=True)
 class BenchConfig:
-    short_steps: int = 2500     # 10 s of the recording
-    long_steps: int = 12500     # 50 s: the difference covers 10-50 s, all three faults
+    short_steps: int = 0        # the brief's "subtract a run with N = 0"
+    long_steps: int = 15000     # the whole 60 s flight
     time_repeats: int = 25      # best of: the machine is shared, the minimum is the stable figure
     node_variants: tuple[int, ...] = (9, 49)  # pidftppc cost at other network sizes (default 25)
 
@@ -88,4 +92,6 @@ def run(build_dir: Path, cfg: BenchConfig = BenchConfig()) -> list[tuple[str, fl
         for nodes in cfg.node_variants:
             per_step = instructions_per_update(exe, "pidftppc", cfg, Path(tmp), ("--nodes", str(nodes)))
             rows.append((f"pidftppc_n{nodes}_step_instructions", round(per_step), "instr"))
+        stress = instructions_per_update(exe, "pidftppc", cfg, Path(tmp), ("--flight", "stress"))
+        rows.append(("pidftppc_stress_step_instructions", round(stress), "instr"))
     return rows

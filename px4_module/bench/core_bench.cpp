@@ -1,10 +1,14 @@
 // Bench of ControlStack::update for one controller over a recorded-like input sequence.
 //
-//   ftppc_core_bench CONTROLLER STEPS [--time REPEATS] [--nodes N]
+//   ftppc_core_bench CONTROLLER STEPS [--time REPEATS] [--nodes N] [--flight normal|stress]
 //
-// First a 60 s flight is recorded once (the core's reduced model, 250 Hz, pidftppc
-// flying, bank and alpha commands changing, the paper's three surface faults, wind,
-// estimator-grade noise from a fixed seed): identical in every run. Then a fresh stack of
+// First a 60 s flight is recorded once (the core's reduced model in coordinated turns,
+// 250 Hz, pidftppc flying, 3 m/s wind, estimator-grade noise from a fixed seed): identical
+// in every run. "normal" (default): bank commands 0 / 20 / 0 / -20 deg every 2.5 s for the
+// first 10 s, then the paper's three faults at 15/30/45 s in level flight with alpha
+// trim / +1 / trim / -1 deg every 7 s; pidftppc stays inside its bounds. "stress": the bank
+// steps go on every 5 s through the faults, pidftppc leaves the bank bound and its
+// recovery path runs for most of the flight (the dearer step). Then a fresh stack of
 // CONTROLLER runs update() over the first STEPS samples. Under callgrind, the
 // difference between two STEPS values divided by their difference is the cost of one
 // update (ftc_hil.bench_core does that). With --time it also prints the best of
@@ -39,7 +43,9 @@ struct Noise {
 	}
 };
 
-void record()
+enum class Flight { Normal, Stress };
+
+void record(Flight flight)
 {
 	AirframeModel model;
 	ControlStack stack;
@@ -56,7 +62,8 @@ void record()
 		// Bank commands 0, 20, 0, -20 deg changing every 5 s; alpha trim, +1, trim, -1 deg every 7 s.
 		const float bank_deg[4] = {0.f, 20.f, 0.f, -20.f};
 		const float dalpha_deg[4] = {0.f, 1.f, 0.f, -1.f};
-		const float mu_cmd = bank_deg[static_cast<int>(t / 5.f) % 4] * kDegToRad;
+		const float mu_cmd = flight == Flight::Stress ? bank_deg[static_cast<int>(t / 5.f) % 4] * kDegToRad
+					 : (t < 10.f ? bank_deg[static_cast<int>(t / 2.5f) % 4] * kDegToRad : 0.f);
 		const float alpha_cmd = alpha_trim + dalpha_deg[static_cast<int>(t / 7.f) % 4] * kDegToRad;
 		g_sp[k] = Setpoint{mu_cmd, alpha_cmd, 0.f, 25.f};
 		for (int i = 0; i < 3; i++) {
@@ -136,9 +143,19 @@ int main(int argc, char **argv)
 	}
 	int repeats = 0;
 	int nodes = 0;
+	Flight flight = Flight::Normal;
 	for (int a = 3; a + 1 < argc; a += 2) {
 		if (std::strcmp(argv[a], "--time") == 0) {
 			repeats = std::atoi(argv[a + 1]);
+		} else if (std::strcmp(argv[a], "--flight") == 0) {
+			if (std::strcmp(argv[a + 1], "normal") == 0) {
+				flight = Flight::Normal;
+			} else if (std::strcmp(argv[a + 1], "stress") == 0) {
+				flight = Flight::Stress;
+			} else {
+				std::fprintf(stderr, "--flight must be normal or stress, got '%s'\n", argv[a + 1]);
+				return 2;
+			}
 		} else if (std::strcmp(argv[a], "--nodes") == 0) {
 			nodes = std::atoi(argv[a + 1]);
 			if (nodes < 1 || nodes > kRbfMaxNodes) {
@@ -150,7 +167,7 @@ int main(int argc, char **argv)
 			return 2;
 		}
 	}
-	record();
+	record(flight);
 	const float checksum = runSteps(type, steps, nodes);
 	std::printf("controller %s\nsteps %d\nchecksum %.6g\n", controllerName(type), steps, static_cast<double>(checksum));
 	if (repeats > 0) {

@@ -75,6 +75,17 @@ Vec3f AirframeModel::f2(const FlightState &s) const
 		_c[7] * p * q - _c[1] * q * r + qsb * (_c[3] * cl + _c[8] * cn)};
 }
 
+Mat3f AirframeModel::g1TimesG2(const Mat3f &g1, const Mat3f &g2)
+{
+	Mat3f p;
+	for (int i = 0; i < 3; i++) {
+		p.m[i][0] = g1.m[i][0] * g2.m[0][0] + g1.m[i][2] * g2.m[2][0];
+		p.m[i][1] = g1.m[i][1] * g2.m[1][1];
+		p.m[i][2] = g1.m[i][0] * g2.m[0][2] + g1.m[i][2] * g2.m[2][2];
+	}
+	return p;
+}
+
 Mat3f AirframeModel::g2(const FlightState &s) const
 {
 	const float v = s.airspeed_mps > 1.f ? s.airspeed_mps : 1.f;

@@ -32,6 +32,9 @@ public:
 	void kinematics(const FlightState &s, Vec3f &f1_out, Mat3f &g1_out) const;
 	Vec3f f2(const FlightState &s) const;
 	Mat3f g2(const FlightState &s) const;
+	// g1 g2 using g2's structure (the elevator only pitches, aileron and rudder never do:
+	// g2(0,1) = g2(2,1) = g2(1,0) = g2(1,2) = 0), 15 products instead of 27.
+	static Mat3f g1TimesG2(const Mat3f &g1, const Mat3f &g2);
 	// x1' = f1 + g1 x2 (pure kinematics given chi', gamma').
 	Vec3f x1Dot(const FlightState &s) const { return f1(s) + g1(s.x1_rad) * s.x2_radps; }
 	// x2' = f2 + g2 u

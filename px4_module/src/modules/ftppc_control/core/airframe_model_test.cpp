@@ -28,6 +28,12 @@ TEST(AirframeModel, G2IsTheInputJacobianAndF2TheRest)
 	const Vec3f d = m.x2Dot(s, u) - m.f2(s);
 	const Vec3f gu = m.g2(s) * u;
 	for (int i = 0; i < 3; i++) { EXPECT_NEAR(d(i), gu(i), 1e-4f); }
+	// The structured product equals the full one.
+	const Mat3f full = AirframeModel::g1(s.x1_rad) * m.g2(s);
+	const Mat3f fast = AirframeModel::g1TimesG2(AirframeModel::g1(s.x1_rad), m.g2(s));
+	for (int i = 0; i < 3; i++) {
+		for (int j = 0; j < 3; j++) { EXPECT_NEAR(fast(i, j), full(i, j), 1e-4f * (1.f + std::fabs(full(i, j)))); }
+	}
 	// Elevator pitches only; trim elevator at 25 m/s, alpha 5.359 deg is about -6.75 deg.
 	EXPECT_EQ(m.g2(s)(1, 0), 0.f);
 	s.x1_rad = {0.f, 5.359f * kDegToRad, 0.f};

@@ -35,18 +35,19 @@ Vec3f AdaptiveLaw::scaleAndOutput(const Vec3f &ratio, const float phi[kRbfMaxNod
 	float o[3];
 	for (int i = 0; i < 3; i++) {
 		const float r = ratio(i);
-		float *w = _w[i];
+		float *__restrict w = _w[i];
+		const float *__restrict ph = phi;
 		for (int j = 0; j < nodes; j++) { w[j] *= r; }
 		// Four partial sums in a fixed order: the same result on every compiler, SIMD-friendly.
 		float a0 = 0.f, a1 = 0.f, a2 = 0.f, a3 = 0.f;
 		int j = 0;
 		for (; j + 4 <= nodes; j += 4) {
-			a0 += w[j] * phi[j];
-			a1 += w[j + 1] * phi[j + 1];
-			a2 += w[j + 2] * phi[j + 2];
-			a3 += w[j + 3] * phi[j + 3];
+			a0 += w[j] * ph[j];
+			a1 += w[j + 1] * ph[j + 1];
+			a2 += w[j + 2] * ph[j + 2];
+			a3 += w[j + 3] * ph[j + 3];
 		}
-		for (; j < nodes; j++) { a0 += w[j] * phi[j]; }
+		for (; j < nodes; j++) { a0 += w[j] * ph[j]; }
 		o[i] = (a0 + a1) + (a2 + a3);
 		_col_sq[i] *= r * r;
 	}
@@ -62,7 +63,9 @@ float AdaptiveLaw::update(float dt_s, float k6, float k7, const float phi[kRbfMa
 	for (int j = 0; j < nodes; j++) { phi_sq += phi[j] * phi[j]; }
 	for (int i = 0; i < 3; i++) {
 		const float g = k5y_plus_e(i) * (k6 * dt_s);
-		for (int j = 0; j < nodes; j++) { _w[i][j] = _w[i][j] * decay + phi[j] * g; }
+		float *__restrict w = _w[i];
+		const float *__restrict ph = phi;
+		for (int j = 0; j < nodes; j++) { w[j] = w[j] * decay + ph[j] * g; }
 		const float c = decay * decay * _col_sq[i] + 2.f * decay * g * nn_out(i) + g * g * phi_sq;
 		_col_sq[i] = c > 0.f ? c : 0.f;
 	}

@@ -193,7 +193,7 @@ void ControlStack::update(const Measurement &m, const Setpoint &sp, float dt_s, 
 	active().update(in, co);
 	// A non-finite command means a poisoned internal state (it cannot come from the inputs,
 	// which are sanitised above): restart the controller rather than fly zeros forever.
-	if (!co.u_unclipped_rad.isFinite() || !co.e.isFinite() || !co.d_hat.isFinite()) {
+	if (!co.u_unclipped_rad.isFinite()) {  // every internal state feeds u
 		active().reset();
 		_restarts++;
 	}
@@ -201,7 +201,7 @@ void ControlStack::update(const Measurement &m, const Setpoint &sp, float dt_s, 
 	bool sat[3];
 	const Vec3f u = saturate(co.u_rad, _limit_rad, sat);  // final guard: finite and within limits
 	out.surfaces_rad = u;
-	out.surfaces_norm = u / _limit_rad;
+	out.surfaces_norm = u * (1.f / _limit_rad);
 	for (int i = 0; i < 3; i++) { out.saturated[i] = sat[i] || co.saturated[i]; }
 	out.throttle = _speed.update(sp.airspeed_mps, fs.airspeed_mps, dt);
 

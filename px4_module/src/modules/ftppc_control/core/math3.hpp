@@ -32,7 +32,8 @@ struct Vec3f {
 	// Element-wise product (diagonal matrix times vector).
 	Vec3f emult(const Vec3f &o) const { return {x * o.x, y * o.y, z * o.z}; }
 	Vec3f edivide(const Vec3f &o) const { return {x / o.x, y / o.y, z / o.z}; }
-	bool isFinite() const { return std::isfinite(x) && std::isfinite(y) && std::isfinite(z); }
+	// x - x is 0 for a finite x and NaN for an infinite or NaN one: one test, no branches.
+	bool isFinite() const { return !std::isnan((x - x) + (y - y) + (z - z)); }
 };
 
 inline Vec3f operator*(float k, const Vec3f &v) { return v * k; }
@@ -227,7 +228,12 @@ constexpr float kPi = 3.14159265358979f;
 constexpr float kDegToRad = kPi / 180.f;
 constexpr float kRadToDeg = 180.f / kPi;
 
-inline float clampf(float v, float lo, float hi) { return v < lo ? lo : (v > hi ? hi : v); }
+// Two selects the compiler maps to min/max instructions; a NaN v comes out as NaN.
+inline float clampf(float v, float lo, float hi)
+{
+	const float a = v < lo ? lo : v;
+	return a > hi ? hi : a;
+}
 
 // Frame-from-NED rotation (passive) for 3-2-1 Euler angles: C = Rx(phi) Ry(theta) Rz(psi).
 inline Mat3f frameFromNedEuler(float phi, float theta, float psi)

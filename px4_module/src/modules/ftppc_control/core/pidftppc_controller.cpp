@@ -68,27 +68,38 @@ void PidftppcController::update(const ControlInput &in, ControlOutput &out)
 	bool recover = false;
 	if (g.recovery_rate_per_s > 0.f && in.ppf != nullptr) {
 		const PpfConfig &pc = in.ppf->config();
-		const float rho = g.recovery_rate_per_s;
-		if (std::fabs(in.dt_s - _decay_dt) > 1e-9f) {  // exp once per loop rate, not per step
-			_decay_dt = in.dt_s;
-			_decay = std::exp(-rho * in.dt_s);
-		}
-		const float decay = _decay;
+		const bool running = _started && !in.first;
+		Vec3f need;
+		bool any = false;
 		for (int i = 0; i < 3; i++) {
-			const float prev = (_started && !in.first) ? _scale(i) : 1.f;
-			float sc = 1.f + (prev - 1.f) * decay;
 			const float k = error(i) >= 0.f ? pc.ku(i) : pc.kl(i);
-			const float need = std::fabs(error(i)) / (0.9f * k * in.env.eps(i));
-			if (need > sc) { sc = need; }
-			const float sc_dot = (_started && !in.first) ? (sc - prev) / in.dt_s : 0.f;
-			const float sc_ddot = need > sc - 1e-6f ? 0.f : rho * rho * (sc - 1.f);
-			_scale(i) = sc;
-			recover = recover || sc > 1.f || std::fabs(sc_dot) > 0.f;  // sc >= 1 always
-			env_own.eps(i) = in.env.eps(i) * sc;
-			env_own.eps_dot(i) = in.env.eps_dot(i) * sc + in.env.eps(i) * sc_dot;
-			env_own.eps_ddot(i) = in.env.eps_ddot(i) * sc + 2.f * in.env.eps_dot(i) * sc_dot + in.env.eps(i) * sc_ddot;
-			env_own.lower_rad(i) = -pc.kl(i) * env_own.eps(i);
-			env_own.upper_rad(i) = pc.ku(i) * env_own.eps(i);
+			need(i) = std::fabs(error(i)) * (1.f / 0.9f) / (k * in.env.eps(i));
+			any = any || need(i) > 1.f || (running && _scale(i) > 1.f);
+		}
+		if (!any) {
+			_scale = Vec3f{1.f, 1.f, 1.f};  // the usual case: on the prescribed envelope
+		} else {
+			const float rho = g.recovery_rate_per_s;
+			if (std::fabs(in.dt_s - _decay_dt) > 1e-9f) {  // exp once per loop rate, not per step
+				_decay_dt = in.dt_s;
+				_decay = std::exp(-rho * in.dt_s);
+			}
+			for (int i = 0; i < 3; i++) {
+				const float prev = running ? _scale(i) : 1.f;
+				float sc = 1.f + (prev - 1.f) * _decay;
+				if (sc < 1.f + 1e-4f) { sc = 1.f; }  // back on the prescribed envelope (0.01 % off)
+				const bool widening = need(i) > sc;
+				if (widening) { sc = need(i); }
+				const float sc_dot = running ? (sc - prev) / in.dt_s : 0.f;
+				const float sc_ddot = widening ? 0.f : rho * rho * (sc - 1.f);
+				_scale(i) = sc;
+				env_own.eps(i) = in.env.eps(i) * sc;
+				env_own.eps_dot(i) = in.env.eps_dot(i) * sc + in.env.eps(i) * sc_dot;
+				env_own.eps_ddot(i) = in.env.eps_ddot(i) * sc + 2.f * in.env.eps_dot(i) * sc_dot + in.env.eps(i) * sc_ddot;
+				env_own.lower_rad(i) = -pc.kl(i) * env_own.eps(i);
+				env_own.upper_rad(i) = pc.ku(i) * env_own.eps(i);
+			}
+			recover = true;
 		}
 	} else {
 		_scale = Vec3f{1.f, 1.f, 1.f};
@@ -133,7 +144,7 @@ void PidftppcController::update(const ControlInput &in, ControlOutput &out)
 	const Vec3f ratio = _c.physical_units ? xi.edivide(_xi_prev) : Vec3f{1.f, 1.f, 1.f};
 	if (_c.physical_units) { _observer.scaleEstimate(ratio, e, g.k4); }
 
-	const Mat3f g1g2 = in.g1 * in.g2;
+	const Mat3f g1g2 = AirframeModel::g1TimesG2(in.g1, in.g2);
 	const Mat3f b = g1g2.scaleRows(xi * k2);
 	Mat3f b_inv;
 	_status.inverse_failed = !b.inverse(b_inv);

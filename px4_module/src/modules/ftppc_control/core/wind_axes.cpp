@@ -18,21 +18,25 @@ bool windAxesFromState(const Quatf &q_body_to_ned, const Vec3f &vel_ned_mps, con
 	if (!std::isfinite(speed) || speed < kMinAirspeedForAnglesMps || !(qn > 0.5f) || !std::isfinite(qn)) {
 		return false;
 	}
-	const Mat3f r_bn = q_body_to_ned.toDcm().transpose();
-	const Vec3f vb = r_bn * v_air;
+	const Mat3f r_nb = q_body_to_ned.toDcm();
+	const Vec3f vb = r_nb.transpose() * v_air;
 	const float alpha = std::atan2(vb.z, vb.x);
 	const float beta = std::asin(clampf(vb.y / speed, -1.f, 1.f));
 	// R_bw's sines and cosines straight from the body air velocity (no trig calls).
 	const float uw = std::sqrt(vb.x * vb.x + vb.z * vb.z);
 	const float ca = uw > 1e-6f ? vb.x / uw : 1.f, sa = uw > 1e-6f ? vb.z / uw : 0.f;
 	const float cb = uw / speed, sb = clampf(vb.y / speed, -1.f, 1.f);
-	const Mat3f r_bw = Mat3f::fromRows({ca * cb, -ca * sb, -sa}, {sb, cb, 0.f}, {sa * cb, -sa * sb, ca});
-	const Mat3f r_wn = r_bw.transpose() * r_bn;
+	// Only what the 3-2-1 angles need of R_wn = R_bw^T R_bn: its first row is the velocity
+	// direction (chi, gamma), and R_wn(1,2), R_wn(2,2) are R_bw's columns 1, 2 dotted with
+	// R_bn's column 2, which is R_nb's row 2.
+	const Vec3f down_b = r_nb.row(2);
+	const float wn12 = -ca * sb * down_b.x + cb * down_b.y - sa * sb * down_b.z;
+	const float wn22 = -sa * down_b.x + ca * down_b.z;
 	out.alpha_rad = alpha;
 	out.beta_rad = beta;
-	out.chi_rad = with_heading ? std::atan2(r_wn(0, 1), r_wn(0, 0)) : 0.f;
-	out.gamma_rad = -std::asin(clampf(r_wn(0, 2), -1.f, 1.f));
-	out.mu_rad = std::atan2(r_wn(1, 2), r_wn(2, 2));
+	out.chi_rad = with_heading ? std::atan2(v_air.y, v_air.x) : 0.f;
+	out.gamma_rad = -std::asin(clampf(v_air.z / speed, -1.f, 1.f));
+	out.mu_rad = std::atan2(wn12, wn22);
 	out.airspeed_mps = speed;
 	out.v_air_ned_mps = v_air;
 	out.v_air_body_mps = vb;
