@@ -127,9 +127,34 @@ def test_compare_overlays_and_tabulates(build: Path, tmp_path: Path) -> None:
         assert (tmp_path / name).is_file()
 
 
+def _column(out_dir: Path, name: str) -> list[float]:
+    with (out_dir / "log.csv").open() as f:
+        return [float(row[name]) for row in csv.DictReader(f)]
+
+
+def _at(values: list[float], t_s: float) -> float:
+    return values[int(round(t_s * 250))]
+
+
 @pytest.mark.parametrize("scenario", ["bank_manoeuvres_faults", "stuck_rudder", "turn_faults", "turbulence"])
 def test_every_other_scenario_flies_and_is_judged(build: Path, tmp_path: Path, scenario: str) -> None:
+    """Each scenario does what it says on the plant (the verdicts per controller are reported, not asserted)."""
     r = ftc_hil(["run", str(paths.SCENARIO_DIR / f"{scenario}.toml"), "--no-figures"], tmp_path, build)
-    assert r.code in (0, 1), r.stderr           # judged (pass or fail is the result, reported)
+    assert r.code in (0, 1), r.stderr           # carried out and judged
     s = r.summary()
-    assert s["scenario"] == scenario and s["sim_time_s"] > 0.0
+    assert s["scenario"] == scenario and s["sim_time_s"] > 10.0
+    ref = [math.degrees(v) for v in _column(tmp_path, "mu_cmd_rad")]
+    if scenario == "bank_manoeuvres_faults":
+        assert _at(ref, 12.0) == pytest.approx(20.0) and _at(ref, 40.0) == pytest.approx(-20.0)
+    elif scenario == "turn_faults":
+        assert _at(ref, 10.0) == pytest.approx(30.0)
+    elif scenario == "stuck_rudder":
+        applied = _column(tmp_path, "dr_autopilot_rad")
+        commanded = _column(tmp_path, "dr_cmd_rad")
+        held = applied[int(10.0 * 250):]
+        assert max(held) - min(held) < 1e-7                       # the rudder stays where it stuck
+        assert max(abs(c - a) for c, a in zip(commanded[int(10.0 * 250):], held)) > math.radians(0.5)
+    elif scenario == "turbulence":
+        wind_e = _column(tmp_path, "wind_e_mps")
+        assert max(wind_e) - min(wind_e) > 0.5                     # gusts around the steady 3 m/s
+        assert sum(wind_e) / len(wind_e) == pytest.approx(3.0, abs=1.0)
