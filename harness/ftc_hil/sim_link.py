@@ -25,7 +25,6 @@ from pymavlink.generator import mavcrc
 
 MAGIC_V2 = 0xFD
 MAGIC_V1 = 0xFE
-HEADER_V2 = struct.Struct("<BBBBBBBHB")  # magic len incompat compat seq sys comp msgid(lo16) msgid(hi8)
 SIGNATURE_LEN = 13
 # Non-blocking recv attempts, each followed by sched_yield(), before sleeping in select(). The
 # answer comes within ~15 us; select()'s wake-up would add 5-70 us on this loaded 2-core machine
@@ -39,14 +38,15 @@ class LinkError(Exception):
     """The run cannot go on: the autopilot did not connect, went silent or closed the link."""
 
 
-def _crc_function() -> Callable[[bytes], int]:
-    fast = mavcrc.mcrf4xx
-    if fast is not None:
-        return lambda data: fast(data, 0xFFFF)
-    return lambda data: mavcrc.x25crc(data).crc
+def _crc16_slow(data: bytes, crc: int = 0xFFFF) -> int:
+    x = mavcrc.x25crc_slow()
+    x.crc = crc
+    x.accumulate(data)
+    return x.crc
 
 
-_crc16 = _crc_function()
+# CRC-16/MCRF4XX(data, initial value): pymavlink's native fastcrc when installed.
+_crc16: Callable[[bytes, int], int] = mavcrc.mcrf4xx or _crc16_slow
 
 
 @dataclass(frozen=True)
@@ -55,15 +55,18 @@ class MessageSpec:
     msg_id: int
     crc_extra: int
     payload: struct.Struct
+    crc_extra_byte: bytes
 
 
 def message_spec(dialect: ModuleType, name: str) -> MessageSpec:
     cls = getattr(dialect, f"MAVLink_{name.lower()}_message")
-    return MessageSpec(cls.id, cls.crc_extra, struct.Struct(cls.unpacker.format))
+    return MessageSpec(cls.id, cls.crc_extra, struct.Struct(cls.unpacker.format), bytes((cls.crc_extra,)))
 
 
 class Encoder:
     """Frames payloads as MAVLink 2 messages from one system/component, with its own sequence."""
+
+    _HEADER_AFTER_MAGIC = struct.Struct("<BBBBBBHB")  # len incompat compat seq sys comp msgid(lo16, hi8)
 
     def __init__(self, system_id: int, component_id: int) -> None:
         self._sys = system_id
@@ -71,12 +74,11 @@ class Encoder:
         self._seq = 0
 
     def frame(self, spec: MessageSpec, *values: float | int) -> bytes:
-        payload = spec.payload.pack(*values)
-        header = HEADER_V2.pack(MAGIC_V2, len(payload), 0, 0, self._seq, self._sys, self._comp,
-                                spec.msg_id & 0xFFFF, spec.msg_id >> 16)
+        body = self._HEADER_AFTER_MAGIC.pack(spec.payload.size, 0, 0, self._seq, self._sys, self._comp,
+                                             spec.msg_id & 0xFFFF, spec.msg_id >> 16) + spec.payload.pack(*values)
         self._seq = (self._seq + 1) & 0xFF
-        crc = _crc16(header[1:] + payload + bytes((spec.crc_extra,)))
-        return header + payload + struct.pack("<H", crc)
+        # The CRC covers everything after the magic byte, then the message's CRC extra.
+        return b"\xfd" + body + _crc16(body + spec.crc_extra_byte, 0xFFFF).to_bytes(2, "little")
 
 
 class Decoder:
@@ -86,7 +88,7 @@ class Decoder:
     """
 
     def __init__(self, specs: list[MessageSpec]) -> None:
-        self._known = {s.msg_id: (s.crc_extra, s.payload.size) for s in specs}
+        self._known = {s.msg_id: (s.crc_extra_byte, s.payload.size) for s in specs}
         self._buf = bytearray()
         self.crc_errors = 0
 
@@ -110,7 +112,7 @@ class Decoder:
                 if known is not None:
                     crc_extra, full_len = known
                     crc = buf[i + 10 + plen] | (buf[i + 11 + plen] << 8)
-                    if _crc16(bytes(buf[i + 1:i + 10 + plen]) + bytes((crc_extra,))) != crc:
+                    if _crc16(bytes(buf[i + 1:i + 10 + plen]) + crc_extra, 0xFFFF) != crc:
                         self.crc_errors += 1
                         i += 1  # resynchronise on the next magic byte
                         continue
