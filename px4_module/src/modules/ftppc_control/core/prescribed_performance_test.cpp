@@ -148,3 +148,30 @@ TEST(PrescribedPerformance, FiniteWithFlagAtAndBeyondBounds)
 	EXPECT_GT(tr.ratio(1), 1.f);
 	EXPECT_NEAR(tr.ratio(1), 10.f / env.upper_rad(1), 1e-3f);
 }
+
+TEST(PrescribedPerformance, CheckAgreesWithTransform)
+{
+	PrescribedPerformance ppf;
+	for (float t : {0.f, 2.f, 30.f}) {
+		PpfEnvelope env;
+		ppf.envelope(t, env);
+		for (float f : {-2.f, -0.99f, -0.5f, 0.f, 0.3f, 0.989f, 0.991f, 1.f, 5.f}) {
+			const Vec3f err = env.upper_rad * f;
+			PpfTransform a, b;
+			ppf.transform(err, env, a);
+			ppf.check(err, env, b);
+			for (int i = 0; i < 3; i++) {
+				EXPECT_EQ(a.bound_reached[i], b.bound_reached[i]) << f;
+				EXPECT_FLOAT_EQ(a.ratio(i), b.ratio(i));
+				EXPECT_FLOAT_EQ(a.v(i), b.v(i));
+			}
+		}
+	}
+	// The running decay equals the closed form.
+	ppf.restartDecay();
+	PpfEnvelope direct, running;
+	for (int k = 1; k <= 15000; k++) { ppf.advanceDecay(0.004f); }
+	ppf.envelopeFromDecay(running);
+	ppf.envelope(60.f, direct);
+	for (int i = 0; i < 3; i++) { EXPECT_NEAR(running.eps(i), direct.eps(i), 1e-5f * direct.eps(i)); }
+}
