@@ -64,6 +64,11 @@ def _parser() -> argparse.ArgumentParser:
     _common(cmp_)
     cmp_.add_argument("--controllers", required=True, help="comma-separated, e.g. pidftppc,bsc,bsc_soft,cascade")
     cmp_.add_argument("--out", type=Path, default=None, help="output dir (default out/<scenario>/compare)")
+    mat = sub.add_parser("matrix", help="compare on several scenarios; one verdict table (matrix.md)")
+    _common(mat)
+    mat.add_argument("more_scenarios", type=Path, nargs="*", help="further scenario files")
+    mat.add_argument("--controllers", required=True, help="comma-separated, e.g. pidftppc,bsc,bsc_soft,cascade")
+    mat.add_argument("--out", type=Path, default=Path("out") / "matrix", help="output dir (default out/matrix)")
     return parser
 
 
@@ -116,19 +121,21 @@ def _cmd_run(args: argparse.Namespace) -> int:
     return result.exit_code
 
 
-def _cmd_compare(args: argparse.Namespace) -> int:
-    from ftc_hil import compare
-    from ftc_hil.runner import run
-
-    names = [c.strip() for c in args.controllers.split(",") if c.strip()]
+def _controller_names(text: str) -> list[str]:
+    names = [c.strip() for c in text.split(",") if c.strip()]
+    if not names:
+        raise ScenarioError("--controllers", text, "no controller given")
     for c in names:
         if c not in CONTROLLERS:
             raise ScenarioError("--controllers", c, f"unknown controller (one of {', '.join(CONTROLLERS)})")
-    if not names:
-        raise ScenarioError("--controllers", args.controllers, "no controller given")
-    scenarios = [_load(args, c) for c in names]   # every one validated before anything runs
-    out_dir = args.out or (Path("out") / scenarios[0].run.name / "compare")
-    _check_out_dir(out_dir)
+    return names
+
+
+def _compare_runs(args: argparse.Namespace, scenarios: list[Scenario], out_dir: Path) -> list[dict]:
+    """Each controller's run into out_dir/<controller>/, then the overlaid figures and tables."""
+    from ftc_hil import compare
+    from ftc_hil.runner import run
+
     summaries, runs = [], []
     for sc in scenarios:
         result = run(sc, _options(args, out_dir / sc.run.controller, True))  # type: ignore[arg-type]
@@ -136,6 +143,17 @@ def _cmd_compare(args: argparse.Namespace) -> int:
         summaries.append(result.summary)
         runs.append((sc.run.controller, result.columns))
     compare.write(out_dir, scenarios[0], summaries, runs, not args.no_figures)
+    return summaries
+
+
+def _cmd_compare(args: argparse.Namespace) -> int:
+    from ftc_hil import compare
+
+    names = _controller_names(args.controllers)
+    scenarios = [_load(args, c) for c in names]   # every one validated before anything runs
+    out_dir = args.out or (Path("out") / scenarios[0].run.name / "compare")
+    _check_out_dir(out_dir)
+    _compare_runs(args, scenarios, out_dir)
     print(f"comparison: {out_dir / compare.TABLE_NAME}", flush=True)
     return EXIT_PASSED
 
@@ -145,13 +163,32 @@ def _terminate(signum: int, _frame: object) -> NoReturn:
     raise KeyboardInterrupt
 
 
+def _cmd_matrix(args: argparse.Namespace) -> int:
+    from ftc_hil import compare
+
+    names = _controller_names(args.controllers)
+    files = [args.scenario, *args.more_scenarios]
+    plans = [[load(f, (*args.overrides, f'scenario.controller="{c}"')) for c in names] for f in files]
+    _check_out_dir(args.out)
+    results = []
+    for scenarios in plans:                     # every file validated above, before anything runs
+        out_dir = args.out / scenarios[0].run.name
+        summaries = _compare_runs(args, scenarios, out_dir)
+        results.append((scenarios[0].run.name, compare.metrics_rows(summaries)))
+    args.out.mkdir(parents=True, exist_ok=True)
+    (args.out / "matrix.md").write_text(compare.matrix_table(results, names))
+    print(f"matrix: {args.out / 'matrix.md'}", flush=True)
+    return EXIT_PASSED
+
+
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     signal.signal(signal.SIGTERM, _terminate)
     try:
         from ftc_hil.runner import RunNotPossible
         try:
-            return _cmd_run(args) if args.command == "run" else _cmd_compare(args)
+            commands = {"run": _cmd_run, "compare": _cmd_compare, "matrix": _cmd_matrix}
+            return commands[args.command](args)
         except RunNotPossible as err:
             print(f"ftc-hil: run not possible: {err}", file=sys.stderr)
             return EXIT_NOT_RUN

@@ -66,3 +66,24 @@ def write(out_dir: Path, scenario: Scenario, summaries: list[dict[str, Any]],
     os.replace(tmp, out_dir / JSON_NAME)
     if figures:
         fig.plot(out_dir, scenario, runs)
+
+
+def verdict_cell(row: dict[str, Any]) -> str:
+    """One controller on one scenario: pass and its worst ratio, or the first bound left."""
+    if row["passed"]:
+        return "pass (%s)" % _fmt(max(row[f"{a}_max_bound_ratio"] for a in AXES))
+    exits = sorted((row[f"{a}_first_exit_s"], a) for a in AXES if row[f"{a}_first_exit_s"] is not None)
+    crash = " crash" if "run_completed" in row["failed_criteria"] else ""
+    if not exits:
+        return "fail: " + ", ".join(row["failed_criteria"]) + crash
+    t_s, axis = exits[0]
+    return f"fail: {axis} {t_s:.1f} s ({_fmt(row[f'{axis}_max_bound_ratio'])}){crash}"
+
+
+def matrix_table(results: list[tuple[str, list[dict[str, Any]]]], controllers: list[str]) -> str:
+    """results: (scenario name, metrics_rows) per scenario -> one markdown row per scenario."""
+    lines = ["| scenario | " + " | ".join(controllers) + " |", "|---|" + "---|" * len(controllers)]
+    for name, rows in results:
+        by = {r["controller"]: r for r in rows}
+        lines.append(f"| {name} | " + " | ".join(verdict_cell(by[c]) for c in controllers) + " |")
+    return "\n".join(lines) + "\n"
