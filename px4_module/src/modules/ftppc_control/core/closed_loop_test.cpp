@@ -84,6 +84,8 @@ struct RunOptions {
 	float bank_step_deg{0.f};
 	float ref_omega_radps{-1.f};    // > 0: override FTC_REF_OMEGA
 	float k4{1.5f};
+	float nn_sdot_scale{20.f};
+	float nn_rate_scale_radps{0.5f};
 	float recovery_rate_per_s{StackParams{}.pid.recovery_rate_per_s};
 	float turn_bank_deg{0.f};       // != 0: ramp into a level turn at this bank over 2-6 s
 					// (alpha + 1.6 deg), faults at 15/25/35 s
@@ -113,6 +115,8 @@ RunResult run(const RunOptions &o)
 	if (o.ref_omega_radps > 0.f) { p.ref_omega_radps = o.ref_omega_radps; }
 	p.pid.k6 = o.k6;
 	p.pid.k4 = o.k4;
+	p.pid.nn_sdot_scale = o.nn_sdot_scale;
+	p.pid.nn_rate_scale_radps = o.nn_rate_scale_radps;
 	p.pid.recovery_rate_per_s = o.recovery_rate_per_s;
 	p.fault.effectiveness = Vec3f{1.f, 1.f, 1.f} * o.fault_effectiveness;
 	p.fault.bias_deg = Vec3f{1.f, 1.f, 1.f} * o.fault_bias_deg;
@@ -374,6 +378,23 @@ TEST(OpenChoices, NetworkSizeAndWidth)
 			printChoice(label, r);
 			if (nodes == 25 && width == 1.f) { chosen = worst(r); }
 		}
+	}
+	// Input scaling: how far s' and the rates reach across the centres.
+	for (float sc : {5.f, 80.f}) {
+		RunOptions o;
+		o.faults = true;
+		o.nn_sdot_scale = sc;
+		char label[64];
+		std::snprintf(label, sizeof label, "network input s'/%.0f (default /20)", static_cast<double>(sc));
+		printChoice(label, run(o));
+	}
+	for (float sc : {0.1f, 2.f}) {
+		RunOptions o;
+		o.faults = true;
+		o.nn_rate_scale_radps = sc;
+		char label[64];
+		std::snprintf(label, sizeof label, "network input x2/%.1f rad/s (default /0.5)", static_cast<double>(sc));
+		printChoice(label, run(o));
 	}
 	RunOptions off;
 	off.faults = true;
