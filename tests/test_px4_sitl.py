@@ -5,6 +5,10 @@ tree"); CI has none, so the test is skipped unless FTPPC_PX4_BUILD names that bu
 
     FTPPC_PX4_BUILD=/work/px4/build/px4_sitl_default .venv/bin/python -m pytest -q tests/test_px4_sitl.py
 
+The rudder fault goes the way a scenario's faults go: the harness's MAVSDK ground station
+(ftc_hil.gcs.Gcs) over PX4's MAVLink onboard link sets FTC_FLT_R_* and sends
+MAV_CMD_INJECT_FAILURE, and waits for ftppc_control's COMMAND_ACK.
+
 PX4 boots "landed" while the harness's aircraft is already flying, so the plant is held on its
 trim controls until PX4 is armed and its estimators have settled (HOLD_S); ftppc_control, which
 engaged on outputs that were not applied meanwhile, is restarted at the hand-over. Then PX4
@@ -20,6 +24,7 @@ import shutil
 import signal
 import struct
 import subprocess
+import threading
 import time
 from pathlib import Path
 
@@ -30,6 +35,8 @@ os.environ.setdefault("MAVLINK20", "1")
 from ftc_hil import sensors  # noqa: E402
 from ftc_hil.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig  # noqa: E402
 from ftc_hil.mavlink_dialect import load as load_dialect  # noqa: E402
+from ftc_hil.gcs import Gcs, GcsConfig  # noqa: E402
+from ftc_hil.scenario import Fault  # noqa: E402
 from ftc_hil.sim_link import Decoder, Encoder, LinkError, Specs, TcpServerTransport  # noqa: E402
 
 PX4_BUILD = os.environ.get("FTPPC_PX4_BUILD", "")
@@ -49,7 +56,6 @@ SCHEDULE = [
     (HOLD_S - 0.1, "ftppc_control start"),
     (70.0, "failure servo wrong -i 1"),
     (110.0, "failure servo wrong -i 2"),
-    (130.0, "failure servo wrong -i 3"),
     (DURATION_S - 2.0, "ftppc_control status"),
 ]
 
@@ -74,7 +80,26 @@ def _px4_command(cmd: str, log: Path) -> subprocess.Popen:
                             stdout=log.open("w"), stderr=subprocess.STDOUT)
 
 
-def _fly(tmp: Path, etc: Path) -> tuple[list[tuple], str]:
+GCS_START_S = 100.0  # the MAVSDK ground station connects here and injects the rudder fault
+GCS_URL = f"udpin://0.0.0.0:{14540 + INSTANCE}"  # PX4's onboard link sends to 14540 + instance
+
+
+def _gcs_inject_rudder(result: dict) -> None:
+    """Runs beside the lockstep loop: PX4 answers only while simulated time moves on."""
+    gcs = None
+    try:
+        gcs = Gcs(GcsConfig(GCS_URL, connect_timeout_s=30.0))
+        gcs.wait_autopilot()
+        gcs.inject(Fault(time_s=0.0, surface="rudder", type="wrong", effectiveness=0.5, bias_deg=2.0))
+        result["ok"] = True
+    except Exception as err:  # reported by the test, which fails on it
+        result["error"] = f"{type(err).__name__}: {err}"
+    finally:
+        if gcs is not None:
+            gcs.close()
+
+
+def _fly(tmp: Path, etc: Path) -> tuple[list[tuple], str, dict]:
     dialect = load_dialect()
     specs = Specs.from_dialect(dialect)
     act = struct.Struct(dialect.MAVLink_hil_actuator_controls_message.unpacker.format)
@@ -93,6 +118,8 @@ def _fly(tmp: Path, etc: Path) -> tuple[list[tuple], str]:
     schedule = list(SCHEDULE)
     procs, rows = [], []
     controls, armed = trim, False
+    gcs_result: dict = {}
+    gcs_thread = threading.Thread(target=_gcs_inject_rudder, args=(gcs_result,), daemon=True)
     try:
         link.accept(60.0, alive=lambda: px4.poll() is None)
         dt_us = 1_000_000 // RATE_HZ
@@ -101,6 +128,10 @@ def _fly(tmp: Path, etc: Path) -> tuple[list[tuple], str]:
             while schedule and st.time_s >= schedule[0][0]:
                 when, cmd = schedule.pop(0)
                 procs.append(_px4_command(cmd, tmp / f"cmd_{when:06.1f}.txt"))
+            if st.time_s >= GCS_START_S and not gcs_thread.is_alive() and not gcs_result:
+                gcs_thread.start()
+            if "ok" in gcs_result and "t_s" not in gcs_result:
+                gcs_result["t_s"] = st.time_s
             t_us = (k + 1) * dt_us
             frames = [enc.frame(specs.hil_sensor, t_us, *sensors.hil_sensor_fields(st, rng=rng)),
                       enc.frame(specs.hil_state_quaternion, t_us, *sensors.hil_state_quaternion_fields(st))]
@@ -130,6 +161,7 @@ def _fly(tmp: Path, etc: Path) -> tuple[list[tuple], str]:
                 break
         for p in procs:
             p.wait(timeout=30)
+        gcs_thread.join(timeout=30)
     finally:
         link.close()
         if px4.poll() is None:
@@ -139,11 +171,13 @@ def _fly(tmp: Path, etc: Path) -> tuple[list[tuple], str]:
             except subprocess.TimeoutExpired:
                 os.killpg(px4.pid, signal.SIGKILL)
         px4_log.close()
-    return rows, (tmp / "px4.log").read_text(errors="replace")
+    return rows, (tmp / "px4.log").read_text(errors="replace"), gcs_result
 
 
 def test_ftppc_control_flies_px4_sitl_through_three_surface_faults(tmp_path: Path, repo_root: Path) -> None:
-    rows, px4_out = _fly(tmp_path, _rootfs(tmp_path, repo_root))
+    rows, px4_out, gcs = _fly(tmp_path, _rootfs(tmp_path, repo_root))
+    assert gcs.get("ok"), f"MAVSDK rudder fault: {gcs.get('error', 'never sent')}"
+    assert gcs["t_s"] < 150.0  # acknowledged in flight, before the checked loiter
     (tmp_path / "flight.csv").write_text("t_s,px4_flying,alt_m,airspeed_mps,roll_deg\n" + "".join(
         f"{t:.2f},{int(f)},{a:.2f},{v:.2f},{r:.2f}\n" for t, f, a, v, r in rows))
     assert rows and rows[-1][0] >= DURATION_S - 1.0, f"flight ended at {rows[-1][0] if rows else 0:.1f} s"
