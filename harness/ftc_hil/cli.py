@@ -198,6 +198,9 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("ftc-hil: interrupted", file=sys.stderr)
         return EXIT_NOT_RUN
+    except OSError as err:  # e.g. the output directory cannot be written
+        print(f"ftc-hil: run not possible: {err.filename or ''}: {err.strerror or err}", file=sys.stderr)
+        return EXIT_NOT_RUN
 
 
 if __name__ == "__main__":
