@@ -128,6 +128,11 @@ parameters:
                 short: "Feed forward the nominal model part of F (0 off, 1 on)"
             type: boolean
             default: 0
+        FTC_DOB_EN:
+            description:
+                short: "Disturbance observer D^ in the law (0 off: diagnosis only)"
+            type: boolean
+            default: 1
         FTC_NN_NODES:
             description:
                 short: "RBF network nodes (centres on the input-cube diagonal)"

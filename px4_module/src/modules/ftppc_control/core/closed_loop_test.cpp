@@ -78,6 +78,7 @@ struct RunOptions {
 	float nn_width{1.f};
 	float lpf_hz{10.f};
 	float k6{10.f};
+	bool observer{true};            // false: D^ = 0 in the law (FTC_DOB_EN = 0)
 	float fault_effectiveness{0.5f};
 	float fault_bias_deg{2.f};
 	float bank_step_time_s{-1.f};   // command mu = bank_step_deg from this time on
@@ -114,6 +115,7 @@ RunResult run(const RunOptions &o)
 	p.pid.lpf_cutoff_hz = o.lpf_hz;
 	if (o.ref_omega_radps > 0.f) { p.ref_omega_radps = o.ref_omega_radps; }
 	p.pid.k6 = o.k6;
+	p.pid.observer = o.observer ? 1 : 0;
 	p.pid.k4 = o.k4;
 	p.pid.nn_sdot_scale = o.nn_sdot_scale;
 	p.pid.nn_rate_scale_radps = o.nn_rate_scale_radps;
@@ -273,6 +275,122 @@ TEST(ClosedLoop, FilteredErrorDecaysAtK8WithFeedForward)
 	EXPECT_LT(std::fabs(continuous), 0.02f);
 	// Without the feed-forward the nominal F (trim moment, xi/eps terms) is not cancelled.
 	EXPECT_GT(res_noff, 10.f);
+}
+
+namespace {
+
+struct DecayFit {
+	Vec3f rate_per_s;      // -slope of the least-squares line through ln|e_i| over the window
+	Vec3f max_misfit;      // largest |ln|e_i| - line| in the window (0: a pure exponential)
+	int samples{0};
+};
+
+// e after a body-rate kick at 2 s, fault-free, model exact, feed-forward on: the decay rate
+// of each axis by a log-linear least-squares fit over the first 0.1 s (two time constants
+// of k8 = 20 /s, e falls to 14 %; the kick sample itself is the window's first point).
+DecayFit fitDecay(int plant_steps_per_control, float k6, bool observer)
+{
+	RunOptions o;
+	o.feedforward = true;
+	o.k6 = k6;
+	o.observer = observer;
+	o.duration_s = 2.2f;
+	o.rate_kick_time_s = 2.f;
+	o.rate_kick_radps = {0.02f, 0.02f, -0.02f};
+	o.plant_steps_per_control = plant_steps_per_control;
+	const RunResult r = run(o);
+	EXPECT_TRUE(r.finite);
+	size_t k0 = 0;
+	while (k0 < r.t.size() && r.t[k0] < 2.f - 1e-4f) { k0++; }
+	DecayFit f;
+	for (int i = 0; i < 3; i++) {
+		double n = 0., st = 0., sy = 0., stt = 0., sty = 0.;
+		for (size_t k = k0; k < r.t.size() && r.t[k] <= 2.1f + 1e-4f; k++) {
+			const double t = static_cast<double>(r.t[k] - r.t[k0]);
+			const double y = std::log(std::fabs(static_cast<double>(r.e[k](i))));
+			n += 1.;
+			st += t;
+			sy += y;
+			stt += t * t;
+			sty += t * y;
+		}
+		const double slope = (n * sty - st * sy) / (n * stt - st * st);
+		const double icpt = (sy - slope * st) / n;
+		double misfit = 0.;
+		for (size_t k = k0; k < r.t.size() && r.t[k] <= 2.1f + 1e-4f; k++) {
+			const double t = static_cast<double>(r.t[k] - r.t[k0]);
+			const double y = std::log(std::fabs(static_cast<double>(r.e[k](i))));
+			misfit = std::fmax(misfit, std::fabs(y - (icpt + slope * t)));
+		}
+		f.rate_per_s(i) = static_cast<float>(-slope);
+		f.max_misfit(i) = static_cast<float>(misfit);
+		f.samples = static_cast<int>(n);
+	}
+	return f;
+}
+
+void printFit(const char *label, int hz, const DecayFit &f)
+{
+	std::printf("[closed loop] decay of e, %-36s %4d Hz: rate mu %.2f alpha %.2f beta %.2f 1/s"
+		    "  (max |ln e - fit| %.4f %.4f %.4f, %d samples)\n", label, hz, static_cast<double>(f.rate_per_s(0)),
+		    static_cast<double>(f.rate_per_s(1)), static_cast<double>(f.rate_per_s(2)),
+		    static_cast<double>(f.max_misfit(0)), static_cast<double>(f.max_misfit(1)),
+		    static_cast<double>(f.max_misfit(2)), f.samples);
+}
+
+}  // namespace
+
+// Issue 3: "with no fault and the feed-forward on, e decays at rate k8 as eq. 34 predicts".
+// Eq. 34 is e' = -k8 e + W~^T phi + D~; with the model exact and fed forward the true F is
+// the nominal one, so with nothing learned acting (k6 = 0 keeps W^ = 0, FTC_DOB_EN = 0 keeps
+// D^ = 0) it is e' = -k8 e: a pure exponential at k8. Measured directly, by a log-linear fit.
+TEST(ClosedLoop, FilteredErrorDecayRateIsK8WithoutLearning)
+{
+	const Vec3f k8 = StackParams{}.pid.k8;
+	const int steps[4] = {1, 2, 4, 8};  // control at 1000, 500, 250, 125 Hz (plant 1 kHz RK4)
+	DecayFit fit[4];
+	for (int r = 0; r < 4; r++) {
+		fit[r] = fitDecay(steps[r], 0.f, false);
+		printFit("k6 = 0, observer off (eq. 34: k8)", 1000 / steps[r], fit[r]);
+	}
+	// The zero-order hold: u0 is computed from e_k and held for dt while the rest of e'
+	// (2 k1 k2 s' + k1^2 k2 s and F, which the command cancels only at the sample) moves on,
+	// so the sampled loop's rate differs from k8 by a term first order in dt (about
+	// k8 k1 dt: e' drifts within the sample at about 2 k1 times the held command, and the
+	// hold adds half of it). First order means the deviation doubles with dt: Richardson's
+	// 2 rate(1 kHz) - rate(500 Hz) is the continuous-time rate, and the 250 Hz deviation is
+	// 4 times the 1 kHz one. That is the 250 Hz tolerance: 4 x (2 % at 1 kHz) = 8 %, +-2 %.
+	for (int i = 0; i < 3; i++) {
+		const double k8i = static_cast<double>(k8(i));
+		const double r1k = static_cast<double>(fit[0].rate_per_s(i));
+		const double r500 = static_cast<double>(fit[1].rate_per_s(i));
+		const double r250 = static_cast<double>(fit[2].rate_per_s(i));
+		const double r125 = static_cast<double>(fit[3].rate_per_s(i));
+		const double rate0 = 2. * r1k - r500;
+		const double doubling = (r250 - rate0) / (r500 - rate0);
+		std::printf("[closed loop] decay of e, axis %d: continuous-time rate (2 r1k - r500) %.3f 1/s = k8 %+.2f %%; "
+			    "k8 %+.2f %% at 1 kHz, %+.2f %% at 500 Hz, %+.2f %% at 250 Hz, %+.2f %% at 125 Hz; "
+			    "(r250 - r0) / (r500 - r0) = %.2f (2 if first order in dt)\n",
+			    i, rate0, 100. * (rate0 - k8i) / k8i, 100. * (r1k - k8i) / k8i, 100. * (r500 - k8i) / k8i,
+			    100. * (r250 - k8i) / k8i, 100. * (r125 - k8i) / k8i, doubling);
+		// A pure exponential (the log is a line within 2 %) ...
+		EXPECT_LT(fit[0].max_misfit(i), 0.02f) << "axis " << i;
+		// ... at k8 within 3 % at 1 kHz, and at k8 within 0.5 % in continuous time.
+		EXPECT_NEAR(r1k, k8i, 0.03 * k8i) << "axis " << i;
+		EXPECT_NEAR(rate0, k8i, 0.005 * k8i) << "axis " << i;
+		// 250 Hz: the hold's first-order term (doubling per halving of the rate), within 10 %.
+		EXPECT_NEAR(doubling, 2., 0.2) << "axis " << i;
+		EXPECT_NEAR(r250, k8i, 0.10 * k8i) << "axis " << i;
+		EXPECT_GT(r250, r500);  // the hold speeds the sampled decay, it does not slow it
+	}
+	// With the learning on (the paper's k6 = 10 and/or the observer) e does not decay at k8:
+	// the learned terms answer e within the decay (H2's apparent 27 /s); eq. 34 still holds
+	// as an identity (FilteredErrorDecaysAtK8WithFeedForward).
+	printFit("k6 = 0, observer on", 1000, fitDecay(1, 0.f, true));
+	printFit("k6 = 0, observer on", 250, fitDecay(4, 0.f, true));
+	const DecayFit paper1k = fitDecay(1, 10.f, true);
+	printFit("paper gains (k6 = 10, observer on)", 1000, paper1k);
+	printFit("paper gains (k6 = 10, observer on)", 250, fitDecay(4, 10.f, true));
 }
 
 TEST(ClosedLoop, PidftppcKeepsEveryErrorInsideItsBoundsThroughThePapersFaults)

@@ -142,7 +142,8 @@ void PidftppcController::update(const ControlInput &in, ControlOutput &out)
 	const int n = _net.nodes();
 
 	const Vec3f ratio = _c.physical_units ? xi.edivide(_xi_prev) : Vec3f{1.f, 1.f, 1.f};
-	if (_c.physical_units) { _observer.scaleEstimate(ratio, e, g.k4); }
+	const bool observer_on = g.observer != 0;
+	if (_c.physical_units && observer_on) { _observer.scaleEstimate(ratio, e, g.k4); }
 
 	const Mat3f g1g2 = AirframeModel::g1TimesG2(in.g1, in.g2);
 	const Mat3f b = g1g2.scaleRows(xi * k2);
@@ -154,7 +155,7 @@ void PidftppcController::update(const ControlInput &in, ControlOutput &out)
 	rbfInput(s, s_dot, in.state.x2_radps, _u0_filtered, g.nn_sdot_scale, g.nn_rate_scale_radps, _c.u_scale_rad, z);
 	_net.evaluate(z, phi);
 	const Vec3f nn = _c.physical_units ? _w.scaleAndOutput(ratio, phi, n) : _w.output(phi, n);
-	const Vec3f d_hat = _observer.estimate(e, g.k4);
+	const Vec3f d_hat = observer_on ? _observer.estimate(e, g.k4) : Vec3f{};
 
 	const Vec3f f_nom = g.feedforward != 0 ? nominalF(in, env, tr, k2, w) : Vec3f{};
 	// Known part of e' without the control: 2 k1 k2 s' + k1^2 k2 s - k2 xi x1d'' (+ nominal F).
@@ -171,7 +172,7 @@ void PidftppcController::update(const ControlInput &in, ControlOutput &out)
 	const Vec3f y = _predictor.predictionError(e);
 
 	_predictor.update(in.dt_s, g.k3, nn, d_hat, known, y);
-	_observer.update(in.dt_s, g.k4, g.k5, nn, known, e, y);
+	if (observer_on) { _observer.update(in.dt_s, g.k4, g.k5, nn, known, e, y); }
 	const float w_norm = _w.update(in.dt_s, g.k6, g.k7, phi, n, y * g.k5 + e, nn);
 
 	// Per-axis anti-windup (control-law.md 4.4): hold Int(s_i) while a saturated surface j

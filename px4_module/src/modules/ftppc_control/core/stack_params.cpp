@@ -39,6 +39,7 @@ const Row kRows[] = {
 	FTC_PF("FTC_K8_AL", "Filtered-error decay rate k8, angle-of-attack axis", pid.k8.y, 0.01f, 500.f, "1/s"),
 	FTC_PF("FTC_K8_BE", "Filtered-error decay rate k8, sideslip axis", pid.k8.z, 0.01f, 500.f, "1/s"),
 	FTC_PI("FTC_FF_EN", "Feed forward the nominal model part of F (0 off, 1 on)", pid.feedforward, 0.f, 1.f, ""),
+	FTC_PI("FTC_DOB_EN", "Disturbance observer D^ in the law (0 off: diagnosis only)", pid.observer, 0.f, 1.f, ""),
 	FTC_PI("FTC_NN_NODES", "RBF network nodes (centres on the input-cube diagonal)", pid.nn_nodes, 1.f, 49.f, ""),
 	FTC_PF("FTC_NN_WIDTH", "RBF Gaussian width (scaled inputs)", pid.nn_width, 0.05f, 20.f, ""),
 	FTC_PF("FTC_NN_SDOT_SC", "RBF input scale of s' (s' is divided by it)", pid.nn_sdot_scale, 0.01f, 1000.f, "1/s"),

@@ -35,6 +35,8 @@ struct PidftppcParams {
 	float k1{20.f}, k2{11.6f}, k3{2.f}, k4{1.5f}, k5{3.2f}, k6{10.f}, k7{0.4f};
 	Vec3f k8{20.f, 20.f, 20.f};
 	int32_t feedforward{0};       // 1: feed forward the nominal part of F (control-law.md 4.6)
+	int32_t observer{1};          // 0: D^ = 0 in the law (diagnosis: with k6 = 0 nothing learned acts,
+	                              // and eq. 34 predicts e' = -k8 e exactly; DESIGN.md 4)
 	int32_t nn_nodes{25};         // RBF centres on the diagonal of the input cube
 	float nn_width{1.f};          // Gaussian width w_j (inputs are scaled to about [-1, 1])
 	float nn_sdot_scale{20.f};    // s' is divided by this before it enters the network
