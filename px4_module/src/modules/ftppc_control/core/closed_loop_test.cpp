@@ -103,6 +103,7 @@ struct RunResult {
 	std::vector<float> t;                      // per control step (decay test)
 	std::vector<Vec3f> e;
 	std::vector<Vec3f> learned;                // W^T phi + D^
+	std::vector<Vec3f> error;                  // x1 - x1d (settling test)
 };
 
 RunResult run(const RunOptions &o)
@@ -186,6 +187,7 @@ RunResult run(const RunOptions &o)
 		r.t.push_back(t);
 		r.e.push_back(st.e);
 		r.learned.push_back(st.nn_out + st.d_hat);
+		r.error.push_back(st.error_rad);
 		Vec3f applied;
 		faults.apply(out.surfaces_rad, stack.surfaceLimitRad(), applied);
 		for (int j = 0; j < o.plant_steps_per_control; j++) { plant.step(applied, static_cast<float>(kPlantDt)); }
@@ -391,6 +393,76 @@ TEST(ClosedLoop, FilteredErrorDecayRateIsK8WithoutLearning)
 	const DecayFit paper1k = fitDecay(1, 10.f, true);
 	printFit("paper gains (k6 = 10, observer on)", 1000, paper1k);
 	printFit("paper gains (k6 = 10, observer on)", 250, fitDecay(4, 10.f, true));
+}
+
+namespace {
+// Settling time of axis i: the end of the last control step at which |x~_i| was above
+// tol times its initial value (the paper's initial errors), -1 if it never settles.
+float settlingTime(const RunResult &r, int i, float tol)
+{
+	const float band = tol * std::fabs(r.error.front()(i));
+	for (size_t k = r.error.size(); k-- > 0;) {
+		if (std::fabs(r.error[k](i)) > band) {
+			return k + 1 < r.error.size() ? r.t[k + 1] : -1.f;
+		}
+	}
+	return 0.f;
+}
+}  // namespace
+
+// control-law.md 4.6: the feed-forward speeds fault-free settling (0.22-0.28 s vs
+// 0.32-0.50 s there). From the paper's initial errors, no fault, the default gains.
+TEST(ClosedLoop, SettlingWithAndWithoutFeedForward)
+{
+	const char *axis[3] = {"mu", "alpha", "beta"};
+	float settle[2][2][3];  // [ff][tolerance 5 %, 2 %][axis], 250 Hz
+	float overshoot[2][3];  // [ff][axis], 250 Hz, fraction of the initial error
+	for (int ff = 0; ff < 2; ff++) {
+		for (int steps : {4, 1}) {
+			RunOptions o;
+			o.feedforward = ff != 0;
+			o.duration_s = 5.f;
+			o.plant_steps_per_control = steps;
+			const RunResult r = run(o);
+			ASSERT_TRUE(r.finite);
+			for (int i = 0; i < 3; i++) {
+				const float s5 = settlingTime(r, i, 0.05f);
+				const float s2 = settlingTime(r, i, 0.02f);
+				float os = 0.f;
+				for (const Vec3f &e : r.error) { os = std::fmax(os, -e(i) / r.error.front()(i)); }
+				std::printf("[closed loop] settling %-16s %4d Hz, %-5s from %+.2f deg: 5 %% band %.3f s, 2 %% band %.3f s"
+					    ", max overshoot %.1f %%\n", ff ? "with feed-forward" : "without", 1000 / steps, axis[i],
+					    static_cast<double>(r.error.front()(i) / kDegToRad), static_cast<double>(s5),
+					    static_cast<double>(s2), static_cast<double>(100.f * os));
+				if (steps == 4) {
+					settle[ff][0][i] = s5;
+					settle[ff][1][i] = s2;
+					overshoot[ff][i] = os;
+				}
+			}
+		}
+	}
+	// What the measurement shows (DESIGN.md 4): with the feed-forward every axis is inside
+	// 2 % by 0.32 s with no overshoot worth the name; without it the learning leaves a 4-5 %
+	// overshoot on mu and alpha whose tail reaches 2 % only after about 0.6 s. Into the 5 %
+	// band the feed-forward is not faster (it removes the overshoot, not the rise time).
+	float worst2[2] = {0.f, 0.f};
+	for (int ff = 0; ff < 2; ff++) {
+		for (int i = 0; i < 3; i++) {
+			EXPECT_GT(settle[ff][0][i], 0.f) << axis[i];
+			EXPECT_GT(settle[ff][1][i], 0.f) << axis[i];
+			worst2[ff] = std::fmax(worst2[ff], settle[ff][1][i]);
+		}
+	}
+	for (int i = 0; i < 3; i++) {
+		EXPECT_LT(settle[1][1][i], 0.32f) << axis[i];
+		EXPECT_LT(overshoot[1][i], 0.02f) << axis[i];
+	}
+	EXPECT_GT(overshoot[0][0], 0.03f);
+	EXPECT_GT(overshoot[0][1], 0.03f);
+	EXPECT_GT(worst2[0], 1.5f * worst2[1]);
+	std::printf("[closed loop] settling into 2 %% (250 Hz), worst axis: %.3f s with feed-forward, %.3f s without\n",
+		    static_cast<double>(worst2[1]), static_cast<double>(worst2[0]));
 }
 
 TEST(ClosedLoop, PidftppcKeepsEveryErrorInsideItsBoundsThroughThePapersFaults)
