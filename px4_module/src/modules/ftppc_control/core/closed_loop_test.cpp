@@ -20,45 +20,119 @@ constexpr float kRho = 1.2682f;
 constexpr float kAlphaTrimRad = 5.359f * kDegToRad;
 constexpr double kPlantDt = 0.001;
 
+// How the controller's chi', gamma' (d1, d2) are obtained in a run (DESIGN.md 5): from the
+// measured acceleration (the core's way: exact, or with estimator-grade noise) or, for the
+// comparison only, from the model-based eq. 12 evaluated here and handed to the stack as the
+// acceleration it implies (so the stack's own formula returns exactly eq. 12's values).
+enum class PathEstimate { Measured, MeasuredNoisy, Eq12, Eq12NoThrust, Eq12Lift10, Zero };
+
+// Lift and side force of aircraft-model.md (the core's model has no force terms: it needs none).
+constexpr float kCL0 = 0.28f, kCLa = 3.45f, kCY0 = 0.f, kCYb = -0.98f;
+constexpr float kGravity = 9.80665f;
+
 struct Plant {
 	AirframeModel model;
 	Vec3f x1, x2;
 	bool turn{false};   // level coordinated turn: chi' = g tan(mu) / V (else chi' = 0)
+	// true: chi' and gamma' from the forces (eq. 12; lift, side force, a constant thrust that
+	// holds trim level, gravity), so alpha and beta excursions move the flight path as they do
+	// in flight; V stays fixed.
+	bool path_forces{false};
+	float thrust_n{0.f};
 	float chi{0.f};
+	float gamma{0.f};
 
-	float chiDot(const Vec3f &a) const { return turn ? 9.80665f * std::tan(a.x) / kAirspeed : 0.f; }
-	FlightState state(const Vec3f &a, const Vec3f &b) const
+	// Eq. 12 (control-law.md 1; as harness plant_model.path_rates) with lift scaled by lift_scale.
+	void pathRates(const Vec3f &a, float gamma_rad, float lift_scale, float thrust, float &chi_dot, float &gamma_dot) const
+	{
+		const float qs = 0.5f * kRho * kAirspeed * kAirspeed * model.params().wing_area_m2;
+		const float lift = lift_scale * qs * (kCL0 + kCLa * a.y);
+		const float side = qs * (kCY0 + kCYb * a.z);
+		const float sm = std::sin(a.x), cm = std::cos(a.x), sa = std::sin(a.y), ca = std::cos(a.y), sb = std::sin(a.z);
+		const float mv = model.params().mass_kg * kAirspeed;
+		chi_dot = (lift * sm + side * cm + thrust * sa * sm - thrust * ca * sb * cm) / (mv * std::cos(gamma_rad));
+		gamma_dot = (lift * cm - side * sm + thrust * ca * sb * sm + thrust * sa * cm) / mv
+			    - kGravity * std::cos(gamma_rad) / kAirspeed;
+	}
+	// The constant thrust for which trim (alpha trim, level, wings level) has gamma' = 0.
+	void trimThrust(float alpha_trim_rad)
+	{
+		float c, g;
+		pathRates(Vec3f{0.f, alpha_trim_rad, 0.f}, 0.f, 1.f, 0.f, c, g);
+		thrust_n = -g * model.params().mass_kg * kAirspeed / std::sin(alpha_trim_rad);
+	}
+	void truePathRates(const Vec3f &a, float gamma_rad, float &chi_dot, float &gamma_dot) const
+	{
+		if (path_forces) {
+			pathRates(a, gamma_rad, 1.f, thrust_n, chi_dot, gamma_dot);
+		} else {
+			chi_dot = turn ? kGravity * std::tan(a.x) / kAirspeed : 0.f;
+			gamma_dot = 0.f;
+		}
+	}
+	FlightState state(const Vec3f &a, const Vec3f &b, float gamma_rad) const
 	{
 		FlightState s;
 		s.x1_rad = a;
 		s.x2_radps = b;
-		s.chi_dot_radps = chiDot(a);
+		s.gamma_rad = gamma_rad;
+		truePathRates(a, gamma_rad, s.chi_dot_radps, s.gamma_dot_radps);
 		s.airspeed_mps = kAirspeed;
 		s.air_density_kgpm3 = kRho;
 		return s;
 	}
-	void deriv(const Vec3f &a, const Vec3f &b, const Vec3f &u, Vec3f &da, Vec3f &db) const
+	void deriv(const Vec3f &a, const Vec3f &b, float g, const Vec3f &u, Vec3f &da, Vec3f &db, float &dchi,
+		   float &dgamma) const
 	{
-		const FlightState s = state(a, b);
+		const FlightState s = state(a, b, g);
 		da = model.x1Dot(s);
 		db = model.x2Dot(s, u);
+		dchi = s.chi_dot_radps;
+		dgamma = s.gamma_dot_radps;
 	}
 	void step(const Vec3f &u, float h)
 	{
 		Vec3f a1, b1, a2, b2, a3, b3, a4, b4;
-		deriv(x1, x2, u, a1, b1);
-		deriv(x1 + a1 * (0.5f * h), x2 + b1 * (0.5f * h), u, a2, b2);
-		deriv(x1 + a2 * (0.5f * h), x2 + b2 * (0.5f * h), u, a3, b3);
-		deriv(x1 + a3 * h, x2 + b3 * h, u, a4, b4);
-		chi += chiDot(x1) * h;
+		float c1, c2, c3, c4, g1, g2, g3, g4;
+		deriv(x1, x2, gamma, u, a1, b1, c1, g1);
+		deriv(x1 + a1 * (0.5f * h), x2 + b1 * (0.5f * h), gamma + g1 * 0.5f * h, u, a2, b2, c2, g2);
+		deriv(x1 + a2 * (0.5f * h), x2 + b2 * (0.5f * h), gamma + g2 * 0.5f * h, u, a3, b3, c3, g3);
+		deriv(x1 + a3 * h, x2 + b3 * h, gamma + g3 * h, u, a4, b4, c4, g4);
+		chi += (c1 + 2.f * c2 + 2.f * c3 + c4) * (h / 6.f);
+		gamma += (g1 + 2.f * g2 + 2.f * g3 + g4) * (h / 6.f);
 		x1 += (a1 + a2 * 2.f + a3 * 2.f + a4) * (h / 6.f);
 		x2 += (b1 + b2 * 2.f + b3 * 2.f + b4) * (h / 6.f);
 	}
-	Measurement measure() const
+	// d/dt of v_ned = V (cos g cos chi, cos g sin chi, -sin g) at constant V: what an
+	// estimator's acceleration is when the flight path turns at (chi', gamma').
+	Vec3f accelFromPathRates(float chi_dot, float gamma_dot) const
+	{
+		const float sc = std::sin(chi), cc = std::cos(chi), sg = std::sin(gamma), cg = std::cos(gamma);
+		return Vec3f{-cg * sc * chi_dot - sg * cc * gamma_dot, cg * cc * chi_dot - sg * sc * gamma_dot, -cg * gamma_dot}
+		       * kAirspeed;
+	}
+	Measurement measure(PathEstimate est, float noise_mps2, uint32_t &seed) const
 	{
 		Measurement m{};
-		stateFromWindAxes(chi, 0.f, x1.x, x1.y, x1.z, kAirspeed, Vec3f{}, m.q_body_to_ned, m.vel_ned_mps);
-		m.accel_ned_mps2 = Vec3f{-m.vel_ned_mps.y, m.vel_ned_mps.x, 0.f} * chiDot(x1);  // centripetal
+		stateFromWindAxes(chi, gamma, x1.x, x1.y, x1.z, kAirspeed, Vec3f{}, m.q_body_to_ned, m.vel_ned_mps);
+		float cd = 0.f, gd = 0.f;
+		switch (est) {
+		case PathEstimate::Measured:
+		case PathEstimate::MeasuredNoisy: truePathRates(x1, gamma, cd, gd); break;
+		case PathEstimate::Eq12: pathRates(x1, gamma, 1.f, thrust_n, cd, gd); break;
+		case PathEstimate::Eq12NoThrust: pathRates(x1, gamma, 1.f, 0.f, cd, gd); break;
+		case PathEstimate::Eq12Lift10: pathRates(x1, gamma, 1.1f, thrust_n, cd, gd); break;
+		case PathEstimate::Zero: break;
+		}
+		m.accel_ned_mps2 = accelFromPathRates(cd, gd);
+		if (est == PathEstimate::MeasuredNoisy) {
+			for (int i = 0; i < 3; i++) {  // xorshift32, uniform in [-1, 1]: deterministic
+				seed ^= seed << 13;
+				seed ^= seed >> 17;
+				seed ^= seed << 5;
+				m.accel_ned_mps2(i) += noise_mps2 * (static_cast<float>(seed) / 2147483648.f - 1.f);
+			}
+		}
 		m.rates_body_radps = x2;
 		m.airspeed_mps = kAirspeed;
 		m.air_density_kgpm3 = kRho;
@@ -90,6 +164,9 @@ struct RunOptions {
 	float recovery_rate_per_s{StackParams{}.pid.recovery_rate_per_s};
 	float turn_bank_deg{0.f};       // != 0: ramp into a level turn at this bank over 2-6 s
 					// (alpha + 1.6 deg), faults at 15/25/35 s
+	bool path_forces{false};        // chi', gamma' of the plant from eq. 12 (Plant::path_forces)
+	PathEstimate path_estimate{PathEstimate::Measured};
+	float accel_noise_mps2{0.f};    // MeasuredNoisy: uniform +- this on each NED axis
 };
 
 struct RunResult {
@@ -100,6 +177,9 @@ struct RunResult {
 	bool exit_lower[3]{false, false, false};    // that first exit was through the lower bound
 	bool finite{true};
 	float max_abs_u_rad{0.f};
+	float chi_dot_err_rms{0.f}, gamma_dot_err_rms{0.f};  // the stack's d1, d2 against the plant's
+	float chi_dot_err_max{0.f}, gamma_dot_err_max{0.f};
+	float gamma_end_deg{0.f};
 	std::vector<float> t;                      // per control step (decay test)
 	std::vector<Vec3f> e;
 	std::vector<Vec3f> learned;                // W^T phi + D^
@@ -130,6 +210,10 @@ RunResult run(const RunOptions &o)
 
 	Plant plant;
 	plant.turn = o.turn_bank_deg != 0.f;
+	plant.path_forces = o.path_forces;
+	plant.trimThrust(kAlphaTrimRad);
+	uint32_t seed = 2463534242u;
+	double chi_sq = 0., gamma_sq = 0.;
 	const Vec3f x1d{0.f, kAlphaTrimRad, 0.f};
 	plant.x1 = x1d + Vec3f{0.57f, -1.43f, 0.57f} * kDegToRad;  // paper's initial errors
 	plant.x2 = Vec3f{};
@@ -162,8 +246,16 @@ RunResult run(const RunOptions &o)
 			sp.alpha_rad = x1d.y + 1.6f * kDegToRad * ramp;
 		}
 		StackOutput out;
-		stack.update(plant.measure(), sp, dt, out);
+		float chi_dot_true, gamma_dot_true;
+		const Measurement m = plant.measure(o.path_estimate, o.accel_noise_mps2, seed);
+		plant.truePathRates(plant.x1, plant.gamma, chi_dot_true, gamma_dot_true);
+		stack.update(m, sp, dt, out);
 		const ControllerStatus &st = stack.status();
+		const float chi_err = st.chi_dot_radps - chi_dot_true, gamma_err = st.gamma_dot_radps - gamma_dot_true;
+		chi_sq += static_cast<double>(chi_err * chi_err);
+		gamma_sq += static_cast<double>(gamma_err * gamma_err);
+		r.chi_dot_err_max = std::fmax(r.chi_dot_err_max, std::fabs(chi_err));
+		r.gamma_dot_err_max = std::fmax(r.gamma_dot_err_max, std::fabs(gamma_err));
 		for (int i = 0; i < 3; i++) {
 			const float err = st.error_rad(i);
 			const float bound = err >= 0.f ? st.bound_upper_rad(i) : -st.bound_lower_rad(i);
@@ -192,6 +284,10 @@ RunResult run(const RunOptions &o)
 		faults.apply(out.surfaces_rad, stack.surfaceLimitRad(), applied);
 		for (int j = 0; j < o.plant_steps_per_control; j++) { plant.step(applied, static_cast<float>(kPlantDt)); }
 	}
+	const double n = std::fmax(1., static_cast<double>(r.t.size()));
+	r.chi_dot_err_rms = static_cast<float>(std::sqrt(chi_sq / n));
+	r.gamma_dot_err_rms = static_cast<float>(std::sqrt(gamma_sq / n));
+	r.gamma_end_deg = plant.gamma / kDegToRad;
 	return r;
 }
 
@@ -779,4 +875,71 @@ TEST(OpenChoices, RecoveryAfterTheBound)
 			EXPECT_LT(by_rate[2], 0.6f * by_rate[0]) << c.name;
 		}
 	}
+}
+
+// control-law.md 1 (open): chi', gamma' from the measured acceleration (the core's way) or
+// from the model-based eq. 12. The plant's flight path here follows eq. 12 (alpha and beta
+// excursions bend it); the stack is handed either the true acceleration (exact or with
+// noise) or the acceleration eq. 12 implies with what a controller would know: the nominal
+// lift and side force, and thrust known exactly, not at all, or with the lift 10 % off.
+TEST(OpenChoices, PathRatesMeasuredVsModel)
+{
+	struct Est { const char *name; PathEstimate est; float noise; };
+	const Est ests[] = {{"measured, exact", PathEstimate::Measured, 0.f},
+			    {"measured, noise 0.05 m/s^2", PathEstimate::MeasuredNoisy, 0.05f},
+			    {"measured, noise 0.5 m/s^2", PathEstimate::MeasuredNoisy, 0.5f},
+			    {"eq. 12, thrust known", PathEstimate::Eq12, 0.f},
+			    {"eq. 12, thrust 0", PathEstimate::Eq12NoThrust, 0.f},
+			    {"eq. 12, lift 10 % high", PathEstimate::Eq12Lift10, 0.f},
+			    {"none (d1 = d2 = 0)", PathEstimate::Zero, 0.f}};
+	struct Case { const char *name; float turn_deg; float k4; bool faults; float bank_step_deg; };
+	const Case cases[] = {{"straight, paper faults", 0.f, 1.5f, true, 0.f},
+			      {"30 deg turn, faults, k4 15", 30.f, 15.f, true, 0.f},
+			      {"20 deg bank step, no fault", 0.f, 1.5f, false, 20.f}};
+	RunResult results[3][7];
+	for (const Case &c : cases) {
+		for (const Est &e : ests) {
+			RunOptions o;
+			o.path_forces = true;
+			o.path_estimate = e.est;
+			o.accel_noise_mps2 = e.noise;
+			o.faults = c.faults;
+			o.k4 = c.k4;
+			o.turn_bank_deg = c.turn_deg;
+			o.duration_s = c.turn_deg != 0.f ? 45.f : (c.faults ? 60.f : 10.f);
+			if (c.bank_step_deg != 0.f) {
+				o.bank_step_time_s = 5.f;
+				o.bank_step_deg = c.bank_step_deg;
+			}
+			const RunResult r = run(o);
+			std::printf("[open choice] path rates, %-27s %-27s d1 err rms %.4f max %.4f, d2 err rms %.4f max %.4f rad/s;"
+				    " worst |err|/bound after the event mu %.3f alpha %.3f beta %.3f; gamma at end %.2f deg\n", c.name, e.name,
+				    static_cast<double>(r.chi_dot_err_rms), static_cast<double>(r.chi_dot_err_max),
+				    static_cast<double>(r.gamma_dot_err_rms), static_cast<double>(r.gamma_dot_err_max),
+				    static_cast<double>(r.max_ratio_after[0]), static_cast<double>(r.max_ratio_after[1]),
+				    static_cast<double>(r.max_ratio_after[2]), static_cast<double>(r.gamma_end_deg));
+			EXPECT_TRUE(r.finite);
+			results[&c - cases][&e - ests] = r;
+		}
+	}
+	for (int c = 0; c < 3; c++) {
+		const RunResult *r = results[c];
+		// Tracking of d1, d2: exact both ways when everything is known; the measured route with
+		// estimator-grade noise (0.05 m/s^2) beats eq. 12 without thrust on gamma', and eq. 12
+		// with a 10 % lift error is off by about 0.1 g / V = 0.04 rad/s.
+		EXPECT_LT(r[0].gamma_dot_err_max, 1e-4f) << cases[c].name;
+		EXPECT_LT(r[3].gamma_dot_err_max, 1e-4f) << cases[c].name;
+		EXPECT_LT(r[1].gamma_dot_err_rms, 0.6f * r[4].gamma_dot_err_rms) << cases[c].name;
+		EXPECT_GT(r[5].gamma_dot_err_rms, 0.03f) << cases[c].name;
+		EXPECT_LT(r[2].gamma_dot_err_rms, 0.5f * r[5].gamma_dot_err_rms) << cases[c].name;
+		// In the closed loop the choice hardly matters: the observer absorbs a d1/d2 error as
+		// a slow disturbance of x1' (every estimate within 0.03 of the exact one).
+		for (int e = 1; e < 6; e++) {
+			EXPECT_NEAR(worst(r[e]), worst(r[0]), 0.03f) << cases[c].name << " " << ests[e].name;
+		}
+	}
+	// Leaving d1, d2 out altogether does show: in a bank chi' = g tan(mu) / V is large and
+	// enters beta' through f1 (the sideslip error of the bank step grows several-fold).
+	EXPECT_GT(results[2][6].max_ratio_after[2], 3.f * results[2][0].max_ratio_after[2]);
+	EXPECT_GT(results[1][6].max_ratio_after[2], results[1][0].max_ratio_after[2] + 0.03f);
 }
