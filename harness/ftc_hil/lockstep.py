@@ -18,6 +18,8 @@ from ftc_hil.run_log import plant_row
 from ftc_hil.scenario import Scenario
 
 MAV_SYS_ID, MAV_COMP_ID = 1, 51           # the simulator's own ids on the sim link (not the autopilot's)
+WINDOW_STEPS = 512                        # steps per speed check (2 s simulated at 250 Hz)
+WINDOW_MASK = WINDOW_STEPS - 1
 
 
 class RunNotPossible(Exception):
@@ -120,8 +122,12 @@ def lenient_exchange(link: Any, outgoing: bytes, time_usec: int,
 
 def fly(scenario: Scenario, plant: Any, link: Any, inject: Callable[[Any, Any, Any], None],
         step_frames: StepFrames, commands: list[tuple[float, float, float, float]],
-        lost_reason: Callable[[], str], progress: bool, strict: bool, silence: Silence) -> Flight:
-    """Fly every step; inject faults at their step; stop early if the plant crashed or diverged."""
+        lost_reason: Callable[[], str], progress: bool, strict: bool, silence: Silence,
+        on_window: Callable[[float], None] = lambda us_per_step: None) -> Flight:
+    """Fly every step; inject faults at their step; stop early if the plant crashed or diverged.
+
+    on_window(us_per_step) is called after every WINDOW_STEPS steps (wall time per step).
+    """
     from ftc_hil.gcs import GcsError
     from ftc_hil.sim_link import LinkError
 
@@ -140,7 +146,7 @@ def fly(scenario: Scenario, plant: Any, link: Any, inject: Callable[[Any, Any, A
         bar = tqdm(total=n, unit="step", file=sys.stderr, leave=False, mininterval=0.5,
                    desc=f"{scenario.run.name}/{scenario.run.controller}")
     end_reason = "completed"
-    t0 = time.perf_counter()
+    t0 = t_window = time.perf_counter()
     k = 0
     try:
         for k in range(n):
@@ -166,8 +172,12 @@ def fly(scenario: Scenario, plant: Any, link: Any, inject: Callable[[Any, Any, A
                 c = act(actuators)  # time_usec, flags, controls[16], mode
                 plant.set_controls(c[2], c[3], c[4], c[5])
             plant.step(sub)
-            if bar is not None and (k & 255) == 255:
-                bar.update(k + 1 - bar.n)
+            if (k & WINDOW_MASK) == WINDOW_MASK:
+                now = time.perf_counter()
+                on_window((now - t_window) / WINDOW_STEPS * 1e6)
+                t_window = now
+                if bar is not None:
+                    bar.update(k + 1 - bar.n)
         else:
             k = n
     except LinkError as err:

@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 
 from ftc_hil import paths
+from ftc_hil.cpu_placement import CpuPlacement
 from ftc_hil.lockstep import HoldFeeder, RunNotPossible, Silence, StepFrames, fly
 from ftc_hil.run_log import LOG_ORDER, assemble, status_columns
 from ftc_hil.scenario import CONTROLLERS, Scenario, ScenarioError, performance_params, reference_commands
@@ -100,6 +101,7 @@ class _Session:
         self.gcs: Gcs | None = None
         self._step_frames = step_frames
         self.spawned = options.spawn
+        self.placement = CpuPlacement()
         try:
             if options.serial_device is not None:
                 if options.spawn:
@@ -117,7 +119,10 @@ class _Session:
                 self.autopilot = AutopilotProcess(find_binary(options.build_dir), self.transport.port, gcs_port,
                                                   scenario.run.controller, options.connect_timeout_s,
                                                   max(10.0, options.step_timeout_s))
+                self.placement.pin()          # before start(): the child inherits the CPU
                 self.autopilot.start()
+                if self.autopilot.pid is not None:
+                    self.placement.attach(self.autopilot.pid)
                 self.gcs.wait_autopilot()
                 _configure_autopilot(scenario, self.gcs)
                 self.transport.accept(options.connect_timeout_s, self.alive)
@@ -168,6 +173,7 @@ class _Session:
         if self.transport is not None:
             self.transport.close()
             self.transport = None
+        self.placement.restore()
 
 
 def _start_plant(scenario: Scenario) -> tuple[Any, Any]:
@@ -202,7 +208,7 @@ def run(scenario: Scenario, options: RunOptions) -> RunResult:
         # an external autopilot may skip answers (see lenient_exchange).
         silence = Silence(options.step_timeout_s)
         flight = fly(scenario, plant, session.link, session.inject, step_frames, commands, session.lost_reason,
-                      options.progress, strict=options.spawn, silence=silence)
+                     options.progress, strict=options.spawn, silence=silence, on_window=session.placement.adapt)
     finally:
         session.close()
 
@@ -220,6 +226,7 @@ def run(scenario: Scenario, options: RunOptions) -> RunResult:
     summary["held_steps_before_run"] = held_steps   # external autopilots only (see HoldFeeder)
     summary["held_steps_total"] = step_frames.sent_steps - len(flight.raw_plant)
     summary["unanswered_steps"] = silence.unanswered   # external autopilots only
+    summary["cpu_placement_changes"] = session.placement.changes
     missing = sum(p is None for p in flight.status)
     summary["reference_source"] = ("autopilot FTPPC_STATUS x1d" if missing == 0
                                    else f"command where FTPPC_STATUS was missing ({missing} steps)")
