@@ -27,10 +27,9 @@ MAGIC_V2 = 0xFD
 MAGIC_V1 = 0xFE
 SIGNATURE_LEN = 13
 # Non-blocking recv attempts, each followed by sched_yield(), before sleeping in select(). The
-# answer comes within ~15 us; select()'s wake-up would add 5-70 us on this loaded 2-core machine
-# (measured: round trip 19-32 us without spinning, 14-15 us with). The yield lets the autopilot
-# run if it shares our CPU. (Pinning both to one CPU was tried: 14 us when that CPU is free,
-# but 1.2 ms per step when another job holds it.)
+# answer comes within ~15 us; select()'s wake-up would add 5-70 us on this 2-core VM (measured
+# round trip 19-32 us without spinning, 14-15 us with). The yield lets the autopilot run when it
+# shares our CPU (see cpu_placement.py).
 SPIN_POLLS = 200
 
 
