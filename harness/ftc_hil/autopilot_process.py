@@ -109,4 +109,7 @@ class AutopilotProcess:
                 proc.wait(timeout_s)
             except subprocess.TimeoutExpired:
                 proc.kill()
-                proc.wait(timeout_s)
+                try:
+                    proc.wait(timeout_s)
+                except subprocess.TimeoutExpired:
+                    pass  # unkillable for now (uninterruptible sleep); PDEATHSIG still ends it with us

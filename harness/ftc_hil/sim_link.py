@@ -31,6 +31,7 @@ SIGNATURE_LEN = 13
 # round trip 19-32 us without spinning, 14-15 us with). The yield lets the autopilot run when it
 # shares our CPU (see cpu_placement.py).
 SPIN_POLLS = 200
+SEND_TIMEOUT_S = 5.0   # a peer that stops reading: the link counts as lost after this
 
 
 class LinkError(Exception):
@@ -187,12 +188,15 @@ class TcpServerTransport:
     def _send_nonblocking(self, data: bytes) -> None:
         assert self._conn is not None
         view = memoryview(data)
+        deadline = time.monotonic() + SEND_TIMEOUT_S
         while view:
             try:
                 sent = self._conn.send(view)
                 view = view[sent:]
             except BlockingIOError:
-                select.select([], [self._conn], [], 1.0)
+                if time.monotonic() > deadline:
+                    raise LinkError(f"the autopilot read nothing for {SEND_TIMEOUT_S:g} s (link stalled)") from None
+                select.select([], [self._conn], [], 0.1)
 
     def recv(self, timeout_s: float) -> bytes:
         assert self._conn is not None
@@ -254,11 +258,14 @@ class SerialTransport:
 
     def send(self, data: bytes) -> None:
         view = memoryview(data)
+        deadline = time.monotonic() + SEND_TIMEOUT_S
         while view:
             try:
                 view = view[os.write(self._fd, view):]
             except BlockingIOError:
-                select.select([], [self._fd], [], 1.0)
+                if time.monotonic() > deadline:
+                    raise LinkError(f"serial link {self.device}: nothing read for {SEND_TIMEOUT_S:g} s") from None
+                select.select([], [self._fd], [], 0.1)
             except OSError as err:
                 raise LinkError(f"serial link {self.device} lost: {err.strerror}") from None
 
