@@ -8,7 +8,7 @@ STAMP   := $(VENV)/.installed
 OUT     := out
 APT_PKGS := cmake ninja-build g++ libgtest-dev valgrind
 
-.PHONY: all deps venv cpp test test-cpp test-py run bench clean
+.PHONY: all deps venv cpp test test-cpp test-py run docs open-loop bench clean
 
 all: cpp
 
@@ -48,8 +48,20 @@ test-py: cpp
 
 test: test-cpp test-py
 
+# The paper's experiment (paper.toml) with PIDFTPPC and the fairly tuned backstepping baseline:
+# per-controller logs, summaries, JUnit and figures, overlaid figures and a metrics table.
 run: cpp
-	$(PY) -m ftc_hil.main_job --out $(OUT)
+	$(VENV)/bin/ftc-hil compare scenarios/paper.toml --controllers pidftppc,bsc --out $(OUT)/paper
+
+# The figure and table README.md shows, made by `make run` and copied into docs/.
+docs: run
+	mkdir -p docs/paper
+	cp $(OUT)/paper/angles.png $(OUT)/paper/errors.png $(OUT)/paper/deflections.png \
+	   $(OUT)/paper/comparison.md docs/paper/
+
+# The trimmed airframe flown open loop for 60 s (the plant on its own).
+open-loop: $(STAMP)
+	$(PY) -m ftc_hil.main_job --out $(OUT)/open_loop
 
 bench: cpp
 	$(PY) -m ftc_hil.bench --build $(CPPDIR)
