@@ -9,6 +9,7 @@ Run alone: `.venv/bin/python -m ftc_hil.bench --only hil`.
 from __future__ import annotations
 
 import statistics
+import subprocess
 import tempfile
 from pathlib import Path
 
@@ -45,6 +46,23 @@ def run_bench(build_dir: Path) -> list[tuple[str, float, str]]:
     ]
 
 
+SITL_CONTROLLERS = ("pidftppc", "pidftppc_literal", "bsc", "bsc_soft", "cascade")
+
+
+def run_sitl_round_trip(build_dir: Path, controller: str) -> list[tuple[str, float, str]]:
+    """ftppc_sitl's own lockstep cost, measured by the C client ftppc_sitl_bench (no Python in the loop)."""
+    done = subprocess.run([str(build_dir / "ftppc_sitl_bench"), "--controller", controller],
+                          capture_output=True, text=True, timeout=120, check=True)
+    rows = []
+    for line in done.stdout.splitlines():
+        name, value, unit = line.split()
+        rows.append((name, float(value), unit))
+    return rows
+
+
 def run(build_dir: Path) -> list[tuple[str, float, str]]:
     """The bench.py entry point."""
-    return run_bench(build_dir)
+    rows = run_bench(build_dir)
+    for controller in SITL_CONTROLLERS:
+        rows += run_sitl_round_trip(build_dir, controller)
+    return rows
