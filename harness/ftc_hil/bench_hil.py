@@ -8,6 +8,7 @@ Run alone: `.venv/bin/python -m ftc_hil.bench --only hil`.
 """
 from __future__ import annotations
 
+import os
 import statistics
 import subprocess
 import tempfile
@@ -50,9 +51,15 @@ SITL_CONTROLLERS = ("pidftppc", "pidftppc_literal", "bsc", "bsc_soft", "cascade"
 
 
 def run_sitl_round_trip(build_dir: Path, controller: str) -> list[tuple[str, float, str]]:
-    """ftppc_sitl's own lockstep cost, measured by the C client ftppc_sitl_bench (no Python in the loop)."""
+    """ftppc_sitl's own lockstep cost, measured by the C client ftppc_sitl_bench (no Python in the loop).
+
+    Client and autopilot share one CPU, as the harness places them: in this VM a wake-up across
+    CPUs costs tens of microseconds and would dominate the figure.
+    """
+    one_cpu = {min(os.sched_getaffinity(0))}
     done = subprocess.run([str(build_dir / "ftppc_sitl_bench"), "--controller", controller],
-                          capture_output=True, text=True, timeout=120, check=True)
+                          capture_output=True, text=True, timeout=120, check=True,
+                          preexec_fn=lambda: os.sched_setaffinity(0, one_cpu))
     rows = []
     for line in done.stdout.splitlines():
         name, value, unit = line.split()
