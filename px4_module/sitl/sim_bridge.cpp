@@ -131,8 +131,7 @@ StepResult SimBridge::step(const mavlink_hil_sensor_t &sensor, TxBuffer &tx)
 	ftppc::StackOutput out;
 	_stack.update(m, sp, dt_s, out);
 
-	const ftppc::StackParams &params = _stack.params();
-	const float limit_rad = params.surface_limit_deg * ftppc::kDegToRad;
+	const float limit_rad = _stack.surfaceLimitRad();
 	ftppc::Vec3f applied_rad;
 	_faults.apply(out.surfaces_rad, limit_rad, applied_rad);
 	++_steps;
@@ -154,7 +153,7 @@ StepResult SimBridge::step(const mavlink_hil_sensor_t &sensor, TxBuffer &tx)
 	copy3(out.surfaces_rad, status.u_cmd_rad);
 	copy3(applied_rad, status.u_applied_rad);
 	status.throttle = out.throttle;
-	status.controller = static_cast<uint8_t>(params.controller);
+	status.controller = static_cast<uint8_t>(_stack.controller());
 	status.bound_reached = bits(st.bound_reached);
 	status.saturated = bits(out.saturated);
 	for (int i = 0; i < 3; ++i) {

@@ -343,7 +343,7 @@ void FtppcControl::Run()
 			_stack.update(m, _setpoint, dt_s, _output);
 			perf_end(_update_perf);
 
-			const float limit_rad = math::radians(_stack_params.surface_limit_deg);
+			const float limit_rad = _stack.surfaceLimitRad();
 			_fault_stage.apply(_output.surfaces_rad, limit_rad, _surfaces_applied_rad);
 
 			// Throttle stays with PX4 (TECS or the pilot), as fw_rate_control passes it on.
