@@ -213,7 +213,7 @@ uint8_t GcsServer::injectFailure(float unit, float type, float instance, bool en
 	const int first = instance == 0.f ? 0 : static_cast<int>(instance) - 1;
 	const int last = instance == 0.f ? 2 : first;
 	for (int s = first; s <= last; ++s) {
-		faults.set(s, fault, params.fault.effectiveness(s), params.fault.bias_deg(s) * ftppc::kDegToRad);
+		faults.setFromParams(s, fault, params.fault);
 	}
 	return MAV_RESULT_ACCEPTED;
 }
