@@ -61,12 +61,12 @@ void ControlStack::setParams(const StackParams &p)
 	// learning, integrators, filters) only when one of its own inputs changed.
 	const bool shared = !same(p.airframe, old.airframe) || !same(p.ppf, old.ppf)
 			    || !same(p.surface_limit_deg, old.surface_limit_deg);
+	const bool pid_changed = shared || !same(p.pid, old.pid);
+	const bool bsc_changed = shared || !same(p.bsc, old.bsc);
+	const bool cascade_changed = shared || !same(p.cascade, old.cascade);
 	_speed.setParams(p.speed);
 	_shaper.setOmega(p.ref_omega_radps);
-	if (shared || !same(p.pid, old.pid) || !same(p.bsc, old.bsc) || !same(p.cascade, old.cascade)) {
-		const bool pid_changed = shared || !same(p.pid, old.pid);
-		const bool bsc_changed = shared || !same(p.bsc, old.bsc);
-		const bool cascade_changed = shared || !same(p.cascade, old.cascade);
+	if (pid_changed || bsc_changed || cascade_changed) {
 		applyParams(pid_changed, bsc_changed, cascade_changed);
 	}
 }
