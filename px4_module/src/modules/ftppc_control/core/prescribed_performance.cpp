@@ -1,6 +1,32 @@
 #include "prescribed_performance.hpp"
 
 namespace ftppc {
+namespace {
+
+// A non-positive envelope cannot be divided by: treat it as the smallest float scale.
+float safeEps(float eps) { return eps > 1e-9f ? eps : 1e-9f; }
+
+// v = error / eps clamped to (-kl (1 - delta), ku (1 - delta)); true if the clamp acted.
+bool clampedV(float error, float eps_safe, float kl, float ku, float delta, float &v)
+{
+	const float v_raw = error / eps_safe;
+	const float v_lo = -kl * (1.f - delta);
+	const float v_hi = ku * (1.f - delta);
+	if (!(v_raw > v_lo)) { v = v_lo; return true; }  // also catches NaN
+	if (!(v_raw < v_hi)) { v = v_hi; return true; }
+	v = v_raw;
+	return false;
+}
+
+// |error| / the bound on its side (1 = on the bound), before the clamp.
+float boundRatio(float error, const PpfEnvelope &env, int i)
+{
+	const float bound = error >= 0.f ? env.upper_rad(i) : -env.lower_rad(i);
+	const float r = std::fabs(error) / (bound > 1e-9f ? bound : 1e-9f);
+	return std::isfinite(r) ? r : 1e9f;
+}
+
+}  // namespace
 
 void PrescribedPerformance::fill(int i, float decay, PpfEnvelope &out) const
 {
@@ -38,15 +64,8 @@ void PrescribedPerformance::envelopeFromDecay(PpfEnvelope &out) const
 bool PrescribedPerformance::transformAxis(float error, float eps, float kl, float ku, float delta,
 		float &v, float &s, float &xi, float &dxi_dv)
 {
-	// A non-positive envelope cannot be divided by: treat it as the smallest float scale.
-	const float eps_safe = eps > 1e-9f ? eps : 1e-9f;
-	const float v_raw = error / eps_safe;
-	const float v_lo = -kl * (1.f - delta);
-	const float v_hi = ku * (1.f - delta);
-	bool clamped = false;
-	v = v_raw;
-	if (!(v_raw > v_lo)) { v = v_lo; clamped = true; }      // also catches NaN
-	else if (!(v_raw < v_hi)) { v = v_hi; clamped = true; }
+	const float eps_safe = safeEps(eps);
+	const bool clamped = clampedV(error, eps_safe, kl, ku, delta, v);
 	// Both log arguments are positive inside the clamped interval.
 	const float a = kl + v;
 	const float b = ku - v;
@@ -68,19 +87,11 @@ float PrescribedPerformance::lambda(float s, float kl, float ku)
 void PrescribedPerformance::check(const Vec3f &error_rad, const PpfEnvelope &env, PpfTransform &out) const
 {
 	for (int i = 0; i < 3; i++) {
-		const float eps_safe = env.eps(i) > 1e-9f ? env.eps(i) : 1e-9f;
-		const float v_raw = error_rad(i) / eps_safe;
-		const float v_lo = -_c.kl(i) * (1.f - _c.clamp_delta);
-		const float v_hi = _c.ku(i) * (1.f - _c.clamp_delta);
-		const bool clamped = !(v_raw > v_lo) || !(v_raw < v_hi);
-		out.v(i) = !(v_raw > v_lo) ? v_lo : (!(v_raw < v_hi) ? v_hi : v_raw);
+		out.bound_reached[i] = clampedV(error_rad(i), safeEps(env.eps(i)), _c.kl(i), _c.ku(i), _c.clamp_delta, out.v(i));
 		out.s(i) = 0.f;
 		out.xi(i) = 0.f;
 		out.dxi_dv(i) = 0.f;
-		const float bound = error_rad(i) >= 0.f ? env.upper_rad(i) : -env.lower_rad(i);
-		const float r = std::fabs(error_rad(i)) / (bound > 1e-9f ? bound : 1e-9f);
-		out.ratio(i) = std::isfinite(r) ? r : 1e9f;
-		out.bound_reached[i] = clamped;
+		out.ratio(i) = boundRatio(error_rad(i), env, i);
 	}
 }
 
@@ -93,9 +104,7 @@ void PrescribedPerformance::transform(const Vec3f &error_rad, const PpfEnvelope 
 		out.s(i) = s;
 		out.xi(i) = xi;
 		out.dxi_dv(i) = dxi;
-		const float bound = error_rad(i) >= 0.f ? env.upper_rad(i) : -env.lower_rad(i);
-		const float r = std::fabs(error_rad(i)) / (bound > 1e-9f ? bound : 1e-9f);
-		out.ratio(i) = std::isfinite(r) ? r : 1e9f;
+		out.ratio(i) = boundRatio(error_rad(i), env, i);
 		out.bound_reached[i] = clamped;
 	}
 }
