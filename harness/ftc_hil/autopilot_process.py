@@ -11,7 +11,6 @@ import signal
 import socket
 import subprocess
 import tempfile
-from dataclasses import dataclass
 from pathlib import Path
 from typing import IO
 
@@ -22,15 +21,6 @@ PR_SET_PDEATHSIG = 1
 
 class AutopilotError(Exception):
     """The autopilot cannot be started or found."""
-
-
-@dataclass(frozen=True)
-class AutopilotEndpoints:
-    """Where the harness listens for the autopilot: its sim link (TCP) and its GCS link (UDP)."""
-    sim_host: str
-    sim_port: int
-    gcs_listen_host: str
-    gcs_listen_port: int
 
 
 def find_binary(build_dir: Path = paths.CPP_BUILD_DIR) -> Path:
