@@ -21,7 +21,8 @@ import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
-CONTROLLERS = ("pidftppc", "pidftppc_literal", "bsc", "bsc_soft", "cascade")
+from ftc_hil.scenario import CONTROLLERS
+
 BENCH_PROGRAM = "ftppc_core_bench"
 TIMEOUT_S = 600.0
 

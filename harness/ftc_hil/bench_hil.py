@@ -15,7 +15,7 @@ import tempfile
 from pathlib import Path
 
 from ftc_hil import paths, runner
-from ftc_hil.scenario import load
+from ftc_hil.scenario import CONTROLLERS, load
 
 REPEATS = 3
 TARGET_REAL_TIME_FACTOR = 50.0
@@ -28,26 +28,23 @@ def run_paper(build_dir: Path, controller: str, out_dir: Path) -> dict:
 
 
 def run_bench(build_dir: Path) -> list[tuple[str, float, str]]:
-    factors, walls, setups = [], [], []
+    factors, walls, setups, steps = [], [], [], []
     with tempfile.TemporaryDirectory(prefix="ftc_hil_bench_") as tmp:
         for i in range(REPEATS):
             s = run_paper(build_dir, "pidftppc", Path(tmp) / str(i))
             factors.append(float(s["real_time_factor"]))
             walls.append(float(s["wall_time_s"]))
             setups.append(float(s["setup_and_judge_wall_time_s"]))
+            steps.append(int(s["steps"]))
     best = max(range(REPEATS), key=lambda i: factors[i])
-    steps = 60.0 * 250.0
     return [
         ("paper_pidftppc_real_time_factor", factors[best], "x"),
         ("paper_pidftppc_real_time_factor_median", statistics.median(factors), "x"),
         ("paper_pidftppc_wall_s", walls[best], "s"),
-        ("paper_pidftppc_step_us", walls[best] / steps * 1e6, "us"),
+        ("paper_pidftppc_step_us", walls[best] / steps[best] * 1e6, "us"),
         ("paper_pidftppc_setup_and_judge_wall_s", statistics.median(setups), "s"),
         ("paper_real_time_factor_target", TARGET_REAL_TIME_FACTOR, "x"),
     ]
-
-
-SITL_CONTROLLERS = ("pidftppc", "pidftppc_literal", "bsc", "bsc_soft", "cascade")
 
 
 def run_sitl_round_trip(build_dir: Path, controller: str) -> list[tuple[str, float, str]]:
@@ -70,6 +67,6 @@ def run_sitl_round_trip(build_dir: Path, controller: str) -> list[tuple[str, flo
 def run(build_dir: Path) -> list[tuple[str, float, str]]:
     """The bench.py entry point."""
     rows = run_bench(build_dir)
-    for controller in SITL_CONTROLLERS:
+    for controller in CONTROLLERS:
         rows += run_sitl_round_trip(build_dir, controller)
     return rows
