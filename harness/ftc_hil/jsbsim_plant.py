@@ -13,10 +13,8 @@ import jsbsim
 
 from ftc_hil import paths
 from ftc_hil.airframe import AEROSONDE, AirframeParams
-from ftc_hil.trim import FlightCondition, TrimResult, set_flight_condition, trim_jsbsim
+from ftc_hil.trim import FT_M, SLUGFT3_KGPM3, FlightCondition, TrimResult, set_flight_condition, trim_jsbsim
 
-FT_M = 0.3048
-SLUGFT3_KGPM3 = 515.378818
 PSF_PA = 47.88025898
 LBS_N = 4.4482216152605
 SLUG_KG = 14.59390294

@@ -28,12 +28,13 @@ import random
 from dataclasses import dataclass
 from typing import Any
 
+from ftc_hil.airframe import STANDARD_GRAVITY_MPS2 as G0_MPS2
+
 # ISA (ICAO Doc 7488) troposphere, the model PX4's baro altitude uses.
 ISA_P0_PA = 101325.0
 ISA_T0_K = 288.15
 ISA_LAPSE_KPM = 0.0065
 ISA_R_JPKGK = 287.05287
-G0_MPS2 = 9.80665
 ISA_RHO0_KGPM3 = 1.225
 ISA_EXPONENT = ISA_R_JPKGK * ISA_LAPSE_KPM / G0_MPS2  # 0.190263
 
