@@ -38,6 +38,10 @@ class LinkError(Exception):
     """The run cannot go on: the autopilot did not connect, went silent or closed the link."""
 
 
+class LinkSilent(LinkError):
+    """Nothing arrived within the wait (the link may still be up: SimLink.offer tolerates it)."""
+
+
 def _crc16_slow(data: bytes, crc: int = 0xFFFF) -> int:
     x = mavcrc.x25crc_slow()
     x.crc = crc
@@ -213,7 +217,7 @@ class TcpServerTransport:
         except BlockingIOError:
             ready, _, _ = select.select([self._conn], [], [], timeout_s)
             if not ready:
-                raise LinkError(f"no answer from the autopilot within {timeout_s:g} s (link silent)") from None
+                raise LinkSilent(f"no answer from the autopilot within {timeout_s:g} s (link silent)") from None
             try:
                 data = self._conn.recv(65536)
             except OSError as err:
@@ -272,7 +276,7 @@ class SerialTransport:
     def recv(self, timeout_s: float) -> bytes:
         ready, _, _ = select.select([self._fd], [], [], timeout_s)
         if not ready:
-            raise LinkError(f"no answer on {self.device} within {timeout_s:g} s (link silent)")
+            raise LinkSilent(f"no answer on {self.device} within {timeout_s:g} s (link silent)")
         try:
             data = os.read(self._fd, 65536)
         except OSError as err:
@@ -370,10 +374,8 @@ class SimLink:
                 return status, None
             try:
                 self._pending.extend(self._decoder.feed(self._t.recv(left)))
-            except LinkError as err:
-                if "silent" in str(err):
-                    return status, None
-                raise
+            except LinkSilent:
+                return status, None
 
     def close(self) -> None:
         self._t.close()
