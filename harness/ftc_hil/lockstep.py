@@ -160,10 +160,10 @@ def fly(scenario: Scenario, plant: Any, link: Any, inject: Callable[[Any, Any, A
                 # The plant waits here until each COMMAND_ACK: the fault acts from this step on.
                 for f in faults_now:
                     inject(f, st, commands[k])
+            frames = step_frames.frames(k, st, commands[k])
             if strict:
-                status_payload, actuators = link.exchange(step_frames.frames(k, st, commands[k]))
+                status_payload, actuators = link.exchange(frames)
             else:
-                frames = step_frames.frames(k, st, commands[k])
                 status_payload, actuators = lenient_exchange(link, frames, step_frames.sent_steps * step_frames.dt_us,
                                                              silence)
             raw_plant.append(plant_row(st))
