@@ -1,4 +1,4 @@
-"""`make run` until the HIL issue lands: fly the trimmed airframe open loop and record it.
+"""`make open-loop`: fly the trimmed airframe open loop and record it (the plant on its own).
 
     python -m ftc_hil.main_job --out DIR [--duration-s 60]
 
@@ -8,7 +8,6 @@ DIR/open_loop.png. Exit status: 0 done, 2 bad input, 3 the plant could not be ru
 from __future__ import annotations
 
 import argparse
-import csv
 import math
 import os
 import sys
@@ -18,6 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ftc_hil import log_csv
 from ftc_hil.airframe import AEROSONDE
 from ftc_hil.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig, PlantError, PlantState
 from ftc_hil.trim import TrimError, TrimResult
@@ -80,14 +80,6 @@ def _columns(states: list[PlantState], cmd_rad: tuple[float, float, float]) -> d
     return cols
 
 
-def _write_csv(path: Path, cols: dict[str, np.ndarray]) -> None:
-    table = np.column_stack([cols[c] for c in COLUMNS])
-    with path.open("w", newline="") as f:
-        writer = csv.writer(f)
-        writer.writerow(COLUMNS)
-        writer.writerows([f"{x:.10g}" for x in row] for row in table)
-
-
 def _plot(path: Path, col: dict[str, np.ndarray], trim: TrimResult) -> None:
     import matplotlib
     matplotlib.use("Agg")
@@ -145,7 +137,7 @@ def main(argv: list[str] | None = None) -> int:
     cfg.out_dir.mkdir(parents=True, exist_ok=True)
     # write beside the targets, then rename: a crash never leaves half a log
     with tempfile.TemporaryDirectory(dir=cfg.out_dir, prefix=".main_job-") as tmp:
-        _write_csv(Path(tmp) / "log.csv", cols)
+        log_csv.write(Path(tmp) / "log.csv", cols, list(COLUMNS))
         _plot(Path(tmp) / "open_loop.png", cols, trim)
         for name in ("log.csv", "open_loop.png"):
             os.replace(Path(tmp) / name, cfg.out_dir / name)
