@@ -46,6 +46,7 @@ def _level_log(n: int, dt: float) -> dict[str, np.ndarray]:
     for a, ref in (("mu", 0.0), ("alpha", 0.09), ("beta", 0.0)):
         cols[f"{a}_ref_rad"] = np.full(n, ref)
     cols["saturated_bits"] = np.zeros(n)
+    cols["bound_reached_bits"] = np.zeros(n)
     return cols
 
 
@@ -94,6 +95,6 @@ def test_evaluate_crash_nan_and_short_run() -> None:
     log["p_radps"][-1] = np.nan
     j = evaluate(sc, log, sc.n_steps // 2 * dt)
     failed = {c.name for c in j.criteria if not c.passed}
-    assert failed == {"run_completed", "min_altitude", "finite", "max_body_rate"} or \
-        failed == {"run_completed", "min_altitude", "finite"}
+    # the NaN rate fails "finite"; max_body_rate judges the finite rates (all zero here)
+    assert failed == {"run_completed", "min_altitude", "finite"}
     assert not j.passed

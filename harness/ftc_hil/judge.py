@@ -127,7 +127,7 @@ def evaluate(scenario: Scenario, log: dict[str, np.ndarray], completed_s: float)
     criteria.append(Criterion("max_body_rate", r_max <= crit.max_abs_rate_radps, r_max, crit.max_abs_rate_radps,
                               "body rates bounded (no divergence)"))
     sat = log["saturated_bits"].astype(np.int64) != 0
-    clamp = log["bound_reached_bits"].astype(np.int64) if "bound_reached_bits" in log else np.zeros(time_s.size, int)
+    clamp = log["bound_reached_bits"].astype(np.int64)
     return Judgement(passed=all(c.passed for c in criteria), criteria=tuple(criteria), axes=axes,
                      saturation_time_s=float(sat.sum()) * dt_s, derived=derived,
                      clamp_time_s={a: float(np.count_nonzero(clamp & (1 << i))) * dt_s for i, a in enumerate(AXES)})
