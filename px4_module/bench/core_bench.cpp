@@ -45,7 +45,8 @@ struct Noise {
 
 enum class Flight { Normal, Stress };
 
-void record(Flight flight)
+// Returns the recording's worst |error| / bound (any axis, any step), for DESIGN.md section 6.
+float record(Flight flight)
 {
 	AirframeModel model;
 	ControlStack stack;
@@ -57,6 +58,7 @@ void record(Flight flight)
 	Vec3f x1{0.01f, alpha_trim - 0.025f, 0.01f}, x2{};  // the paper's initial errors
 	float chi = 0.f;
 	const Vec3f wind{3.f, -2.f, 0.f};
+	float worst_ratio = 0.f;
 	for (int k = 0; k < kRecordSteps; k++) {
 		const float t = static_cast<float>(k) * kDt;
 		// Bank commands 0, 20, 0, -20 deg changing every 5 s; alpha trim, +1, trim, -1 deg every 7 s.
@@ -89,6 +91,11 @@ void record(Flight flight)
 		stack.update(m, g_sp[k], kDt, out);
 		Vec3f applied;
 		faults.apply(out.surfaces_rad, stack.surfaceLimitRad(), applied);
+		const ControllerStatus &st = stack.status();
+		for (int i = 0; i < 3; i++) {
+			const float bound = st.error_rad(i) >= 0.f ? st.bound_upper_rad(i) : -st.bound_lower_rad(i);
+			worst_ratio = std::fmax(worst_ratio, std::fabs(st.error_rad(i)) / bound);
+		}
 		// Plant: the reduced model with chi' from the turn (gamma held level), Euler at 1 kHz.
 		for (int j = 0; j < 4; j++) {
 			FlightState s;
@@ -104,6 +111,7 @@ void record(Flight flight)
 			chi += s.chi_dot_radps * 0.001f;
 		}
 	}
+	return worst_ratio;
 }
 
 float runSteps(ControllerType type, int steps, int nodes)
@@ -128,7 +136,7 @@ float runSteps(ControllerType type, int steps, int nodes)
 int main(int argc, char **argv)
 {
 	if (argc < 3) {
-		std::fprintf(stderr, "usage: %s CONTROLLER STEPS [--time REPEATS]\n", argv[0]);
+		std::fprintf(stderr, "usage: %s CONTROLLER STEPS [--time REPEATS] [--nodes N] [--flight normal|stress]\n", argv[0]);
 		return 2;
 	}
 	ControllerType type;
@@ -144,7 +152,11 @@ int main(int argc, char **argv)
 	int repeats = 0;
 	int nodes = 0;
 	Flight flight = Flight::Normal;
-	for (int a = 3; a + 1 < argc; a += 2) {
+	for (int a = 3; a < argc; a += 2) {
+		if (a + 1 >= argc) {
+			std::fprintf(stderr, "%s: missing value\n", argv[a]);
+			return 2;
+		}
 		if (std::strcmp(argv[a], "--time") == 0) {
 			repeats = std::atoi(argv[a + 1]);
 		} else if (std::strcmp(argv[a], "--flight") == 0) {
@@ -167,9 +179,10 @@ int main(int argc, char **argv)
 			return 2;
 		}
 	}
-	record(flight);
+	const float worst_ratio = record(flight);
 	const float checksum = runSteps(type, steps, nodes);
-	std::printf("controller %s\nsteps %d\nchecksum %.6g\n", controllerName(type), steps, static_cast<double>(checksum));
+	std::printf("controller %s\nsteps %d\nchecksum %.6g\nrecording_worst_ratio %.3f\n", controllerName(type), steps,
+		    static_cast<double>(checksum), static_cast<double>(worst_ratio));
 	if (repeats > 0) {
 		double best_ns = 1e30;
 		for (int r = 0; r < repeats; r++) {
