@@ -18,7 +18,7 @@ from typing import NoReturn
 os.environ.setdefault("MAVLINK20", "1")
 
 from ftc_hil import paths  # noqa: E402
-from ftc_hil.scenario import CONTROLLERS, Scenario, ScenarioError, load  # noqa: E402
+from ftc_hil.scenario import AXES, CONTROLLERS, Scenario, ScenarioError, load  # noqa: E402
 
 EXIT_PASSED, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_NOT_RUN = 0, 1, 2, 3
 
@@ -96,13 +96,11 @@ def _check_out_dir(out_dir: Path) -> None:
         raise ScenarioError(str(out_dir), "--out", "exists and is not a directory")
 
 
-def _fmt(value: float | str, digits: int = 3) -> str:
-    return value if isinstance(value, str) else f"{value:.{digits}g}"
-
-
 def _print_result(summary: dict) -> None:
     """One line on stdout: verdict, worst bound ratio per axis, failed criteria, speed."""
-    ratios = ", ".join(f"{a} {_fmt(summary[a]['max_bound_ratio'])}" for a in ("mu", "alpha", "beta"))
+    from ftc_hil.compare import fmt_value as _fmt
+
+    ratios = ", ".join(f"{a} {_fmt(summary[a]['max_bound_ratio'])}" for a in AXES)
     failed = [c["name"] for c in summary["criteria"] if not c["passed"]]
     verdict = "PASSED" if summary["passed"] else "FAILED"
     held = "failed: " + ", ".join(failed) if failed else "all criteria held"

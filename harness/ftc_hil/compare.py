@@ -15,7 +15,8 @@ TABLE_NAME = "comparison.md"
 JSON_NAME = "comparison.json"
 
 
-def _fmt(x: Any, digits: int = 3) -> str:
+def fmt_value(x: Any, digits: int = 3) -> str:
+    """A metric for a table or a line: 3 significant digits; strings ('inf') as they are, None as '-'."""
     if isinstance(x, str):
         return x
     if x is None:
@@ -47,10 +48,10 @@ def markdown_table(scenario: Scenario, rows: list[dict[str, Any]]) -> str:
         exits = [f"{a} {r[f'{a}_first_exit_s']:.2f}" for a in AXES if r[f"{a}_first_exit_s"] is not None]
         lines.append("| " + " | ".join([
             r["controller"], "yes" if r["passed"] else "no",
-            *(_fmt(r[f"{a}_max_bound_ratio"]) for a in AXES),
-            *(_fmt(r[f"{a}_rms_error_deg"]) for a in AXES),
+            *(fmt_value(r[f"{a}_max_bound_ratio"]) for a in AXES),
+            *(fmt_value(r[f"{a}_rms_error_deg"]) for a in AXES),
             ", ".join(exits) or "-", ", ".join(r["failed_criteria"]) or "-",
-            _fmt(r["saturation_time_s"]), _fmt(r["real_time_factor"])]) + " |")
+            fmt_value(r["saturation_time_s"]), fmt_value(r["real_time_factor"])]) + " |")
     return "\n".join(lines) + "\n"
 
 
@@ -71,13 +72,13 @@ def write(out_dir: Path, scenario: Scenario, summaries: list[dict[str, Any]],
 def verdict_cell(row: dict[str, Any]) -> str:
     """One controller on one scenario: pass and its worst ratio, or the first bound left."""
     if row["passed"]:
-        return "pass (%s)" % _fmt(max(row[f"{a}_max_bound_ratio"] for a in AXES))
+        return "pass (%s)" % fmt_value(max(row[f"{a}_max_bound_ratio"] for a in AXES))
     exits = sorted((row[f"{a}_first_exit_s"], a) for a in AXES if row[f"{a}_first_exit_s"] is not None)
     crash = " crash" if "run_completed" in row["failed_criteria"] else ""
     if not exits:
         return "fail: " + ", ".join(row["failed_criteria"]) + crash
     t_s, axis = exits[0]
-    return f"fail: {axis} {t_s:.1f} s ({_fmt(row[f'{axis}_max_bound_ratio'])}){crash}"
+    return f"fail: {axis} {t_s:.1f} s ({fmt_value(row[f'{axis}_max_bound_ratio'])}){crash}"
 
 
 def matrix_table(results: list[tuple[str, list[dict[str, Any]]]], controllers: list[str]) -> str:
