@@ -72,11 +72,12 @@ def _parser() -> argparse.ArgumentParser:
     return parser
 
 
-def _load(args: argparse.Namespace, controller: str | None) -> Scenario:
+def _load(args: argparse.Namespace, controller: str | None, path: Path | None = None) -> Scenario:
+    """path (default: the scenario argument) with the --set overrides, then the controller's."""
     overrides = list(args.overrides)
     if controller is not None:
         overrides.append(f'scenario.controller="{controller}"')
-    return load(args.scenario, tuple(overrides))
+    return load(path or args.scenario, tuple(overrides))
 
 
 def _options(args: argparse.Namespace, out_dir: Path, progress: bool) -> "object":
@@ -166,7 +167,7 @@ def _cmd_matrix(args: argparse.Namespace) -> int:
 
     names = _controller_names(args.controllers)
     files = [args.scenario, *args.more_scenarios]
-    plans = [[load(f, (*args.overrides, f'scenario.controller="{c}"')) for c in names] for f in files]
+    plans = [[_load(args, c, f) for c in names] for f in files]
     _check_out_dir(args.out)
     results = []
     for scenarios in plans:                     # every file validated above, before anything runs
