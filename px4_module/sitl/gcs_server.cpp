@@ -37,8 +37,6 @@ float decodeWire(float wire, bool is_int)
 	return static_cast<float>(i);
 }
 
-bool isOutputStageRow(const char *name) { return std::strncmp(name, "FTC_FLT_", 8) == 0; }
-
 bool isWholeIn(float v, float lo, float hi) { return std::nearbyint(v) == v && v >= lo && v <= hi; }
 
 }  // namespace
@@ -171,14 +169,10 @@ void GcsServer::onParamSet(const mavlink_message_t &msg)
 	}
 	const size_t i = static_cast<size_t>(index);
 	const float value = decodeWire(req.param_value, _params.isInt(i));
-	const float before = _params.get(i);
 	if (_params.set(i, value)) {
-		// Re-configuring the stack re-initialises the controllers, so only a real change
-		// of a row the stack uses does it: the FTC_FLT_* sizes are read by the output stage
-		// when a fault is injected, and may change mid-run without disturbing the loop.
-		if (i < ftppc::paramCount() && value != before && !isOutputStageRow(_params.info(i).name)) {
-			_stack.setParams(_working);
-		}
+		// The stack restarts only what the change touches: an unchanged value, an FTC_FLT_*
+		// size (read by the output stage at injection) or SYS_FAILURE_EN disturb nothing.
+		_stack.setParams(_working);
 	} else {
 		std::fprintf(stderr, "ftppc_sitl: PARAM_SET %s = %g rejected (outside %g..%g); value kept\n", id,
 			     static_cast<double>(value), static_cast<double>(_params.info(i).min_value),
