@@ -57,14 +57,13 @@ _crc16: Callable[[bytes, int], int] = mavcrc.mcrf4xx or _crc16_slow
 class MessageSpec:
     """What the codec needs of one message type, taken from the generated dialect."""
     msg_id: int
-    crc_extra: int
     payload: struct.Struct
     crc_extra_byte: bytes
 
 
 def message_spec(dialect: ModuleType, name: str) -> MessageSpec:
     cls = getattr(dialect, f"MAVLink_{name.lower()}_message")
-    return MessageSpec(cls.id, cls.crc_extra, struct.Struct(cls.unpacker.format), bytes((cls.crc_extra,)))
+    return MessageSpec(cls.id, struct.Struct(cls.unpacker.format), bytes((cls.crc_extra,)))
 
 
 class Encoder:
@@ -147,8 +146,7 @@ class Transport(Protocol):
 class TcpServerTransport:
     """Listens on host:port; accept() waits (with a timeout) for the autopilot to connect."""
 
-    def __init__(self, host: str = "127.0.0.1", port: int = 4560, spin_polls: int = SPIN_POLLS) -> None:
-        self._spin_polls = spin_polls
+    def __init__(self, host: str = "127.0.0.1", port: int = 4560) -> None:
         self._server = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
         self._server.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
         try:
@@ -206,7 +204,7 @@ class TcpServerTransport:
         assert self._conn is not None
         recv = self._conn.recv
         try:
-            for _ in range(self._spin_polls):
+            for _ in range(SPIN_POLLS):
                 try:
                     data = recv(65536)
                     break
