@@ -92,7 +92,7 @@ bool FtppcControl::init()
 
 void FtppcControl::updateStackParams()
 {
-	ftppc::StackParams p = _stack_params;
+	ftppc::StackParams p = _stack.params();
 
 	for (size_t i = 0; i < _core_param_count; i++) {
 		if (_core_param_handles[i] == PARAM_INVALID) {
@@ -119,7 +119,6 @@ void FtppcControl::updateStackParams()
 		}
 	}
 
-	_stack_params = p;
 	_stack.setParams(p);
 	_axis_signs = ftppc_shell::primaryAxisSigns(p.airframe);
 }
@@ -175,7 +174,7 @@ void FtppcControl::handleVehicleCommands()
 		case ftppc_shell::FailureDecision::Accepted:
 			for (int s = 0; s < 3; s++) {
 				if (req.mask & (1u << s)) {
-					_fault_stage.setFromParams(s, req.type, _stack_params.fault);
+					_fault_stage.setFromParams(s, req.type, _stack.params().fault);
 					PX4_INFO("CMD_INJECT_FAILURE, servo %d %s", s + 1, faultName(req.type));
 				}
 			}
@@ -248,7 +247,7 @@ void FtppcControl::publishStatus(hrt_abstime timestamp_sample)
 	const ftppc::ControllerStatus &st = _stack.status();
 	ftppc_status_s s{};
 	s.timestamp_sample = timestamp_sample;
-	s.controller = static_cast<uint8_t>(_stack_params.controller);
+	s.controller = static_cast<uint8_t>(_stack.controller());
 	s.engaged = _engaged;
 	s.time_s = st.time_s;
 
@@ -405,10 +404,8 @@ int FtppcControl::custom_command(int argc, char *argv[])
 int FtppcControl::print_status()
 {
 	const ftppc::ControllerStatus &st = _stack.status();
-	const ftppc::ControllerType type = static_cast<ftppc::ControllerType>(_stack_params.controller);
-
-	PX4_INFO("controller: %s (FTC_CTRL %d), %s, engaged %u times", ftppc::controllerName(type),
-		 static_cast<int>(_stack_params.controller), _engaged ? "ENGAGED" : "standby",
+	PX4_INFO("controller: %s (FTC_CTRL %d), %s, engaged %u times", ftppc::controllerName(_stack.controller()),
+		 static_cast<int>(_stack.params().controller), _engaged ? "ENGAGED" : "standby",
 		 static_cast<unsigned>(_engage_count));
 	PX4_INFO("time since engage: %.2f s, ground velocity - wind %s the airspeed sensor",
 		 static_cast<double>(st.time_s), _airspeed_consistent ? "agrees with" : "DISAGREES with");

@@ -111,7 +111,6 @@ private:
 	vehicle_status_s _vehicle_status{};
 	wind_s _wind{};
 
-	ftppc::StackParams _stack_params{};
 	ftppc::ControlStack _stack;
 	ftppc::SurfaceFaultStage _fault_stage;
 	ftppc::Setpoint _setpoint{};
