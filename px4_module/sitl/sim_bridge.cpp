@@ -11,7 +11,6 @@ namespace {
 
 constexpr float kGravity_mps2 = 9.80665f;
 constexpr float kGasConstantDryAir_JpkgK = 287.05f;
-constexpr float kSeaLevelDensity_kgpm3 = 1.225f;  // ISA, used only if the baro data is unusable
 // dt of the very first step, which has no previous HIL_SENSOR: the 250 Hz the harness
 // runs at. It only scales the first integration of the controller's internal states.
 constexpr float kFirstStepDt_s = 0.004f;
@@ -43,7 +42,7 @@ float airDensity(float abs_pressure_hpa, float temperature_degc)
 	const float pressure_pa = abs_pressure_hpa * 100.f;
 	const float temperature_k = temperature_degc + 273.15f;
 	if (!(pressure_pa > 0.f) || !(temperature_k > 0.f) || !std::isfinite(pressure_pa) || !std::isfinite(temperature_k)) {
-		return kSeaLevelDensity_kgpm3;
+		return ftppc::kIsaSeaLevelDensityKgpm3;  // the baro data is unusable
 	}
 	return pressure_pa / (kGasConstantDryAir_JpkgK * temperature_k);
 }

@@ -15,8 +15,6 @@ namespace
 {
 // Inputs older than this are not used (fw_rate_control uses 1 s for airspeed too).
 constexpr hrt_abstime kInputTimeoutUs = 1_s;
-// ISA sea level, used while vehicle_air_data has no valid density.
-constexpr float kIsaSeaLevelDensityKgpm3 = 1.225f;
 // fw_rate_control's dt guard.
 constexpr float kDtMinS = 0.002f;
 constexpr float kDtMaxS = 0.04f;
@@ -219,7 +217,7 @@ bool FtppcControl::buildMeasurement(ftppc::Measurement &m)
 
 	const bool rho_ok = fresh(_vehicle_air_data.timestamp, now) && PX4_ISFINITE(_vehicle_air_data.rho)
 			    && _vehicle_air_data.rho > 0.f;
-	m.air_density_kgpm3 = rho_ok ? _vehicle_air_data.rho : kIsaSeaLevelDensityKgpm3;
+	m.air_density_kgpm3 = rho_ok ? _vehicle_air_data.rho : ftppc::kIsaSeaLevelDensityKgpm3;
 
 	return attitude_ok && velocity_ok && m.q_body_to_ned.norm() > 0.5f && m.rates_body_radps.isFinite()
 	       && m.vel_ned_mps.isFinite() && m.accel_ned_mps2.isFinite();

@@ -9,7 +9,6 @@ namespace {
 
 const char *const kNames[] = {"pidftppc", "pidftppc_literal", "bsc", "bsc_soft", "cascade"};
 
-constexpr float kDefaultDensityKgpm3 = 1.225f;
 constexpr float kMaxRateRadps = 20.f;    // beyond any airframe this core is for
 constexpr float kMaxAccelMps2 = 200.f;
 constexpr float kMaxAirspeedMps = 200.f;
@@ -164,7 +163,7 @@ void ControlStack::update(const Measurement &m, const Setpoint &sp, float dt_s, 
 			  ? m.airspeed_mps : (_wind_axes.airspeed_mps > kMinAirspeedForAnglesMps ? _wind_axes.airspeed_mps : 1.f);
 	fs.airspeed_mps = fs.airspeed_mps < kMaxAirspeedMps ? fs.airspeed_mps : kMaxAirspeedMps;
 	fs.air_density_kgpm3 = (std::isfinite(m.air_density_kgpm3) && m.air_density_kgpm3 > 0.01f)
-			       ? m.air_density_kgpm3 : kDefaultDensityKgpm3;
+			       ? m.air_density_kgpm3 : kIsaSeaLevelDensityKgpm3;
 
 	const Vec3f command{std::isfinite(sp.mu_rad) ? sp.mu_rad : 0.f, std::isfinite(sp.alpha_rad) ? sp.alpha_rad : 0.f,
 			    std::isfinite(sp.beta_rad) ? sp.beta_rad : 0.f};

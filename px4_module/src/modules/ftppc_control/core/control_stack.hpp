@@ -31,6 +31,10 @@ enum class ControllerType : int32_t {
 const char *controllerName(ControllerType t);              // "pidftppc", "bsc", ...
 bool controllerFromName(const char *name, ControllerType &out);
 
+// ISA sea-level density: what the core flies with when Measurement.air_density_kgpm3 is not
+// usable (not finite or below 0.01 kg/m^3); the shells use it when their baro data is not.
+constexpr float kIsaSeaLevelDensityKgpm3 = 1.225f;
+
 // What any autopilot measures (PX4: vehicle_attitude, vehicle_angular_velocity,
 // vehicle_local_position, airspeed_validated, wind).
 struct Measurement {
