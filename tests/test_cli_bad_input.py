@@ -30,6 +30,11 @@ def _case(tmp_path: Path, text: str | None) -> Path:
     ("no such autopilot parameter", PAPER.replace("FTC_K1 = 20.0", "FTC_NOT_A_PARAM = 1.0"), [],
      "params.FTC_NOT_A_PARAM"),
     ("integer parameter given a fraction", PAPER.replace("FTC_K1 = 20.0", "FTC_FF_EN = 0.5"), [], "params.FTC_FF_EN"),
+    # inside the loader's range, outside the autopilot's table (PARAM_SET would be refused)
+    ("parameter outside the autopilot's range", PAPER.replace("FTC_K1 = 20.0", "FTC_K1 = 1000.0"), [],
+     "params.FTC_K1"),
+    ("performance outside the autopilot's range", PAPER, ["--set", "performance.eta_per_s=[50.0, 0.2, 0.2]"],
+     "performance"),
 ])
 def test_bad_input_exits_2_with_one_line_and_writes_nothing(cpp_build_dir: Path, tmp_path: Path, name: str,
                                                             text: str | None, extra: list[str], key: str) -> None:

@@ -7,6 +7,7 @@ a timeout, then kills.
 from __future__ import annotations
 
 import ctypes
+import json
 import signal
 import socket
 import subprocess
@@ -28,6 +29,17 @@ def find_binary(build_dir: Path = paths.CPP_BUILD_DIR) -> Path:
         if candidate.is_file():
             return candidate
     raise AutopilotError(f"ftppc_sitl not found under {build_dir} (run `make cpp`)")
+
+
+def parameter_ranges(binary: Path, timeout_s: float = 10.0) -> dict[str, tuple[float, float]]:
+    """name -> (min, max) from the autopilot's own table (`--list-params=json`): a value outside
+    is refused by PARAM_SET, so the harness checks it first and reports it as bad input."""
+    try:
+        done = subprocess.run([str(binary), "--list-params=json"], capture_output=True, text=True,
+                              timeout=timeout_s, check=True)
+        return {row["name"]: (float(row["min"]), float(row["max"])) for row in json.loads(done.stdout)}
+    except (OSError, subprocess.SubprocessError, ValueError, KeyError, TypeError) as err:
+        raise AutopilotError(f"cannot read the parameter table of {binary}: {err}") from None
 
 
 def free_udp_port(host: str = "127.0.0.1") -> int:

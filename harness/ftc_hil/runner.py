@@ -53,17 +53,31 @@ class RunResult:
 
 
 
-def _configure_autopilot(scenario: Scenario, gcs: Any) -> None:
-    """Controller, prescribed performance, scenario params, failure injection enable: all by MAVLink."""
-    from ftc_hil.gcs import ParamValueError, UnknownParamError
-
-    settings: list[tuple[str, float, str]] = [("FTC_CTRL", float(CONTROLLERS.index(scenario.run.controller)),
-                                               "scenario.controller")]
+def _autopilot_settings(scenario: Scenario) -> list[tuple[str, float, str]]:
+    """(parameter, value, scenario key it comes from): controller, prescribed performance, params, faults."""
+    settings = [("FTC_CTRL", float(CONTROLLERS.index(scenario.run.controller)), "scenario.controller")]
     settings += [(n, v, "performance") for n, v in performance_params(scenario.performance)]
     settings += [(n, v, f"params.{n}") for n, v in scenario.params]
     if scenario.faults:
         settings.append(("SYS_FAILURE_EN", 1.0, "fault"))
-    for name, value, key in settings:
+    return settings
+
+
+def _check_ranges(scenario: Scenario, ranges: dict[str, tuple[float, float]]) -> None:
+    """Bad input before anything starts: a value the autopilot's table would refuse (names it lacks
+    are left to the GCS, which asks the autopilot itself)."""
+    for name, value, key in _autopilot_settings(scenario):
+        lo, hi = ranges.get(name, (-math.inf, math.inf))
+        if not lo <= value <= hi:
+            raise ScenarioError(str(scenario.path), key,
+                                f"{name} = {value:g} is outside the autopilot's range {lo:g}..{hi:g}")
+
+
+def _configure_autopilot(scenario: Scenario, gcs: Any) -> None:
+    """Every setting of _autopilot_settings, by MAVLink."""
+    from ftc_hil.gcs import ParamValueError, UnknownParamError
+
+    for name, value, key in _autopilot_settings(scenario):
         try:
             gcs.set_param(name, value)
         except (UnknownParamError, ParamValueError) as err:
@@ -92,7 +106,8 @@ class _Session:
 
     def __init__(self, scenario: Scenario, options: RunOptions, step_frames: StepFrames, initial_state: Any,
                  initial_command: tuple[float, float, float, float]) -> None:
-        from ftc_hil.autopilot_process import AutopilotError, AutopilotProcess, find_binary, free_udp_port
+        from ftc_hil.autopilot_process import (AutopilotError, AutopilotProcess, find_binary, free_udp_port,
+                                               parameter_ranges)
         from ftc_hil.gcs import Gcs, GcsConfig, GcsError
         from ftc_hil.sim_link import LinkError, SerialTransport, SimLink, TcpServerTransport
 
@@ -116,7 +131,9 @@ class _Session:
             if options.spawn:
                 # The autopilot's own link timeout is generous: simulated time is held (no HIL_SENSOR)
                 # while faults are injected; a harness that dies takes it along anyway (PDEATHSIG).
-                self.autopilot = AutopilotProcess(find_binary(options.build_dir), self.transport.port, gcs_port,
+                binary = find_binary(options.build_dir)
+                _check_ranges(scenario, parameter_ranges(binary))
+                self.autopilot = AutopilotProcess(binary, self.transport.port, gcs_port,
                                                   scenario.run.controller, options.connect_timeout_s,
                                                   max(10.0, options.step_timeout_s))
                 self.placement.pin()          # before start(): the child inherits the CPU
