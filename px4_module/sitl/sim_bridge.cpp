@@ -90,8 +90,9 @@ ftppc::Setpoint SimBridge::holdSetpoint(const ftppc::Measurement &m) const
 {
 	// No FTPPC_REFERENCE yet (e.g. a simulator that does not speak the dialect): wings
 	// level, no sideslip, and the angle of attack and airspeed the aircraft has now.
-	const ftppc::Vec3f air_body = m.q_body_to_ned.toDcm().transpose() * (m.vel_ned_mps - m.wind_ned_mps);
-	return {0.f, std::atan2(air_body.z, air_body.x), 0.f, m.airspeed_mps};
+	ftppc::WindAxesAttitude wa;
+	const bool valid = ftppc::windAxesFromState(m.q_body_to_ned, m.vel_ned_mps, m.wind_ned_mps, wa, false);
+	return {0.f, valid ? wa.alpha_rad : 0.f, 0.f, m.airspeed_mps};
 }
 
 StepResult SimBridge::step(const mavlink_hil_sensor_t &sensor, TxBuffer &tx)

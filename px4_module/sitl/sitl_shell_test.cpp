@@ -172,7 +172,7 @@ protected:
 	void SetUp() override { stack.setParams(params); }
 
 	// One step as a simulator sends it: state, reference, sensor.
-	std::vector<mavlink_message_t> step(uint64_t time_usec, bool with_state = true)
+	std::vector<mavlink_message_t> step(uint64_t time_usec, bool with_state = true, bool with_reference = true)
 	{
 		mavlink_message_t msg;
 		tx.clear();
@@ -183,9 +183,11 @@ protected:
 								   0, 0, 0, 2500, 0, 0, 2500, 2500, 0, 0, -1000);
 			EXPECT_EQ(bridge.onMessage(msg, tx), StepResult::NoStep);
 		}
-		mavlink_msg_ftppc_reference_pack_chan(200, 51, MAVLINK_COMM_2, &msg, time_usec, 0.f, 0.0935f, 0.f, 25.f);
-		EXPECT_EQ(bridge.onMessage(msg, tx), StepResult::NoStep);
-		EXPECT_EQ(tx.size(), 0u);
+		if (with_reference) {
+			mavlink_msg_ftppc_reference_pack_chan(200, 51, MAVLINK_COMM_2, &msg, time_usec, 0.f, 0.0935f, 0.f, 25.f);
+			EXPECT_EQ(bridge.onMessage(msg, tx), StepResult::NoStep);
+			EXPECT_EQ(tx.size(), 0u);
+		}
 		mavlink_msg_hil_sensor_pack_chan(200, 51, MAVLINK_COMM_2, &msg, time_usec, 0.916f, 0.f, -9.76f, 0.02f, -0.01f, 0.f,
 						 0.2f, 0.f, 0.4f, 1001.3f, 3.7f, 100.f, 14.35f, 0x1FFF, 0);
 		last_result = bridge.onMessage(msg, tx);
@@ -222,6 +224,20 @@ TEST_F(SitlBridge, StatusThenActuatorsForEachSensor)
 		EXPECT_FLOAT_EQ(act.controls[3], status.throttle);
 	}
 	EXPECT_EQ(bridge.steps(), 10u);
+}
+
+TEST_F(SitlBridge, WithoutReferenceHoldsWingsLevelAtTheCurrentAngleOfAttack)
+{
+	// The state is pitched 0.0935 rad at 25 m/s north, no wind: alpha = 0.0935 rad.
+	const std::vector<mavlink_message_t> out = step(1000, true, false);
+	ASSERT_EQ(last_result, StepResult::Stepped);
+	ASSERT_EQ(out.size(), 2u);
+	mavlink_ftppc_status_t status;
+	mavlink_msg_ftppc_status_decode(&out[0], &status);
+	EXPECT_NEAR(status.x1_rad[1], 0.0935f, 1e-4f);
+	EXPECT_NEAR(status.x1d_rad[1], status.x1_rad[1], 1e-6f);  // the shaper starts at the command
+	EXPECT_FLOAT_EQ(status.x1d_rad[0], 0.f);
+	EXPECT_FLOAT_EQ(status.x1d_rad[2], 0.f);
 }
 
 TEST_F(SitlBridge, SensorBeforeStateIsAProtocolError)
