@@ -711,6 +711,7 @@ TEST(OpenChoices, LoopRateAndFilterCutoff)
 		char label[64];
 		std::snprintf(label, sizeof label, "Butterworth cutoff %.0f Hz", static_cast<double>(hz));
 		printChoice(label, r);
+		EXPECT_LT(worst(r), 1.f) << label;  // the choice rests on the cutoff not mattering
 	}
 }
 
@@ -731,6 +732,10 @@ TEST(OpenChoices, FaultSeverity)
 				      static_cast<double>(sz[0]), static_cast<double>(sz[1]));
 			printChoice(label, r);
 			EXPECT_TRUE(r.finite) << label;
+			// Within authority (0.7 / 1 and 0.5 / 2 deg) pidftppc stays inside its bounds;
+			// the comparison laws leave them at every size (DESIGN.md section 5 table).
+			if (c == ControllerType::Pidftppc && sz[0] >= 0.5f) { EXPECT_LT(worst(r), 1.f) << label; }
+			if (c == ControllerType::Bsc || c == ControllerType::Cascade) { EXPECT_GT(worst(r), 1.f) << label; }
 		}
 	}
 }
