@@ -9,7 +9,7 @@ from pathlib import Path
 
 from ftc_hil import paths
 from ftc_hil.autopilot_process import free_udp_port
-from test_hil_support import FTC_HIL, alive, build_dir, children, command_name, cpu_ticks, ftc_hil
+from test_hil_support import FTC_HIL, alive, build_dir, children, command_line, cpu_ticks, ftc_hil
 
 PAPER = str(paths.SCENARIO_DIR / "paper.toml")
 
@@ -36,7 +36,9 @@ def _start_long_run(build: Path, out: Path) -> subprocess.Popen:
 def _autopilot_child(harness: subprocess.Popen, timeout_s: float = 20.0) -> int:
     deadline = time.monotonic() + timeout_s
     while time.monotonic() < deadline:
-        kids = [p for p in children(harness.pid) if command_name(p) == "ftppc_sitl"]
+        # the flying autopilot, not the short `ftppc_sitl --list-params=json` the harness runs first
+        kids = [p for p in children(harness.pid)
+                if (argv := command_line(p)) and Path(argv[0]).name == "ftppc_sitl" and "--sim-port" in argv]
         if kids:
             return kids[0]
         time.sleep(0.05)

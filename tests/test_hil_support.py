@@ -61,12 +61,13 @@ def alive(pid: int) -> bool:
     return state != "Z"
 
 
-def command_name(pid: int) -> str:
+def command_line(pid: int) -> list[str]:
+    """argv of pid ([] if it is gone)."""
     try:
-        with open(f"/proc/{pid}/comm") as f:
-            return f.read().strip()
+        with open(f"/proc/{pid}/cmdline", "rb") as f:
+            return [a.decode(errors="replace") for a in f.read().split(b"\0") if a]
     except OSError:
-        return ""
+        return []
 
 
 def cpu_ticks(pid: int) -> int:
