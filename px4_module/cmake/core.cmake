@@ -29,3 +29,10 @@ if(EXISTS ${FTPPC_BENCH_SOURCE})
   target_link_libraries(ftppc_core_bench PRIVATE ftppc_core)
   target_compile_options(ftppc_core_bench PRIVATE ${FTPPC_CORE_WARNINGS} -fno-exceptions -fno-rtti)
 endif()
+
+# The no-heap / no-exceptions / no-RTTI promise, checked on the library itself: it must not
+# reference an allocator, the C++ exception runtime or typeinfo (fails with the symbols).
+add_test(NAME core.no_heap_no_exceptions_no_rtti
+         COMMAND sh -c "set -e; syms=$(${CMAKE_NM} -C \"$1\"); if echo \"$syms\" | grep -E ' U .*(operator new|operator delete|__cxa_|__gxx_personality|typeinfo|malloc|calloc|realloc|free$)'; then exit 1; fi"
+                 sh $<TARGET_FILE:ftppc_core>)
+set_tests_properties(core.no_heap_no_exceptions_no_rtti PROPERTIES LABELS core)
