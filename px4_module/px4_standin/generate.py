@@ -64,12 +64,19 @@ def main() -> int:
     ap.add_argument("--msg", type=Path, action="append", default=[])
     ap.add_argument("--out", type=Path, required=True)
     args = ap.parse_args()
-    (args.out / "parameters").mkdir(parents=True, exist_ok=True)
-    (args.out / "uORB" / "topics").mkdir(parents=True, exist_ok=True)
-    (args.out / "parameters" / "px4_parameters.hpp").write_text(params_header(param_names(args.module_yaml)))
+    for path in [args.module_yaml, *args.msg]:
+        if not path.is_file():
+            sys.exit(f"generate.py: {path}: no such file")
+    # Everything is read before anything is written: bad input leaves no header half-updated.
+    outputs = {args.out / "parameters" / "px4_parameters.hpp": params_header(param_names(args.module_yaml))}
     for msg in args.msg:
         topic, text = topic_header(msg)
-        (args.out / "uORB" / "topics" / f"{topic}.h").write_text(text)
+        outputs[args.out / "uORB" / "topics" / f"{topic}.h"] = text
+    for path, text in outputs.items():
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_suffix(path.suffix + ".tmp")
+        tmp.write_text(text)
+        tmp.replace(path)
     return 0
 
 
