@@ -4,7 +4,6 @@ namespace ftppc {
 
 void ButterworthLpf3::configure(float cutoff_hz, float dt_s)
 {
-	_cutoff_hz = cutoff_hz;
 	_dt_s = dt_s;
 	const float fs = 1.f / dt_s;
 	const float fc = clampf(cutoff_hz, 1e-3f, 0.45f * fs);

@@ -12,12 +12,11 @@ public:
 	void configure(float cutoff_hz, float dt_s);
 	void reset(const Vec3f &value);   // output equals value from the next sample on, steady
 	Vec3f update(const Vec3f &x);
-	float cutoffHz() const { return _cutoff_hz; }
 	float dt() const { return _dt_s; }
 
 private:
 	float _b0{1.f}, _b1{0.f}, _b2{0.f}, _a1{0.f}, _a2{0.f};
-	float _cutoff_hz{0.f}, _dt_s{0.f};
+	float _dt_s{0.f};
 	Vec3f _w1, _w2;
 };
 

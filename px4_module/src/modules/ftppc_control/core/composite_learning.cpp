@@ -85,14 +85,6 @@ float AdaptiveLaw::update(float dt_s, float k6, float k7, const float phi[kRbfMa
 	return std::sqrt(_col_sq[0] + _col_sq[1] + _col_sq[2]);
 }
 
-void AdaptiveLaw::scaleColumns(const Vec3f &ratio, int nodes)
-{
-	for (int i = 0; i < 3; i++) {
-		for (int j = 0; j < nodes; j++) { _w[i][j] *= ratio(i); }
-		_col_sq[i] *= ratio(i) * ratio(i);
-	}
-}
-
 Vec3f AdaptiveLaw::output(const float phi[kRbfMaxNodes], int nodes) const
 {
 	float o[3] = {0.f, 0.f, 0.f};

@@ -81,7 +81,6 @@ public:
 	// at every flush pass.
 	float update(float dt_s, float k6, float k7, const float phi[kRbfMaxNodes], int nodes, const Vec3f &k5y_plus_e,
 		     const Vec3f &nn_out);
-	void scaleColumns(const Vec3f &ratio, int nodes);
 	float frobeniusNorm(int nodes) const;
 	float weight(int j, int i) const { return _w[i][j]; }
 

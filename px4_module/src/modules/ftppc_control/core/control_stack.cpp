@@ -144,8 +144,7 @@ void ControlStack::update(const Measurement &m, const Setpoint &sp, float dt_s, 
 
 	// Wind-axes attitude; below the minimum airspeed keep the last valid angles.
 	WindAxesAttitude wa;
-	_attitude_valid = windAxesFromState(m.q_body_to_ned, m.vel_ned_mps, m.wind_ned_mps, wa, false);
-	if (_attitude_valid) { _wind_axes = wa; }
+	if (windAxesFromState(m.q_body_to_ned, m.vel_ned_mps, m.wind_ned_mps, wa, false)) { _wind_axes = wa; }
 
 	FlightState fs;
 	fs.x1_rad = {_wind_axes.mu_rad, _wind_axes.alpha_rad, _wind_axes.beta_rad};

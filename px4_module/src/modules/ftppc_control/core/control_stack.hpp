@@ -124,7 +124,6 @@ public:
 	const PidftppcController &pidftppc() const { return _pid; }
 	const CascadeController &cascade() const { return _cascade; }
 	float surfaceLimitRad() const { return _limit_rad; }
-	bool attitudeValid() const { return _attitude_valid; }  // false: last angles held (V too low)
 	uint32_t controllerRestarts() const { return _restarts; }  // after a non-finite internal state
 
 private:
@@ -144,7 +143,6 @@ private:
 	ControllerStatus _status{};
 	WindAxesAttitude _wind_axes{};
 	bool _engaged{false};
-	bool _attitude_valid{false};
 	float _time_s{0.f};
 	uint32_t _restarts{0};
 };

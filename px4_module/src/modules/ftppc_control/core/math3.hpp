@@ -65,7 +65,6 @@ struct Mat3f {
 	float operator()(int i, int j) const { return m[i][j]; }
 
 	Vec3f row(int i) const { return {m[i][0], m[i][1], m[i][2]}; }
-	Vec3f col(int j) const { return {m[0][j], m[1][j], m[2][j]}; }
 
 	Vec3f operator*(const Vec3f &v) const
 	{

@@ -41,7 +41,6 @@ public:
 	void reset() override { _started = false; }
 	void update(const ControlInput &in, ControlOutput &out) override;
 	const PidftppcStatus &status() const { return _status; }
-	const AdaptiveLaw &adaptiveLaw() const { return _w; }
 
 	// The nominal part of F (the xi/eps terms of k2 s'' and k2 xi (f1' + g1' x2 + g1 f2)),
 	// public for the tests.
