@@ -94,6 +94,21 @@ def test_tcp_lockstep_exchange_and_lost_link(dialect) -> None:
     link.close()
 
 
+def test_offer_tolerates_silence_but_not_a_closed_link(dialect) -> None:
+    """offer(): a step the autopilot leaves unanswered is (None, None); a closed link still raises."""
+    specs = Specs.from_dialect(dialect)
+    transport = TcpServerTransport("127.0.0.1", 0)
+    peer = socket.create_connection(("127.0.0.1", transport.port), timeout=5)
+    transport.accept(5.0)
+    link = SimLink(transport, specs, step_timeout_s=2.0)
+    frame = Encoder(1, 51).frame(specs.reference, 4000, 0.1, 0.2, 0.3, 25.0)
+    assert link.offer(frame, 4000, 0.05) == (None, None)
+    peer.close()
+    with pytest.raises(LinkError, match="closed|lost"):
+        link.offer(frame, 8000, 1.0)
+    link.close()
+
+
 def test_tcp_accept_times_out() -> None:
     transport = TcpServerTransport("127.0.0.1", 0)
     with pytest.raises(LinkError, match="did not connect"):
