@@ -35,6 +35,8 @@ def _case(tmp_path: Path, text: str | None) -> Path:
      "params.FTC_K1"),
     ("performance outside the autopilot's range", PAPER, ["--set", "performance.eta_per_s=[50.0, 0.2, 0.2]"],
      "performance"),
+    ("initial condition the airframe cannot be trimmed at", PAPER,
+     ["--set", "initial.airspeed_mps=60", "--set", "initial.gamma_deg=30"], "initial"),
 ])
 def test_bad_input_exits_2_with_one_line_and_writes_nothing(cpp_build_dir: Path, tmp_path: Path, name: str,
                                                             text: str | None, extra: list[str], key: str) -> None:

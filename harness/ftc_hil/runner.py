@@ -194,18 +194,23 @@ class _Session:
 
 
 def _start_plant(scenario: Scenario) -> tuple[Any, Any]:
-    """JSBSim trimmed at the scenario's initial condition, then set off trim by its offsets."""
+    """JSBSim trimmed at the scenario's initial condition, then set off trim by its offsets.
+    A condition the airframe cannot be trimmed at is bad input in [initial] (exit 2)."""
     from ftc_hil.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig
+    from ftc_hil.trim import TrimError
 
     plant = JsbsimPlant(PlantConfig(rate_hz=scenario.run.plant_rate_hz,
                                     turbulence_severity=scenario.environment.turbulence_severity,
                                     wind_ned_mps=scenario.environment.wind_ned_mps))
     ini = scenario.initial
-    trim = plant.start(InitialCondition(
-        airspeed_mps=ini.airspeed_mps, altitude_m=ini.altitude_m, gamma_rad=math.radians(ini.gamma_deg),
-        heading_rad=math.radians(ini.heading_deg), lat_deg=ini.lat_deg, lon_deg=ini.lon_deg,
-        mu_offset_rad=math.radians(ini.mu_offset_deg), alpha_offset_rad=math.radians(ini.alpha_offset_deg),
-        beta_offset_rad=math.radians(ini.beta_offset_deg)))
+    try:
+        trim = plant.start(InitialCondition(
+            airspeed_mps=ini.airspeed_mps, altitude_m=ini.altitude_m, gamma_rad=math.radians(ini.gamma_deg),
+            heading_rad=math.radians(ini.heading_deg), lat_deg=ini.lat_deg, lon_deg=ini.lon_deg,
+            mu_offset_rad=math.radians(ini.mu_offset_deg), alpha_offset_rad=math.radians(ini.alpha_offset_deg),
+            beta_offset_rad=math.radians(ini.beta_offset_deg)))
+    except TrimError as err:
+        raise ScenarioError(str(scenario.path), "initial", str(err)) from None
     return plant, trim
 
 
