@@ -57,8 +57,9 @@ def test_decoder_reads_pymavlink_frames_split_anywhere(dialect) -> None:
     assert dec.feed(bytes(corrupt)) == [] and dec.crc_errors == 1
 
 
-def _fake_autopilot(port: int, dialect, n_steps: int, close_after: bool) -> None:
-    """A socket client that answers each HIL_SENSOR with FTPPC_STATUS + HIL_ACTUATOR_CONTROLS."""
+def _fake_autopilot(port: int, dialect, n_steps: int, close_after: bool, aileron: float | None = None) -> None:
+    """A socket client that answers each HIL_SENSOR with HIL_ACTUATOR_CONTROLS (aileron = xacc
+    unless given)."""
     mav = dialect.MAVLink(None, srcSystem=1, srcComponent=1)
     with socket.create_connection(("127.0.0.1", port), timeout=5) as s:
         answered = 0
@@ -69,7 +70,7 @@ def _fake_autopilot(port: int, dialect, n_steps: int, close_after: bool) -> None
             for m in mav.parse_buffer(data) or []:
                 if m.get_type() == "HIL_SENSOR":
                     s.sendall(dialect.MAVLink_hil_actuator_controls_message(
-                        m.time_usec, [m.xacc] + [0.0] * 15, 0, 1).pack(mav))
+                        m.time_usec, [m.xacc if aileron is None else aileron] + [0.0] * 15, 0, 1).pack(mav))
                     answered += 1
         if not close_after:
             threading.Event().wait(3.0)
@@ -138,3 +139,28 @@ def test_serial_transport_over_a_pty(dialect) -> None:
         os.close(slave)
     with pytest.raises(LinkError, match="cannot open"):
         SerialTransport("/dev/does-not-exist", 921600)
+
+
+def test_plant_gone_non_finite_ends_the_flight_as_diverged(dialect) -> None:
+    """An autopilot that sends NaN: JSBSim goes non-finite, and the flight ends judged as
+    diverged (not with an exception out of the loop)."""
+    from ftc_hil import paths
+    from ftc_hil.lockstep import Silence, StepFrames, fly
+    from ftc_hil.runner import _start_plant
+    from ftc_hil.scenario import load, reference_commands
+
+    scenario = load(paths.SCENARIO_DIR / "paper.toml", ("scenario.duration_s=1", "fault=[]"))
+    plant, trim = _start_plant(scenario)
+    step_frames = StepFrames(dialect, scenario)
+    transport = TcpServerTransport("127.0.0.1", 0)
+    th = threading.Thread(target=_fake_autopilot, args=(transport.port, dialect, 5, True, float("nan")), daemon=True)
+    th.start()
+    transport.accept(5.0)
+    link = SimLink(transport, step_frames.specs, step_timeout_s=2.0)
+    try:
+        flight = fly(scenario, plant, link, lambda *_: None, step_frames, reference_commands(scenario, trim.alpha_rad),
+                     lambda: "", progress=False, strict=True, silence=Silence(2.0))
+    finally:
+        link.close()
+    assert flight.end_reason.startswith("diverged: ") and "not finite" in flight.end_reason
+    assert len(flight.raw_plant) == 1    # the first answer already made the plant non-finite

@@ -129,6 +129,7 @@ def fly(scenario: Scenario, plant: Any, link: Any, inject: Callable[[Any, Any, A
     on_window(us_per_step) is called after every WINDOW_STEPS steps (wall time per step).
     """
     from ftc_hil.gcs import GcsError
+    from ftc_hil.jsbsim_plant import PlantError
     from ftc_hil.sim_link import LinkError
 
     n = scenario.n_steps
@@ -171,7 +172,11 @@ def fly(scenario: Scenario, plant: Any, link: Any, inject: Callable[[Any, Any, A
             if actuators is not None:
                 c = act(actuators)  # time_usec, flags, controls[16], mode
                 plant.set_controls(c[2], c[3], c[4], c[5])
-            plant.step(sub)
+            try:
+                plant.step(sub)
+            except PlantError as err:  # JSBSim went non-finite: a judged failure, like diverged()
+                end_reason = f"diverged: {err}"
+                break
             if (k & WINDOW_MASK) == WINDOW_MASK:
                 now = time.perf_counter()
                 on_window((now - t_window) / WINDOW_STEPS * 1e6)
