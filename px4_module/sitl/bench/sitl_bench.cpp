@@ -165,8 +165,17 @@ int main(int argc, char **argv)
 	const double wall_s = std::chrono::duration<double>(Clock::now() - run_start).count();
 	close(conn);
 	close(listener);
+	// The closed link ends it (exit 3); bounded like every other wait here.
 	int status = 0;
-	waitpid(child, &status, 0);  // the closed link ends it (exit 3)
+	pid_t done = 0;
+	for (int tries = 0; tries < 500 && (done = waitpid(child, &status, WNOHANG)) == 0; ++tries) {
+		usleep(10000);
+	}
+	if (done != child) {
+		kill(child, SIGKILL);
+		waitpid(child, &status, 0);
+		return fail("ftppc_sitl did not exit within 5 s of the link closing");
+	}
 	rusage usage{};
 	getrusage(RUSAGE_CHILDREN, &usage);
 	const double child_cpu_s = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
