@@ -136,11 +136,16 @@ def _at(values: list[float], t_s: float) -> float:
     return values[int(round(t_s * 250))]
 
 
-@pytest.mark.parametrize("scenario", ["bank_manoeuvres_faults", "stuck_rudder", "turn_faults", "turbulence"])
+# pidftppc's verdict on each scenario, as scenarios/README.md reports it (exit 0 = every bound held).
+# A change that alters one must change the README's results table with it.
+PIDFTPPC_EXIT = {"bank_manoeuvres_faults": 0, "stuck_rudder": 1, "turn_faults": 1, "turbulence": 1}
+
+
+@pytest.mark.parametrize("scenario", sorted(PIDFTPPC_EXIT))
 def test_every_other_scenario_flies_and_is_judged(build: Path, tmp_path: Path, scenario: str) -> None:
-    """Each scenario does what it says on the plant (the verdicts per controller are reported, not asserted)."""
+    """Each scenario does what it says on the plant, and pidftppc's verdict is the reported one."""
     r = ftc_hil(["run", str(paths.SCENARIO_DIR / f"{scenario}.toml"), "--no-figures"], tmp_path, build)
-    assert r.code in (0, 1), r.stderr           # carried out and judged
+    assert r.code == PIDFTPPC_EXIT[scenario], (r.stdout, r.stderr)
     s = r.summary()
     assert s["scenario"] == scenario and s["sim_time_s"] > 10.0
     ref = [math.degrees(v) for v in _column(tmp_path, "mu_cmd_rad")]
