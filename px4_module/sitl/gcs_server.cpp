@@ -8,7 +8,6 @@ namespace ftppc_sitl {
 
 namespace {
 
-constexpr uint8_t kFailureUnitServo = FAILURE_UNIT_SYSTEM_SERVO;  // 102
 constexpr uint64_t kCapabilities = MAV_PROTOCOL_CAPABILITY_PARAM_FLOAT | MAV_PROTOCOL_CAPABILITY_MAVLINK2 |
 				   MAV_PROTOCOL_CAPABILITY_PARAM_ENCODE_BYTEWISE;
 // flight_sw_version: major.minor.patch.type (FIRMWARE_VERSION_TYPE_DEV).
@@ -37,7 +36,6 @@ float decodeWire(float wire, bool is_int)
 	return static_cast<float>(i);
 }
 
-bool isWholeIn(float v, float lo, float hi) { return std::nearbyint(v) == v && v >= lo && v <= hi; }
 
 }  // namespace
 
@@ -185,29 +183,23 @@ void GcsServer::onParamSet(const mavlink_message_t &msg)
 uint8_t GcsServer::injectFailure(float unit, float type, float instance, bool enabled, const ftppc::StackParams &params,
 				 ftppc::SurfaceFaultStage &faults)
 {
-	if (!enabled) {
-		return MAV_RESULT_DENIED;  // as PX4 while SYS_FAILURE_EN is 0
-	}
-	if (unit != static_cast<float>(kFailureUnitServo) || !isWholeIn(instance, 0.f, 3.f)) {
+	ftppc::FailureRequest req{};
+	switch (ftppc::decodeServoFailure(unit, type, instance, enabled, req)) {
+	case ftppc::FailureDecision::NotOurs:
+		// This process is the whole autopilot, so it answers for the other units too, as PX4's
+		// failure injector does: DENIED while disabled, otherwise not implemented here.
+		return enabled ? MAV_RESULT_UNSUPPORTED : MAV_RESULT_DENIED;
+	case ftppc::FailureDecision::Denied:
+		return MAV_RESULT_DENIED;
+	case ftppc::FailureDecision::Unsupported:
 		return MAV_RESULT_UNSUPPORTED;
+	case ftppc::FailureDecision::Accepted:
+		break;
 	}
-	ftppc::SurfaceFault fault;
-	if (type == FAILURE_TYPE_OK) {
-		fault = ftppc::SurfaceFault::Ok;
-	} else if (type == FAILURE_TYPE_OFF) {
-		fault = ftppc::SurfaceFault::Off;
-	} else if (type == FAILURE_TYPE_STUCK) {
-		fault = ftppc::SurfaceFault::Stuck;
-	} else if (type == FAILURE_TYPE_WRONG) {
-		fault = ftppc::SurfaceFault::Wrong;
-	} else {
-		return MAV_RESULT_UNSUPPORTED;
-	}
-	// Servo instance 1/2/3 = aileron/elevator/rudder, 0 = all three.
-	const int first = instance == 0.f ? 0 : static_cast<int>(instance) - 1;
-	const int last = instance == 0.f ? 2 : first;
-	for (int s = first; s <= last; ++s) {
-		faults.setFromParams(s, fault, params.fault);
+	for (int s = 0; s < 3; ++s) {
+		if (req.mask & (1u << s)) {
+			faults.setFromParams(s, req.type, params.fault);
+		}
 	}
 	return MAV_RESULT_ACCEPTED;
 }

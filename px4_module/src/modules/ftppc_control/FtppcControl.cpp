@@ -150,26 +150,26 @@ void FtppcControl::handleVehicleCommands()
 			param_get(_sys_failure_en_handle, &failure_en);
 		}
 
-		ftppc_shell::FailureRequest req{};
-		const ftppc_shell::FailureDecision decision =
-			ftppc_shell::decodeInjectFailure(cmd.param1, cmd.param2, cmd.param3, failure_en == 1, req);
+		ftppc::FailureRequest req{};
+		const ftppc::FailureDecision decision =
+			ftppc::decodeServoFailure(cmd.param1, cmd.param2, cmd.param3, failure_en == 1, req);
 
 		switch (decision) {
-		case ftppc_shell::FailureDecision::NotOurs:
+		case ftppc::FailureDecision::NotOurs:
 			break;  // sensors and motors belong to simulator_mavlink and commander
 
-		case ftppc_shell::FailureDecision::Denied:
+		case ftppc::FailureDecision::Denied:
 			PX4_WARN("servo failure injection refused: SYS_FAILURE_EN is 0");
 			answerCommand(cmd, vehicle_command_ack_s::VEHICLE_CMD_RESULT_DENIED);
 			break;
 
-		case ftppc_shell::FailureDecision::Unsupported:
+		case ftppc::FailureDecision::Unsupported:
 			PX4_WARN("servo failure type %.0f instance %.0f unsupported", static_cast<double>(cmd.param2),
 				 static_cast<double>(cmd.param3));
 			answerCommand(cmd, vehicle_command_ack_s::VEHICLE_CMD_RESULT_UNSUPPORTED);
 			break;
 
-		case ftppc_shell::FailureDecision::Accepted:
+		case ftppc::FailureDecision::Accepted:
 			for (int s = 0; s < 3; s++) {
 				if (req.mask & (1u << s)) {
 					_fault_stage.setFromParams(s, req.type, _stack.params().fault);

@@ -52,33 +52,6 @@ Vec3f torqueFromSurfaces(const Vec3f &surfaces_rad, float limit_rad, const Vec3f
 	return t;
 }
 
-FailureDecision decodeInjectFailure(float param1, float param2, float param3, bool failure_injection_enabled,
-				    FailureRequest &out)
-{
-	if (!std::isfinite(param1) || std::lround(param1) != kFailureUnitSystemServo) {
-		return FailureDecision::NotOurs;
-	}
-	if (!failure_injection_enabled) {
-		return FailureDecision::Denied;
-	}
-	if (!std::isfinite(param2) || !std::isfinite(param3)) {
-		return FailureDecision::Unsupported;
-	}
-	const long type = std::lround(param2);
-	const long instance = std::lround(param3);
-	if (type != static_cast<long>(ftppc::SurfaceFault::Ok) && type != static_cast<long>(ftppc::SurfaceFault::Off)
-	    && type != static_cast<long>(ftppc::SurfaceFault::Stuck) && type != static_cast<long>(ftppc::SurfaceFault::Wrong)) {
-		return FailureDecision::Unsupported;
-	}
-	// MAVLink: instance 0 means every instance; servo 1/2/3 = aileron/elevator/rudder.
-	if (instance < 0 || instance > 3) {
-		return FailureDecision::Unsupported;
-	}
-	out.type = static_cast<ftppc::SurfaceFault>(type);
-	out.mask = instance == 0 ? 0x7u : static_cast<uint8_t>(1u << (instance - 1));
-	return FailureDecision::Accepted;
-}
-
 bool shouldEngage(const EngageInputs &in)
 {
 	return in.fixed_wing && in.armed && in.attitude_enabled && in.setpoint_fresh && in.state_valid

@@ -52,21 +52,6 @@ bool referenceFromAttitudeSetpoint(const Quatf &q_setpoint, const Quatf &q_now, 
 Vec3f primaryAxisSigns(const ftppc::AirframeParams &airframe);
 Vec3f torqueFromSurfaces(const Vec3f &surfaces_rad, float limit_rad, const Vec3f &signs);
 
-// MAV_CMD_INJECT_FAILURE (vehicle_command 420): param1 unit, param2 type, param3 instance.
-enum class FailureDecision : uint8_t {
-	NotOurs,      // another unit (PX4's own injectors answer those, or nobody): no ack from us
-	Accepted,     // apply to the surfaces in `mask`
-	Denied,       // SYS_FAILURE_EN is 0
-	Unsupported,  // servo, but a type or instance this module does not implement
-};
-struct FailureRequest {
-	ftppc::SurfaceFault type{ftppc::SurfaceFault::Ok};
-	uint8_t mask{0};  // bit i: surface i (0 aileron, 1 elevator, 2 rudder)
-};
-constexpr int kFailureUnitSystemServo = 102;  // MAVLink FAILURE_UNIT_SYSTEM_SERVO
-FailureDecision decodeInjectFailure(float param1, float param2, float param3, bool failure_injection_enabled,
-				    FailureRequest &out);
-
 // When the core flies the aircraft.
 struct EngageInputs {
 	bool fixed_wing;            // vehicle_status.vehicle_type == FIXED_WING, not in transition

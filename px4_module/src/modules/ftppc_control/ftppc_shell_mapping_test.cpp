@@ -96,29 +96,6 @@ TEST(ShellMapping, TorqueSignsFollowPrimaryDerivatives)
 	EXPECT_FLOAT_EQ(sat(1), 0.f);
 }
 
-TEST(ShellMapping, InjectFailureDecoding)
-{
-	FailureRequest r{};
-	EXPECT_EQ(decodeInjectFailure(101.f, 1.f, 1.f, true, r), FailureDecision::NotOurs);  // motor
-	EXPECT_EQ(decodeInjectFailure(102.f, 2.f, 2.f, false, r), FailureDecision::Denied);  // SYS_FAILURE_EN 0
-
-	ASSERT_EQ(decodeInjectFailure(102.f, 2.f, 2.f, true, r), FailureDecision::Accepted);
-	EXPECT_EQ(r.type, ftppc::SurfaceFault::Stuck);
-	EXPECT_EQ(r.mask, 0x2u);
-
-	ASSERT_EQ(decodeInjectFailure(102.f, 4.f, 3.f, true, r), FailureDecision::Accepted);
-	EXPECT_EQ(r.type, ftppc::SurfaceFault::Wrong);
-	EXPECT_EQ(r.mask, 0x4u);
-
-	ASSERT_EQ(decodeInjectFailure(102.f, 0.f, 0.f, true, r), FailureDecision::Accepted);
-	EXPECT_EQ(r.type, ftppc::SurfaceFault::Ok);
-	EXPECT_EQ(r.mask, 0x7u);
-
-	EXPECT_EQ(decodeInjectFailure(102.f, 3.f, 1.f, true, r), FailureDecision::Unsupported);  // GARBAGE
-	EXPECT_EQ(decodeInjectFailure(102.f, 1.f, 4.f, true, r), FailureDecision::Unsupported);  // no servo 4
-	EXPECT_EQ(decodeInjectFailure(102.f, NAN, 1.f, true, r), FailureDecision::Unsupported);
-}
-
 TEST(ShellMapping, EngagesOnlyWhenEverythingHolds)
 {
 	EngageInputs in{true, true, true, true, true, true, 20.f, 10.f};

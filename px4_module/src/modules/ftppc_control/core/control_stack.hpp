@@ -150,6 +150,23 @@ private:
 // Output stage fault injection, applied AFTER the controller (the controller never reads it).
 enum class SurfaceFault : uint8_t { Ok = 0, Off = 1, Stuck = 2, Wrong = 4 };  // MAVLink FAILURE_TYPE values
 struct SurfaceFaultState { SurfaceFault type; float effectiveness; float bias_rad; float stuck_rad; };
+// MAV_CMD_INJECT_FAILURE (param1 unit, param2 type, param3 instance), decoded once for both
+// shells: servo instance 1/2/3 = aileron/elevator/rudder, 0 = all three. Non-whole values are
+// refused rather than rounded.
+enum class FailureDecision : uint8_t {
+	NotOurs,      // not FAILURE_UNIT_SYSTEM_SERVO: the autopilot's other injectors (or nobody) answer
+	Accepted,     // apply `type` to the surfaces in `mask`
+	Denied,       // failure injection disabled (SYS_FAILURE_EN 0)
+	Unsupported,  // a servo, but a type or instance not implemented
+};
+struct FailureRequest {
+	SurfaceFault type{SurfaceFault::Ok};
+	uint8_t mask{0};  // bit i: surface i (0 aileron, 1 elevator, 2 rudder)
+};
+constexpr int kFailureUnitSystemServo = 102;  // MAVLink FAILURE_UNIT_SYSTEM_SERVO
+FailureDecision decodeServoFailure(float unit, float type, float instance, bool injection_enabled,
+				   FailureRequest &out);
+
 class SurfaceFaultStage {
 public:
 	// surface: 0 aileron, 1 elevator, 2 rudder (MAVLink servo instance minus 1)
