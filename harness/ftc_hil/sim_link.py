@@ -348,7 +348,11 @@ class SimLink:
             left = deadline - time.monotonic()
             if left <= 0.0:
                 raise LinkError(f"no HIL_ACTUATOR_CONTROLS from the autopilot within {self._timeout_s:g} s")
-            pending.extend(self._decoder.feed(self._t.recv(left)))
+            try:
+                pending.extend(self._decoder.feed(self._t.recv(left)))
+            except LinkSilent:
+                # The transport saw only the rest of the wait; name the whole step timeout.
+                raise LinkSilent(f"no answer from the autopilot within {self._timeout_s:g} s (link silent)") from None
 
     def offer(self, outgoing: bytes, time_usec: int, wait_s: float) -> tuple[bytes | None, bytes | None]:
         """Send, then wait at most wait_s for the HIL_ACTUATOR_CONTROLS of this step; (status, None) if none came.
