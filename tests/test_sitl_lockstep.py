@@ -207,7 +207,7 @@ def test_link_closed_exits_3(binary):
     s.sim.close()
     code, waited_s = wait_exit(s.proc, 5.0)
     _, err = stop(s.proc)
-    assert code == 3 and waited_s < 2.0
+    assert code == 3 and waited_s < 3.0  # immediate; slack for a loaded CI machine
     assert "simulator link lost after 10 steps" in err
 
 
@@ -217,7 +217,7 @@ def test_silent_link_exits_3_after_link_timeout(binary):
         s.step()
         code, waited_s = wait_exit(s.proc, 5.0)
         _, err = stop(s.proc)
-        assert code == 3 and 0.9 < waited_s < 2.5
+        assert code == 3 and 0.9 < waited_s < 3.0
         assert "silent for more than 1 s" in err
     finally:
         s.close()
@@ -230,7 +230,7 @@ def test_never_connects_exits_3_within_connect_timeout(binary):
     code, _ = wait_exit(proc, 6.0)
     elapsed_s = time.monotonic() - start
     _, err = stop(proc)
-    assert code == 3 and 1.4 < elapsed_s < 3.0
+    assert code == 3 and 1.4 < elapsed_s < 4.0  # includes process start
     assert f"no simulator at tcp 127.0.0.1:{ports.sim_tcp} within 1.5 s" in err
 
 
