@@ -63,11 +63,9 @@ void GcsServer::sendHeartbeat()
 void GcsServer::sendAttitude(const mavlink_hil_state_quaternion_t &state, uint32_t time_boot_ms)
 {
 	const float *q = state.attitude_quaternion;
-	const float roll = std::atan2(2.f * (q[0] * q[1] + q[2] * q[3]), 1.f - 2.f * (q[1] * q[1] + q[2] * q[2]));
-	const float pitch = std::asin(ftppc::clampf(2.f * (q[0] * q[2] - q[3] * q[1]), -1.f, 1.f));
-	const float yaw = std::atan2(2.f * (q[0] * q[3] + q[1] * q[2]), 1.f - 2.f * (q[2] * q[2] + q[3] * q[3]));
+	const ftppc::Euler321 e = ftppc::eulerFromQuat(ftppc::Quatf{q[0], q[1], q[2], q[3]});
 	mavlink_message_t msg;
-	mavlink_msg_attitude_pack_chan(kSystemId, kComponentId, kGcsChannel, &msg, time_boot_ms, roll, pitch, yaw,
+	mavlink_msg_attitude_pack_chan(kSystemId, kComponentId, kGcsChannel, &msg, time_boot_ms, e.roll_rad, e.pitch_rad, e.yaw_rad,
 				       state.rollspeed, state.pitchspeed, state.yawspeed);
 	send(msg);
 }

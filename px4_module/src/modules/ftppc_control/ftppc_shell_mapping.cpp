@@ -6,16 +6,6 @@
 
 namespace ftppc_shell {
 
-Euler321 eulerFromQuat(const Quatf &q_body_to_ned)
-{
-	const ftppc::Mat3f r = q_body_to_ned.toDcm();
-	Euler321 e;
-	e.roll_rad = std::atan2(r.m[2][1], r.m[2][2]);
-	e.pitch_rad = std::asin(ftppc::clampf(-r.m[2][0], -1.f, 1.f));
-	e.yaw_rad = std::atan2(r.m[1][0], r.m[0][0]);
-	return e;
-}
-
 bool referenceFromAttitudeSetpoint(const Quatf &q_setpoint, const Quatf &q_now, const Vec3f &vel_ned_mps,
 				   const Vec3f &wind_ned_mps, const ReferenceLimits &limits, float airspeed_sp_mps,
 				   ftppc::Setpoint &out)

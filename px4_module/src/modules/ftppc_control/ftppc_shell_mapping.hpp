@@ -13,13 +13,8 @@ namespace ftppc_shell {
 using ftppc::Quatf;
 using ftppc::Vec3f;
 
-// 3-2-1 Euler angles (roll phi, pitch theta, yaw psi) of a body-to-NED quaternion.
-struct Euler321 {
-	float roll_rad{0.f};
-	float pitch_rad{0.f};
-	float yaw_rad{0.f};
-};
-Euler321 eulerFromQuat(const Quatf &q_body_to_ned);
+using ftppc::Euler321;
+using ftppc::eulerFromQuat;  // core/math3.hpp: shared with ftppc_sitl
 
 // Limits the shell puts on the reference it derives from PX4's attitude set-point.
 struct ReferenceLimits {

@@ -16,14 +16,6 @@ namespace {
 const ReferenceLimits kWide{80.f * kDegToRad, -30.f * kDegToRad, 30.f * kDegToRad};
 }
 
-TEST(ShellMapping, EulerRoundTrip)
-{
-	const Euler321 e = eulerFromQuat(Quatf::fromEuler(0.3f, -0.2f, 2.5f));
-	EXPECT_NEAR(e.roll_rad, 0.3f, 1e-5f);
-	EXPECT_NEAR(e.pitch_rad, -0.2f, 1e-5f);
-	EXPECT_NEAR(e.yaw_rad, 2.5f, 1e-5f);
-}
-
 // Level flight, no sideslip: mu_d = roll_d = 0 and alpha_d = pitch_d - gamma.
 TEST(ShellMapping, LevelClimbGivesPitchMinusGamma)
 {

@@ -234,6 +234,24 @@ inline float clampf(float v, float lo, float hi)
 	return a > hi ? hi : a;
 }
 
+// 3-2-1 Euler angles (roll phi, pitch theta, yaw psi) of a body-to-NED quaternion: the
+// inverse of Quatf::fromEuler, pitch kept in [-pi/2, pi/2].
+struct Euler321 {
+	float roll_rad{0.f};
+	float pitch_rad{0.f};
+	float yaw_rad{0.f};
+};
+
+inline Euler321 eulerFromQuat(const Quatf &q_body_to_ned)
+{
+	const Mat3f r = q_body_to_ned.toDcm();
+	Euler321 e;
+	e.roll_rad = std::atan2(r.m[2][1], r.m[2][2]);
+	e.pitch_rad = std::asin(clampf(-r.m[2][0], -1.f, 1.f));
+	e.yaw_rad = std::atan2(r.m[1][0], r.m[0][0]);
+	return e;
+}
+
 // Frame-from-NED rotation (passive) for 3-2-1 Euler angles: C = Rx(phi) Ry(theta) Rz(psi).
 inline Mat3f frameFromNedEuler(float phi, float theta, float psi)
 {

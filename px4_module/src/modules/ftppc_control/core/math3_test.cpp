@@ -53,3 +53,14 @@ TEST(Math3, VectorBasics)
 	EXPECT_FLOAT_EQ(Mat3f::diag(a).determinant(), 6.f);
 	EXPECT_FLOAT_EQ((Mat3f::diag(a) * b).z, 12.f);
 }
+
+TEST(Math3, EulerFromQuatInvertsFromEuler)
+{
+	const float angles[][3] = {{0.f, 0.f, 0.f}, {0.3f, -0.2f, 2.5f}, {-1.2f, 0.7f, -3.f}, {2.9f, -1.4f, 0.1f}};
+	for (const auto &a : angles) {
+		const Euler321 e = eulerFromQuat(Quatf::fromEuler(a[0], a[1], a[2]));
+		EXPECT_NEAR(e.roll_rad, a[0], 1e-5f);
+		EXPECT_NEAR(e.pitch_rad, a[1], 1e-5f);
+		EXPECT_NEAR(e.yaw_rad, a[2], 1e-5f);
+	}
+}
