@@ -57,4 +57,13 @@ inline Vec3f saturate(const Vec3f &u, float limit, bool saturated[3])
 	return r;
 }
 
+// A law's whole output when it has only surfaces to report: u clipped, the flags set.
+inline ControlOutput clippedOutput(const Vec3f &u_unclipped, float limit)
+{
+	ControlOutput out;
+	out.u_rad = saturate(u_unclipped, limit, out.saturated);
+	out.u_unclipped_rad = u_unclipped;
+	return out;
+}
+
 }  // namespace ftppc

@@ -24,13 +24,8 @@ void BscController::update(const ControlInput &in, ControlOutput &out)
 		const Vec3f z2 = st.x2_radps - x2c;
 		u_unclipped = g2_inv * (-z2 * _c.k2 - in.model->f2(st) + x2c_dot - g1.transpose() * z1);
 	}
-	bool sat[3];
-	const Vec3f u = saturate(u_unclipped, in.limit_rad, sat);
-	_u_last = u;
-	out = ControlOutput{};
-	out.u_rad = u;
-	out.u_unclipped_rad = u_unclipped;
-	for (int i = 0; i < 3; i++) { out.saturated[i] = sat[i]; }
+	out = clippedOutput(u_unclipped, in.limit_rad);
+	_u_last = out.u_rad;
 }
 
 }  // namespace ftppc

@@ -44,16 +44,9 @@ void CascadeController::update(const ControlInput &in, ControlOutput &out)
 	const Vec3f accel_sp = (_c.rate_p.emult(rate_err) + _integrator) * (scaler * scaler)
 			       + _c.rate_ff.emult(rate_sp) * scaler;
 	const Vec3f u_unclipped = trim + alloc * accel_sp;
-	bool sat[3];
-	const Vec3f u = saturate(u_unclipped, in.limit_rad, sat);
-	_u_last = u;
-	out = ControlOutput{};
-	out.u_rad = u;
-	out.u_unclipped_rad = u_unclipped;
-	for (int i = 0; i < 3; i++) {
-		out.saturated[i] = sat[i];
-		_sat_last[i] = sat[i];
-	}
+	out = clippedOutput(u_unclipped, in.limit_rad);
+	_u_last = out.u_rad;
+	for (int i = 0; i < 3; i++) { _sat_last[i] = out.saturated[i]; }
 	_status.rate_sp_radps = rate_sp;
 	_status.integrator_radps2 = _integrator;
 	_status.airspeed_scaler = scaler;
