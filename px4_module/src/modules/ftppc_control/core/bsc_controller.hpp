@@ -16,7 +16,6 @@ struct BscConfig {
 class BscController final : public AttitudeController {
 public:
 	void setConfig(const BscConfig &c) { _c = c; _started = false; }
-	const BscConfig &config() const { return _c; }
 	void reset() override { _started = false; }
 	void update(const ControlInput &in, ControlOutput &out) override;
 

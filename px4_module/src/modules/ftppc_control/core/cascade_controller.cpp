@@ -15,7 +15,7 @@ void CascadeController::update(const ControlInput &in, ControlOutput &out)
 	// Attitude loop: wanted (mu, alpha, beta) rates, then body rates via the kinematics.
 	const Vec3f x1_rate_sp = (in.ref.x1d_rad - st.x1_rad).edivide(_c.att_tc_s) + in.ref.x1d_dot_radps;
 	Mat3f g1_inv;
-	Vec3f rate_sp = _status.rate_sp_radps;
+	Vec3f rate_sp = _rate_sp_last;
 	if (in.g1.inverse(g1_inv)) {
 		rate_sp = g1_inv * (x1_rate_sp - in.f1);
 	}
@@ -47,9 +47,7 @@ void CascadeController::update(const ControlInput &in, ControlOutput &out)
 	out = clippedOutput(u_unclipped, in.limit_rad);
 	_u_last = out.u_rad;
 	for (int i = 0; i < 3; i++) { _sat_last[i] = out.saturated[i]; }
-	_status.rate_sp_radps = rate_sp;
-	_status.integrator_radps2 = _integrator;
-	_status.airspeed_scaler = scaler;
+	_rate_sp_last = rate_sp;
 }
 
 }  // namespace ftppc

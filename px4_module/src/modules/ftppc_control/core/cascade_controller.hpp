@@ -10,27 +10,19 @@
 
 namespace ftppc {
 
-struct CascadeStatus {
-	Vec3f rate_sp_radps;
-	Vec3f integrator_radps2;
-	float airspeed_scaler;
-};
-
 class CascadeController final : public AttitudeController {
 public:
 	void setConfig(const CascadeParams &c) { _c = c; _started = false; }
-	const CascadeParams &config() const { return _c; }
 	void reset() override { _started = false; }
 	void update(const ControlInput &in, ControlOutput &out) override;
-	const CascadeStatus &status() const { return _status; }
 
 private:
 	CascadeParams _c{};
 	Vec3f _integrator;
+	Vec3f _rate_sp_last;  // kept when g1 cannot be inverted
 	Vec3f _u_last;
 	bool _sat_last[3]{false, false, false};
 	bool _started{false};
-	CascadeStatus _status{};
 };
 
 }  // namespace ftppc

@@ -36,7 +36,6 @@ public:
 	{
 		_e_hat += (nn_out + d_hat + known + y * k3) * dt_s;
 	}
-	const Vec3f &eHat() const { return _e_hat; }
 
 private:
 	Vec3f _e_hat;
@@ -61,7 +60,6 @@ public:
 		const Vec3f d = estimate(e, k4).emult(ratio);
 		_zeta = d - e * k4;
 	}
-	const Vec3f &zeta() const { return _zeta; }
 
 private:
 	Vec3f _zeta;

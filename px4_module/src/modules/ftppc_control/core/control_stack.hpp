@@ -121,8 +121,6 @@ public:
 
 	// Extras for logs and tests (not needed by the shells).
 	ControllerType controller() const { return _type; }
-	const PidftppcController &pidftppc() const { return _pid; }
-	const CascadeController &cascade() const { return _cascade; }
 	float surfaceLimitRad() const { return _limit_rad; }
 	uint32_t controllerRestarts() const { return _restarts; }  // after a non-finite internal state
 

@@ -148,7 +148,7 @@ void PidftppcController::update(const ControlInput &in, ControlOutput &out)
 	const Mat3f g1g2 = AirframeModel::g1TimesG2(in.g1, in.g2);
 	const Mat3f b = g1g2.scaleRows(xi * k2);
 	Mat3f b_inv;
-	_status.inverse_failed = !b.inverse(b_inv);
+	const bool inverse_failed = !b.inverse(b_inv);  // singular this step: the last command is kept
 
 	float z[kRbfInputs];
 	float phi[kRbfMaxNodes];
@@ -162,7 +162,7 @@ void PidftppcController::update(const ControlInput &in, ControlOutput &out)
 	const Vec3f known_free = s_dot * (2.f * k1 * k2) + s * (k1 * k1 * k2) - xi.emult(in.ref.x1d_ddot_radps2) * k2 + f_nom;
 
 	Vec3f u_unclipped = _u_last;
-	if (!_status.inverse_failed) {
+	if (!inverse_failed) {
 		u_unclipped = b_inv * (-g.k8.emult(e) - known_free - nn - d_hat);
 	}
 	bool sat[3];
@@ -178,7 +178,7 @@ void PidftppcController::update(const ControlInput &in, ControlOutput &out)
 	// Per-axis anti-windup (control-law.md 4.4): hold Int(s_i) while a saturated surface j
 	// carries more than the set share of axis i's pseudo-control.
 	bool hold[3] = {false, false, false};
-	if (!_status.inverse_failed && (sat[0] || sat[1] || sat[2])) {
+	if (!inverse_failed && (sat[0] || sat[1] || sat[2])) {
 		for (int i = 0; i < 3; i++) {
 			for (int j = 0; j < 3; j++) {
 				if (sat[j] && std::fabs(b_inv(j, i) * b(i, j)) > g.antiwindup_share) { hold[i] = true; }
@@ -192,20 +192,12 @@ void PidftppcController::update(const ControlInput &in, ControlOutput &out)
 
 	out.u_rad = u;
 	out.u_unclipped_rad = u_unclipped;
-	for (int i = 0; i < 3; i++) {
-		out.saturated[i] = sat[i];
-		_status.integral_held[i] = hold[i];
-	}
+	for (int i = 0; i < 3; i++) { out.saturated[i] = sat[i]; }
 	out.s = s;
 	out.e = e;
 	out.d_hat = d_hat;
 	out.nn_out = nn;
 	out.w_norm = w_norm;
-	_status.s_dot = s_dot;
-	_status.e_hat = _predictor.eHat();
-	_status.f_nominal = f_nom;
-	_status.integral = _filter.integral();
-	_status.envelope_scale = _scale;
 }
 
 }  // namespace ftppc

@@ -24,23 +24,11 @@ struct PidftppcConfig {
 	static PidftppcConfig literal(const PidftppcParams &g);
 };
 
-struct PidftppcStatus {
-	Vec3f s_dot;
-	Vec3f e_hat;
-	Vec3f f_nominal;      // fed-forward nominal part of F (zero if off)
-	Vec3f integral;       // Int(s)
-	Vec3f envelope_scale; // recovery: the controller's eps is eps(t) times this (1 = the paper's)
-	bool integral_held[3];
-	bool inverse_failed;  // k2 xi g1 g2 singular this step: last command kept
-};
-
 class PidftppcController final : public AttitudeController {
 public:
 	void setConfig(const PidftppcConfig &c);
-	const PidftppcConfig &config() const { return _c; }
 	void reset() override { _started = false; }
 	void update(const ControlInput &in, ControlOutput &out) override;
-	const PidftppcStatus &status() const { return _status; }
 
 	// The nominal part of F (the xi/eps terms of k2 s'' and k2 xi (f1' + g1' x2 + g1 f2)),
 	// public for the tests.
@@ -58,11 +46,10 @@ private:
 	Vec3f _u0_filtered;
 	Vec3f _xi_prev;
 	Vec3f _u_last;
-	Vec3f _scale{1.f, 1.f, 1.f};
+	Vec3f _scale{1.f, 1.f, 1.f};  // recovery: the controller's eps is eps(t) times this (1 = the paper's)
 	float _decay_dt{-1.f};
 	float _decay{1.f};
 	bool _started{false};
-	PidftppcStatus _status{};
 };
 
 }  // namespace ftppc
