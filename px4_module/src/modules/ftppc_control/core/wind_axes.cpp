@@ -39,7 +39,6 @@ bool windAxesFromState(const Quatf &q_body_to_ned, const Vec3f &vel_ned_mps, con
 	out.mu_rad = std::atan2(wn12, wn22);
 	out.airspeed_mps = speed;
 	out.v_air_ned_mps = v_air;
-	out.v_air_body_mps = vb;
 	return true;
 }
 

@@ -15,7 +15,6 @@ struct WindAxesAttitude {
 	float gamma_rad{0.f};
 	float airspeed_mps{0.f};  // |v_ned - wind|
 	Vec3f v_air_ned_mps;
-	Vec3f v_air_body_mps;
 };
 
 // Below this air-relative speed the aerodynamic angles are undefined.
