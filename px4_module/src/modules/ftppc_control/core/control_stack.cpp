@@ -142,9 +142,9 @@ void ControlStack::update(const Measurement &m, const Setpoint &sp, float dt_s, 
 	_time_s = first ? 0.f : _time_s + dt;
 	_engaged = true;
 
-	// Wind-axes attitude; below the minimum airspeed keep the last valid angles.
-	WindAxesAttitude wa;
-	if (windAxesFromState(m.q_body_to_ned, m.vel_ned_mps, m.wind_ned_mps, wa, false)) { _wind_axes = wa; }
+	// Wind-axes attitude; below the minimum airspeed (or on bad input) windAxesFromState leaves
+	// _wind_axes untouched, so the last valid angles are kept.
+	(void)windAxesFromState(m.q_body_to_ned, m.vel_ned_mps, m.wind_ned_mps, _wind_axes, false);
 
 	FlightState fs;
 	fs.x1_rad = {_wind_axes.mu_rad, _wind_axes.alpha_rad, _wind_axes.beta_rad};
