@@ -29,10 +29,3 @@ def write(path: Path, columns: dict[str, np.ndarray], order: list[str]) -> None:
         raise ValueError("log columns differ in length")
     os.replace(tmp, path)
 
-
-def read(path: Path) -> dict[str, np.ndarray]:
-    """Columns of a log.csv by name (for figures of earlier runs and for tests)."""
-    with path.open(encoding="ascii") as f:
-        header = f.readline().strip().split(",")
-    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-    return {name: data[:, i] for i, name in enumerate(header)}
