@@ -17,15 +17,16 @@ INT_COLUMNS = frozenset({"step", "saturated_bits", "bound_reached_bits", "contro
 
 def write(path: Path, columns: dict[str, np.ndarray], order: list[str]) -> None:
     """Write the named columns in `order` to path (via a temporary file, so nothing is half-written)."""
-    n = len(columns[order[0]])
     fmt = ",".join("%d" if name in INT_COLUMNS else FLOAT_FORMAT for name in order) + "\n"
     data = [np.asarray(columns[name]).astype(np.int64 if name in INT_COLUMNS else np.float64).tolist()
             for name in order]
+    # Checked before anything is written: zip() would silently cut every column to the shortest.
+    lengths = {name: len(d) for name, d in zip(order, data)}
+    if len(set(lengths.values())) > 1:
+        raise ValueError(f"log columns differ in length: {lengths}")
     tmp = path.with_suffix(".csv.tmp")
     with tmp.open("w", encoding="ascii", newline="") as f:
         f.write(",".join(order) + "\n")
         f.writelines(fmt % row for row in zip(*data))
-    if n != len(data[-1]):
-        raise ValueError("log columns differ in length")
     os.replace(tmp, path)
 
