@@ -162,18 +162,3 @@ def path_rates_from_kinematics(v_air_ned_mps: ArrayLike, accel_ned_mps2: ArrayLi
     gamma_dot = (-ad * vh + vd * (vn * an + ve * ae) / vh) / (vh2 + vd * vd)
     return chi_dot, gamma_dot
 
-
-# Index of each state in the wind-axes state vector of `state_derivative`.
-STATE_NAMES = ("V", "chi", "gamma", "mu", "alpha", "beta", "p", "q", "r")
-
-
-def state_derivative(ap: AirframeParams, rho_kgpm3: float, state: ArrayLike, surfaces_rad: ArrayLike,
-                     throttle: float, gravity_mps2: float = STANDARD_GRAVITY_MPS2) -> FloatArray:
-    """The whole paper model, eqs. 1-12: d/dt [V, chi, gamma, mu, alpha, beta, p, q, r]."""
-    x = _a(state)
-    v, _chi, g, m, a, b = x[..., 0], x[..., 1], x[..., 2], x[..., 3], x[..., 4], x[..., 5]
-    rates = x[..., 6:9]
-    v_dot, chi_dot, gamma_dot = path_rates(ap, rho_kgpm3, v, m, a, b, g, throttle, gravity_mps2)
-    x1_dot = f1(m, b, g, chi_dot, gamma_dot) + np.einsum("...ij,...j->...i", g1(a, b), rates)
-    x2_dot = rate_derivative(ap, rho_kgpm3, v, a, b, rates, surfaces_rad)
-    return np.concatenate([np.stack([v_dot, chi_dot, gamma_dot], -1), x1_dot, x2_dot], -1)
