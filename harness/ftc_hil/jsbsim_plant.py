@@ -147,10 +147,6 @@ class JsbsimPlant:
         """The JSBSim executive, for tests and tools that need a property this class does not carry."""
         return self._fdm
 
-    @property
-    def config(self) -> PlantConfig:
-        return self._config
-
     def start(self, ic: InitialCondition) -> TrimResult:
         """Trim at ic (turbulence off), then start there, off trim by ic's offsets."""
         fdm, ap = self._fdm, self._config.airframe

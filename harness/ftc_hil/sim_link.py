@@ -323,7 +323,6 @@ class SimLink:
 
     def __init__(self, transport: Transport, specs: Specs, step_timeout_s: float) -> None:
         self._t = transport
-        self._specs = specs
         self._timeout_s = step_timeout_s
         self._decoder = Decoder([specs.status, specs.actuator_controls])
         self._status_id = specs.status.msg_id
