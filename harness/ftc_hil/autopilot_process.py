@@ -25,10 +25,10 @@ class AutopilotError(Exception):
 
 
 def find_binary(build_dir: Path = paths.CPP_BUILD_DIR) -> Path:
-    for candidate in (build_dir / "sitl" / "ftppc_sitl", build_dir / "ftppc_sitl"):
-        if candidate.is_file():
-            return candidate
-    raise AutopilotError(f"ftppc_sitl not found under {build_dir} (run `make cpp`)")
+    binary = build_dir / "ftppc_sitl"   # sitl.cmake puts it at the top of the build dir
+    if not binary.is_file():
+        raise AutopilotError(f"ftppc_sitl not found in {build_dir} (run `make cpp`)")
+    return binary
 
 
 def parameter_ranges(binary: Path, timeout_s: float = 10.0) -> dict[str, tuple[float, float]]:
