@@ -22,7 +22,7 @@ import numpy as np
 
 from ftc_hil import plant_model
 from ftc_hil.airframe import AirframeParams, STANDARD_GRAVITY_MPS2
-from ftc_hil.wind_axes import body_euler_from_wind_axes
+from ftc_hil.wind_axes import body_euler_from_wind_axes, rot_x, rot_y, rot_z
 
 FT_M = 0.3048
 SLUGFT3_KGPM3 = 515.378818
@@ -129,12 +129,7 @@ def set_flight_condition(fdm, fc: FlightCondition) -> None:
     ca, sa, cb, sb = math.cos(fc.alpha_rad), math.sin(fc.alpha_rad), math.cos(fc.beta_rad), math.sin(fc.beta_rad)
     v_air_body = np.array([ca * cb, sb, sa * cb]) * fc.airspeed_mps
     # ground velocity in body axes = air velocity + wind (rotated into body)
-    cph, sph, cth, sth, cps, sps = math.cos(phi), math.sin(phi), math.cos(theta), math.sin(theta), math.cos(psi), math.sin(psi)
-    r_bn = np.array([
-        [cth * cps, cth * sps, -sth],
-        [sph * sth * cps - cph * sps, sph * sth * sps + cph * cps, sph * cth],
-        [cph * sth * cps + sph * sps, cph * sth * sps - sph * cps, cph * cth],
-    ])
+    r_bn = rot_x(phi) @ rot_y(theta) @ rot_z(psi)
     v_ground_body = v_air_body + r_bn @ np.asarray(fc.wind_ned_mps, dtype=float)
     fdm["ic/lat-geod-deg"] = fc.lat_deg
     fdm["ic/long-gc-deg"] = fc.lon_deg
