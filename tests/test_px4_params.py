@@ -18,6 +18,8 @@ from pathlib import Path
 import pytest
 import yaml
 
+from test_sitl_support import sitl_binary
+
 MODULE_DIR = Path("px4_module/src/modules/ftppc_control")
 
 NAME_RE = re.compile(r"^[0-9A-Z_]+$")
@@ -151,9 +153,7 @@ def definitions(yaml_text: str) -> dict[str, dict]:
 
 @pytest.fixture(scope="module")
 def core_table(cpp_build_dir: Path) -> list[dict]:
-    exe = cpp_build_dir / "ftppc_sitl"
-    if not exe.exists():
-        pytest.fail(f"{exe} missing: build the project (make cpp)")
+    exe = sitl_binary(cpp_build_dir)
     out = subprocess.run([str(exe), "--list-params=json"], capture_output=True, text=True, timeout=30, check=True)
     return json.loads(out.stdout)
 
