@@ -576,15 +576,6 @@ parameters:
             default: 0.3
     - group: FTPPC Airframe Model
       definitions:
-        FTC_AF_MASS:
-            description:
-                short: "Airframe mass"
-            type: float
-            min: 0.01
-            max: 1000.0
-            unit: kg
-            decimal: 2
-            default: 13.5
         FTC_AF_JX:
             description:
                 short: "Airframe roll inertia Jx"

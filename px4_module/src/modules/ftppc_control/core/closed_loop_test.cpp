@@ -29,6 +29,7 @@ enum class PathEstimate { Measured, MeasuredNoisy, Eq12, Eq12NoThrust, Eq12Lift1
 // Lift and side force of aircraft-model.md (the core's model has no force terms: it needs none).
 constexpr float kCL0 = 0.28f, kCLa = 3.45f, kCY0 = 0.f, kCYb = -0.98f;
 constexpr float kGravity = 9.80665f;
+constexpr float kMassKg = 13.5f;  // aircraft-model.md (the core's model needs no mass)
 
 struct Plant {
 	AirframeModel model;
@@ -49,7 +50,7 @@ struct Plant {
 		const float lift = lift_scale * qs * (kCL0 + kCLa * a.y);
 		const float side = qs * (kCY0 + kCYb * a.z);
 		const float sm = std::sin(a.x), cm = std::cos(a.x), sa = std::sin(a.y), ca = std::cos(a.y), sb = std::sin(a.z);
-		const float mv = model.params().mass_kg * kAirspeed;
+		const float mv = kMassKg * kAirspeed;
 		chi_dot = (lift * sm + side * cm + thrust * sa * sm - thrust * ca * sb * cm) / (mv * std::cos(gamma_rad));
 		gamma_dot = (lift * cm - side * sm + thrust * ca * sb * sm + thrust * sa * cm) / mv
 			    - kGravity * std::cos(gamma_rad) / kAirspeed;
@@ -59,7 +60,7 @@ struct Plant {
 	{
 		float c, g;
 		pathRates(Vec3f{0.f, alpha_trim_rad, 0.f}, 0.f, 1.f, 0.f, c, g);
-		thrust_n = -g * model.params().mass_kg * kAirspeed / std::sin(alpha_trim_rad);
+		thrust_n = -g * kMassKg * kAirspeed / std::sin(alpha_trim_rad);
 	}
 	void truePathRates(const Vec3f &a, float gamma_rad, float &chi_dot, float &gamma_dot) const
 	{

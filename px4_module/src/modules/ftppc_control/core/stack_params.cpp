@@ -94,7 +94,6 @@ const Row kRows[] = {
 	FTC_PF("FTC_THR_TRIM", "Trim throttle (airspeed hold feed-forward)", speed.trim_throttle, 0.f, 1.f, ""),
 	FTC_PF("FTC_THR_IMAX", "Airspeed hold integrator limit (throttle)", speed.int_max, 0.f, 1.f, ""),
 
-	FTC_PF("FTC_AF_MASS", "Airframe mass", airframe.mass_kg, 0.01f, 1000.f, "kg"),
 	FTC_PF("FTC_AF_JX", "Airframe roll inertia Jx", airframe.jx_kgm2, 1e-4f, 1000.f, "kg m^2"),
 	FTC_PF("FTC_AF_JY", "Airframe pitch inertia Jy", airframe.jy_kgm2, 1e-4f, 1000.f, "kg m^2"),
 	FTC_PF("FTC_AF_JZ", "Airframe yaw inertia Jz", airframe.jz_kgm2, 1e-4f, 1000.f, "kg m^2"),

@@ -10,9 +10,9 @@
 
 namespace ftppc {
 
-// Airframe numbers for the model terms f2 and g2 (aircraft-model.md).
+// Airframe numbers for the model terms f2 and g2 (aircraft-model.md). No mass: the law
+// takes chi' and gamma' from the measured acceleration, not from the forces (eq. 12).
 struct AirframeParams {
-	float mass_kg{13.5f};
 	float jx_kgm2{0.8244f}, jy_kgm2{1.135f}, jz_kgm2{1.759f}, jxz_kgm2{0.1204f};
 	float wing_area_m2{0.55f}, span_m{2.8956f}, chord_m{0.18994f};
 	// Rolling moment (Cl_), pitching (Cm_), yawing (Cn_); p, r by b/(2V), q by c/(2V).
