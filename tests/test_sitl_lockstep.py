@@ -13,6 +13,7 @@ from mavsdk import ComponentType, Configuration, Mavsdk
 from mavsdk.plugins.failure import Failure, FailureType, FailureUnit
 from mavsdk.plugins.param import Param
 
+from ftc_hil.scenario import CONTROLLERS as SCENARIO_CONTROLLERS
 from test_sitl_support import (
     FlightState,
     SimServer,
@@ -28,7 +29,8 @@ DT_USEC = 4000  # 250 Hz
 LIMIT_RAD = math.radians(25.0)  # FTC_SURF_LIM default
 # A disturbed flight so that every controller commands all three surfaces.
 DISTURBED = FlightState(alpha_rad=math.radians(6.5), rates_radps=(0.05, -0.03, 0.02))
-CONTROLLERS = {"pidftppc": 0, "pidftppc_literal": 1, "bsc": 2, "bsc_soft": 3, "cascade": 4}
+# The ids the harness sends as FTC_CTRL (its CONTROLLERS order): the autopilot must report the same.
+CONTROLLERS = {name: i for i, name in enumerate(SCENARIO_CONTROLLERS)}
 
 
 class Session:
