@@ -2,10 +2,14 @@
 from __future__ import annotations
 
 import os
+import subprocess
+import sys
+import time
 
 import pytest
 
 from ftc_hil.cpu_placement import SLOW_STEP_US, CpuPlacement, idlest_cpu
+from test_hil_support import cpu_ticks as _cpu_ticks
 
 ALLOWED = os.sched_getaffinity(0)
 pytestmark = pytest.mark.skipif(len(ALLOWED) < 2, reason="needs at least two CPUs")
@@ -27,5 +31,20 @@ def test_pin_adapt_restore() -> None:
     assert os.sched_getaffinity(0) == ALLOWED
 
 
-def test_idlest_cpu_is_allowed() -> None:
-    assert idlest_cpu(ALLOWED) in ALLOWED
+def test_idlest_cpu_avoids_a_busy_cpu() -> None:
+    """A CPU kept busy by a spinning process shows no idle ticks, so it is never the idlest:
+    the highest allowed CPU is made busy, and on a tie (the other CPUs busy too) idlest_cpu
+    returns the lowest, so the busy one is never the answer."""
+    busy_cpu = max(ALLOWED)
+    spinner = subprocess.Popen([sys.executable, "-c", "while True: pass"],
+                               preexec_fn=lambda: os.sched_setaffinity(0, {busy_cpu}))
+    try:
+        deadline = time.monotonic() + 5.0
+        while _cpu_ticks(spinner.pid) < 5 and time.monotonic() < deadline:   # spinning for 50 ms
+            time.sleep(0.01)
+        assert _cpu_ticks(spinner.pid) >= 5, "the spinner did not run"
+        chosen = idlest_cpu(ALLOWED, window_s=0.1)
+    finally:
+        spinner.kill()
+        spinner.wait(5)
+    assert chosen in ALLOWED and chosen != busy_cpu
