@@ -25,9 +25,31 @@ TEST(AirframeModel, G2IsTheInputJacobianAndF2TheRest)
 	s.airspeed_mps = 22.f;
 	s.air_density_kgpm3 = 1.1f;
 	const Vec3f u{0.05f, -0.1f, 0.02f};
-	const Vec3f d = m.x2Dot(s, u) - m.f2(s);
-	const Vec3f gu = m.g2(s) * u;
-	for (int i = 0; i < 3; i++) { EXPECT_NEAR(d(i), gu(i), 1e-4f); }
+	// Independently of c1..c9: Euler's equation x2' = J^-1 (M - w x J w) with the inertia tensor
+	// (Jxz = integral of xz dm, so the tensor's off-diagonal is -Jxz) and the moments
+	// qbar S (b Cl, c Cm, b Cn) of aircraft-model.md, surfaces included.
+	const AirframeParams &a = m.params();
+	const Mat3f inertia = Mat3f::fromRows({a.jx_kgm2, 0.f, -a.jxz_kgm2}, {0.f, a.jy_kgm2, 0.f}, {-a.jxz_kgm2, 0.f, a.jz_kgm2});
+	Mat3f j_inv;
+	ASSERT_TRUE(inertia.inverse(j_inv));
+	const float qs = 0.5f * s.air_density_kgpm3 * s.airspeed_mps * s.airspeed_mps * a.wing_area_m2;
+	const float bi2v = a.span_m / (2.f * s.airspeed_mps), ci2v = a.chord_m / (2.f * s.airspeed_mps);
+	const Vec3f w = s.x2_radps;
+	const float beta = s.x1_rad.z, alpha = s.x1_rad.y;
+	auto moments = [&](const Vec3f &d) {
+		const float cl = a.cl0 + a.clb * beta + a.clp * bi2v * w.x + a.clr * bi2v * w.z + a.clda * d.x + a.cldr * d.z;
+		const float cm = a.cm0 + a.cma * alpha + a.cmq * ci2v * w.y + a.cmde * d.y;
+		const float cn = a.cn0 + a.cnb * beta + a.cnp * bi2v * w.x + a.cnr * bi2v * w.z + a.cnda * d.x + a.cndr * d.z;
+		return Vec3f{qs * a.span_m * cl, qs * a.chord_m * cm, qs * a.span_m * cn};
+	};
+	const Vec3f euler_u = j_inv * (moments(u) - w.cross(inertia * w));
+	const Vec3f euler_0 = j_inv * (moments(Vec3f{}) - w.cross(inertia * w));
+	const Vec3f model_u = m.f2(s) + m.g2(s) * u;
+	for (int i = 0; i < 3; i++) {
+		EXPECT_NEAR(model_u(i), euler_u(i), 1e-4f * (1.f + std::fabs(euler_u(i)))) << "x2' axis " << i;
+		EXPECT_NEAR(m.f2(s)(i), euler_0(i), 1e-4f * (1.f + std::fabs(euler_0(i)))) << "f2 axis " << i;
+		EXPECT_NEAR(m.x2Dot(s, u)(i), model_u(i), 1e-6f * (1.f + std::fabs(model_u(i))));
+	}
 	// The structured product equals the full one.
 	const Mat3f full = AirframeModel::g1(s.x1_rad) * m.g2(s);
 	const Mat3f fast = AirframeModel::g1TimesG2(AirframeModel::g1(s.x1_rad), m.g2(s));
