@@ -71,7 +71,7 @@ def test_evaluate_pass_then_fail_at_the_right_time() -> None:
     assert bad.axes["alpha"].time_outside_bounds_s == pytest.approx(10 * dt)
     assert bad.saturation_time_s == pytest.approx(25 * dt)
 
-    s = summary(sc, "pidftppc", bad, 4.0, 0.1, "completed")
+    s = summary(sc, bad, 4.0, 0.1, "completed")
     text = json.dumps(s)                      # valid JSON (no bare inf/nan)
     for key in ("scenario", "controller", "passed", "criteria", "saturation_time_s", "sim_time_s",
                 "wall_time_s", "real_time_factor"):
@@ -79,6 +79,7 @@ def test_evaluate_pass_then_fail_at_the_right_time() -> None:
     for a in ("mu", "alpha", "beta"):
         assert set(s[a]) >= {"rms_error_deg", "max_abs_error_deg", "max_bound_ratio", "time_outside_bounds_s"}
     assert s["real_time_factor"] == pytest.approx(40.0) and "alpha_inside_bounds" in text
+    assert s["scenario"] == "paper" and s["controller"] == "pidftppc"
 
     root = ET.fromstring(junit.render("suite", bad, 4.0))
     cases = root.findall(".//testcase")

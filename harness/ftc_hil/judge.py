@@ -138,13 +138,13 @@ def _json_number(x: float) -> float | str:
     return x if math.isfinite(x) else ("inf" if x > 0 else "-inf" if x < 0 else "nan")
 
 
-def summary(scenario: Scenario, controller: str, judgement: Judgement, sim_time_s: float,
-            wall_time_s: float, end_reason: str) -> dict[str, Any]:
+def summary(scenario: Scenario, judgement: Judgement, sim_time_s: float, wall_time_s: float,
+            end_reason: str) -> dict[str, Any]:
     """The summary.json contract of architecture.md (plus a few extras)."""
     out: dict[str, Any] = {
         "scenario": scenario.run.name,
         "scenario_file": str(scenario.path),
-        "controller": controller,
+        "controller": scenario.run.controller,
         "passed": judgement.passed,
         "end_reason": end_reason,
         "criteria": [{"name": c.name, "passed": c.passed, "value": _json_number(c.value),

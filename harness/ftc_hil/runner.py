@@ -240,8 +240,7 @@ def run(scenario: Scenario, options: RunOptions) -> RunResult:
                         1.0 / scenario.run.controller_rate_hz, flight.surfaces_after_rad)
     judgement = judge.evaluate(scenario, columns, flight.sim_time_s)
     columns.update(judgement.derived)
-    summary = judge.summary(scenario, scenario.run.controller, judgement, flight.sim_time_s,
-                            flight.wall_time_s, flight.end_reason)
+    summary = judge.summary(scenario, judgement, flight.sim_time_s, flight.wall_time_s, flight.end_reason)
     summary["trim"] = {"alpha_deg": math.degrees(trim.alpha_rad), "elevator_deg": math.degrees(trim.elevator_rad),
                        "throttle": trim.throttle}
     summary["steps"] = len(flight.raw_plant)
