@@ -47,12 +47,17 @@ class StepFrames:
         # Seeded: a noisy run repeats exactly too (PX4 rejects exactly repeating baro/pitot samples).
         self.rng = random.Random(scenario.sensors.seed) if scenario.sensors.noise else None
 
+    @property
+    def time_usec(self) -> int:
+        """time_usec of the last step sent; it starts at one step, not zero: PX4 treats a zero
+        timestamp as "no data"."""
+        return self.sent_steps * self.dt_us
+
     def frames(self, k: int, st: Any, cmd: tuple[float, float, float, float]) -> bytes:
         """Step k's frames; time_usec counts every step sent (held steps included, see HoldFeeder)."""
         sp, enc, sensors = self.specs, self.enc, self.sensors
         self.sent_steps += 1
-        # time_usec starts at one step, not zero: PX4 treats a zero timestamp as "no data".
-        t_us = self.sent_steps * self.dt_us
+        t_us = self.time_usec
         parts = [
             enc.frame(sp.hil_state_quaternion, t_us, *sensors.hil_state_quaternion_fields(st)),
             enc.frame(sp.reference, t_us, cmd[0], cmd[1], cmd[2], cmd[3]),
@@ -165,8 +170,7 @@ def fly(scenario: Scenario, plant: Any, link: Any, inject: Callable[[Any, Any, A
             if strict:
                 status_payload, actuators = link.exchange(frames)
             else:
-                status_payload, actuators = lenient_exchange(link, frames, step_frames.sent_steps * step_frames.dt_us,
-                                                             silence)
+                status_payload, actuators = lenient_exchange(link, frames, step_frames.time_usec, silence)
             raw_plant.append(plant_row(st))
             status.append(status_payload)
             if actuators is not None:
@@ -225,7 +229,7 @@ class HoldFeeder:
             while not self._stop.is_set():
                 t0 = time.monotonic()
                 frames = self._step_frames.frames(self.held_steps, self._state, self._command)
-                self._link.offer(frames, self._step_frames.sent_steps * self._step_frames.dt_us, pace_s)
+                self._link.offer(frames, self._step_frames.time_usec, pace_s)
                 self.held_steps += 1
                 left = pace_s - (time.monotonic() - t0)
                 if left > 0:
