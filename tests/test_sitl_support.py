@@ -5,11 +5,9 @@ FTPPC_SITL_BIN points the tests at another build while developing.
 """
 from __future__ import annotations
 
-import ctypes
 import math
 import os
 import select
-import signal
 import socket
 import subprocess
 import time
@@ -20,6 +18,7 @@ from types import ModuleType
 import pytest
 
 from ftc_hil import mavlink_dialect
+from ftc_hil.autopilot_process import _die_with_parent
 
 GRAVITY_MPS2 = 9.80665
 SENSOR_TIMEOUT_S = 5.0
@@ -51,11 +50,6 @@ def pick_ports() -> SitlPorts:
     return SitlPorts(free_port(socket.SOCK_STREAM), free_port(socket.SOCK_DGRAM), free_port(socket.SOCK_DGRAM))
 
 
-def _die_with_parent() -> None:
-    """The autopilot gets SIGKILL if the test process dies: no strays after a crash."""
-    ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGKILL, 0, 0, 0)  # PR_SET_PDEATHSIG
-
-
 def start_sitl(binary: Path, ports: SitlPorts, *extra: str) -> subprocess.Popen:
     args = [
         str(binary),
@@ -64,6 +58,7 @@ def start_sitl(binary: Path, ports: SitlPorts, *extra: str) -> subprocess.Popen:
         "--gcs-remote-port", str(ports.gcs_remote_udp),
         *extra,
     ]
+    # The harness's own PR_SET_PDEATHSIG: the autopilot dies with the test process, no strays after a crash.
     return subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                             preexec_fn=_die_with_parent)
 
