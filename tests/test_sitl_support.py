@@ -18,9 +18,10 @@ from types import ModuleType
 import pytest
 
 from ftc_hil import mavlink_dialect
+from ftc_hil.airframe import STANDARD_GRAVITY_MPS2
 from ftc_hil.autopilot_process import _die_with_parent
 
-GRAVITY_MPS2 = 9.80665
+GRAVITY_MPS2 = STANDARD_GRAVITY_MPS2
 SENSOR_TIMEOUT_S = 5.0
 
 
