@@ -60,16 +60,13 @@ bool ParamTable::set(size_t index, float value)
 	if (index >= count() || !std::isfinite(value)) {
 		return false;
 	}
-	const ftppc::ParamInfo &row = info(index);
-	if (row.type == ftppc::ParamType::Int32 && std::nearbyint(value) != value) {
-		return false;
-	}
 	const size_t core = ftppc::paramCount();
 	if (index < core) {
-		return ftppc::setParam(_stack, index, value);
+		return ftppc::setParam(_stack, index, value);  // range and whole-number rules are the core's
 	}
 	static_assert(kSysFailureEn == 0, "one shell row");
-	if (value < row.min_value || value > row.max_value) {
+	const ftppc::ParamInfo &row = info(index);
+	if (std::nearbyint(value) != value || value < row.min_value || value > row.max_value) {
 		return false;
 	}
 	_sys_failure_en = static_cast<int32_t>(value);

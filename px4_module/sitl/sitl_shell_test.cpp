@@ -128,6 +128,8 @@ TEST(SitlParams, WritesReachStackParams)
 	EXPECT_EQ(t.setFromText("FTC_CTRL", "2"), SetResult::Ok);
 	EXPECT_EQ(p.controller, 2);
 	EXPECT_EQ(t.setFromText("FTC_CTRL", "2.5"), SetResult::NotAnInteger);
+	EXPECT_FALSE(t.set(static_cast<size_t>(t.index("FTC_CTRL")), 3.0005f));  // PARAM_SET path: the core refuses it
+	EXPECT_EQ(p.controller, 2);
 	EXPECT_EQ(t.setFromText("FTC_FLT_E_EFF", "0.25"), SetResult::Ok);
 	EXPECT_FLOAT_EQ(p.fault.effectiveness.y, 0.25f);
 	EXPECT_EQ(t.setFromText("FTC_FLT_E_EFF", "1.5"), SetResult::OutOfRange);

@@ -167,7 +167,7 @@ bool setParam(StackParams &p, size_t index, float value)
 		*kRows[index].float_ref(p) = value;
 	} else {
 		const float rounded = std::nearbyint(value);
-		if (std::fabs(rounded - value) > 1e-3f) { return false; }
+		if (std::fabs(rounded - value) > 0.f) { return false; }  // whole numbers only, not rounded
 		*kRows[index].int_ref(p) = static_cast<int32_t>(rounded);
 	}
 	return true;

@@ -54,6 +54,7 @@ TEST(StackParams, DefaultsArePaperValuesAndRoundTrip)
 	EXPECT_EQ(p.controller, 4);
 	EXPECT_FALSE(setParam(p, ctrl, 5.f));
 	EXPECT_FALSE(setParam(p, ctrl, 2.5f));
+	EXPECT_FALSE(setParam(p, ctrl, 2.0005f));  // refused, not rounded
 	EXPECT_EQ(p.controller, 4);
 	const int k8 = paramIndex("FTC_K8_AL");
 	EXPECT_TRUE(setParam(p, k8, 33.f));
