@@ -233,8 +233,8 @@ class TcpServerTransport:
         self._server.close()
 
 
-_BAUD = {57600: termios.B57600, 115200: termios.B115200, 230400: termios.B230400,
-         460800: getattr(termios, "B460800", termios.B230400), 921600: getattr(termios, "B921600", termios.B230400)}
+# Only the rates this platform's termios has: a missing one is refused, never opened at another rate.
+_BAUD = {b: getattr(termios, f"B{b}") for b in (57600, 115200, 230400, 460800, 921600) if hasattr(termios, f"B{b}")}
 
 
 class SerialTransport:
