@@ -65,6 +65,23 @@ TEST(StackParams, DefaultsArePaperValuesAndRoundTrip)
 	EXPECT_FLOAT_EQ(p.pid.k8.y, 33.f);
 }
 
+// Each row reaches its own field and no other (a row pointing at a neighbour's field, e.g.
+// FTC_K8_AL at k8.x, would leave one field unreachable and this fails).
+TEST(StackParams, EveryRowWritesOnlyItsOwnField)
+{
+	for (size_t i = 0; i < paramCount(); i++) {
+		const ParamInfo &info = paramInfo(i);
+		const float value = info.min_value != info.default_value ? info.min_value : info.max_value;
+		ASSERT_NE(value, info.default_value) << info.name;
+		StackParams p;
+		ASSERT_TRUE(setParam(p, i, value)) << info.name;
+		for (size_t j = 0; j < paramCount(); j++) {
+			EXPECT_FLOAT_EQ(getParam(p, j), j == i ? value : paramInfo(j).default_value)
+				<< "writing " << info.name << " changed " << paramInfo(j).name;
+		}
+	}
+}
+
 TEST(StackParams, ControllerNamesRoundTrip)
 {
 	for (int i = 0; i < static_cast<int>(ControllerType::Count); i++) {
