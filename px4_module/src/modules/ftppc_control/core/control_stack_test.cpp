@@ -114,6 +114,27 @@ TEST(ControlStack, ResetRestartsTheBoundsClockAndSelectionChangeResets)
 	EXPECT_NEAR(stack.surfaceLimitRad(), 20.f * kDegToRad, 1e-6f);
 }
 
+// Below the minimum airspeed (or with a broken quaternion) the angles are undefined: the
+// stack flies on the last valid ones instead of zeros.
+TEST(ControlStack, HoldsTheLastValidAnglesWhenTheyAreUndefined)
+{
+	ControlStack stack;
+	StackOutput out;
+	const Setpoint sp{0.f, 0.0935f, 0.f, 25.f};
+	Measurement m = cruise();
+	stateFromWindAxes(0.3f, 0.f, 0.2f, 0.08f, 0.01f, 25.f, m.wind_ned_mps, m.q_body_to_ned, m.vel_ned_mps);
+	stack.update(m, sp, 0.004f, out);
+	const Vec3f valid = stack.status().x1_rad;
+	EXPECT_NEAR(valid.x, 0.2f, 1e-5f);
+	Measurement still = m;
+	still.vel_ned_mps = still.wind_ned_mps;  // no air-relative speed
+	stack.update(still, sp, 0.004f, out);
+	Measurement broken = m;
+	broken.q_body_to_ned = Quatf{NAN, 0.f, 0.f, 0.f};
+	stack.update(broken, sp, 0.004f, out);
+	for (int i = 0; i < 3; i++) { EXPECT_EQ(stack.status().x1_rad(i), valid(i)); }
+}
+
 TEST(ControlStack, ChiAndGammaRatesFromMeasuredAcceleration)
 {
 	ControlStack stack;
