@@ -19,7 +19,7 @@ def gcs(cpp_build_dir: Path):
         sim_port = s.getsockname()[1]
     port = free_udp_port()
     g = Gcs(GcsConfig(f"udpin://127.0.0.1:{port}", connect_timeout_s=10.0))
-    ap = AutopilotProcess(find_binary(build_dir(cpp_build_dir)), sim_port, port, "pidftppc",
+    ap = AutopilotProcess(find_binary(build_dir(cpp_build_dir)), sim_port, port,
                           connect_timeout_s=30.0, link_timeout_s=5.0)
     ap.start()
     try:

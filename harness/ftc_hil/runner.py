@@ -133,8 +133,7 @@ class _Session:
                 # while faults are injected; a harness that dies takes it along anyway (PDEATHSIG).
                 binary = find_binary(options.build_dir)
                 _check_ranges(scenario, parameter_ranges(binary))
-                self.autopilot = AutopilotProcess(binary, self.transport.port, gcs_port,
-                                                  scenario.run.controller, options.connect_timeout_s,
+                self.autopilot = AutopilotProcess(binary, self.transport.port, gcs_port, options.connect_timeout_s,
                                                   max(10.0, options.step_timeout_s))
                 self.placement.pin()          # before start(): the child inherits the CPU
                 self.autopilot.start()
