@@ -3,9 +3,10 @@
 It is a stable airframe: trimmed, it holds its state; disturbed, its short-period and phugoid
 modes damp out and a bank angle decays slowly (spiral mode stable: Clb Cnr - Cnb Clr > 0).
 Bounds (60 s at the lockstep pattern, 1 kHz plant, controls held at trim):
-- airspeed within 0.01 m/s, alpha within 0.01 deg, altitude within 0.2 m. Measured: 2e-4 m/s,
-  < 1e-4 deg, 0.011 m; what moves it is the rotating, curved Earth (Coriolis, the path
-  bending away from the local level), which the wings-level trim cannot null.
+- airspeed within 0.01 m/s, alpha within 0.01 deg, altitude within 0.2 m. Measured (`make open-loop`
+  prints them as open_loop_max_*_dev): 2e-4 m/s, < 1e-4 deg, 0.011 m; what moves it is the
+  rotating, curved Earth (Coriolis, the path bending away from the local level), which the
+  wings-level trim cannot null.
 """
 from __future__ import annotations
 
