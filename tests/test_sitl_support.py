@@ -1,7 +1,9 @@
 """Shared pieces of the ftppc_sitl tests (real binary, real sockets), and checks of them.
 
 The binary is the one `make cpp` builds (tests/conftest.py's cpp_build_dir, build/cpp);
-FTPPC_SITL_BIN points the tests at another build while developing.
+FTPPC_SITL_BIN points the tests at another binary while developing, and without it the dev
+build dir of FTC_HIL_TEST_BUILD_DIR (test_hil_support.build_dir) is used, so one variable
+moves every test to the same build.
 """
 from __future__ import annotations
 
@@ -20,6 +22,7 @@ import pytest
 from ftc_hil import mavlink_dialect
 from ftc_hil.airframe import STANDARD_GRAVITY_MPS2
 from ftc_hil.autopilot_process import _die_with_parent
+from test_hil_support import build_dir
 
 GRAVITY_MPS2 = STANDARD_GRAVITY_MPS2
 SENSOR_TIMEOUT_S = 5.0
@@ -27,7 +30,7 @@ SENSOR_TIMEOUT_S = 5.0
 
 def sitl_binary(cpp_build_dir: Path) -> Path:
     override = os.environ.get("FTPPC_SITL_BIN")
-    path = Path(override) if override else cpp_build_dir / "ftppc_sitl"
+    path = Path(override) if override else build_dir(cpp_build_dir) / "ftppc_sitl"
     if not path.is_file():
         pytest.fail(f"ftppc_sitl missing at {path}: run `make cpp`")
     return path
