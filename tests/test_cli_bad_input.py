@@ -50,8 +50,9 @@ def test_bad_input_exits_2_with_one_line_and_writes_nothing(cpp_build_dir: Path,
     assert not out.exists()
 
 
-def test_bad_command_line_is_one_line_exit_2(cpp_build_dir: Path, tmp_path: Path) -> None:
-    r = ftc_hil(["run", str(paths.SCENARIO_DIR / "paper.toml"), "--controller", "nope"], tmp_path / "o",
+@pytest.mark.parametrize("option, value", [("--controller", "nope"), ("--baud", "9600")])
+def test_bad_command_line_is_one_line_exit_2(cpp_build_dir: Path, tmp_path: Path, option: str, value: str) -> None:
+    r = ftc_hil(["run", str(paths.SCENARIO_DIR / "paper.toml"), option, value], tmp_path / "o",
                 build_dir(cpp_build_dir), timeout_s=30)
-    assert r.code == 2 and len(r.stderr.strip().splitlines()) == 1 and "--controller" in r.stderr
+    assert r.code == 2 and len(r.stderr.strip().splitlines()) == 1 and option in r.stderr, r.stderr
     assert not (tmp_path / "o").exists()

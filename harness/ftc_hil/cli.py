@@ -19,6 +19,7 @@ os.environ.setdefault("MAVLINK20", "1")
 
 from ftc_hil import paths  # noqa: E402
 from ftc_hil.scenario import AXES, CONTROLLERS, Scenario, ScenarioError, load  # noqa: E402
+from ftc_hil.sim_link import BAUD_RATES  # noqa: E402
 
 EXIT_PASSED, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_NOT_RUN = 0, 1, 2, 3
 
@@ -43,7 +44,7 @@ def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--gcs-port", type=int, default=None,
                    help="UDP port the harness listens on as GCS (default: free port; 14540 with --no-spawn)")
     p.add_argument("--serial", default=None, metavar="DEVICE", help="HITL: simulator link on this serial port")
-    p.add_argument("--baud", type=int, default=921600, help="serial baud rate")
+    p.add_argument("--baud", type=int, default=921600, choices=BAUD_RATES, help="serial baud rate")
     p.add_argument("--gcs-url", default=None, metavar="URL",
                    help="MAVSDK connection for params and faults instead of udpin on --gcs-port "
                         "(HITL: e.g. serial:///dev/ttyUSB1:57600 for a telemetry radio)")

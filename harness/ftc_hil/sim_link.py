@@ -235,6 +235,7 @@ class TcpServerTransport:
 
 # Only the rates this platform's termios has: a missing one is refused, never opened at another rate.
 _BAUD = {b: getattr(termios, f"B{b}") for b in (57600, 115200, 230400, 460800, 921600) if hasattr(termios, f"B{b}")}
+BAUD_RATES = tuple(_BAUD)
 
 
 class SerialTransport:
