@@ -10,7 +10,6 @@
 namespace ftppc {
 
 struct ControlInput {
-	float t_s{0.f};             // since engage (prescribed bounds' clock)
 	float dt_s{0.004f};
 	bool first{true};           // first step after reset(): initialise internal states
 	FlightState state;          // x1, x2, gamma, chi', gamma', V, rho

@@ -167,7 +167,6 @@ void ControlStack::update(const Measurement &m, const Setpoint &sp, float dt_s, 
 	const Vec3f command{std::isfinite(sp.mu_rad) ? sp.mu_rad : 0.f, std::isfinite(sp.alpha_rad) ? sp.alpha_rad : 0.f,
 			    std::isfinite(sp.beta_rad) ? sp.beta_rad : 0.f};
 	ControlInput in;
-	in.t_s = _time_s;
 	in.dt_s = dt;
 	in.first = first;
 	in.state = fs;

@@ -88,7 +88,6 @@ TEST(Pidftppc, NominalFeedForwardEqualsModelPartOfK2SDoubleDot)
 		const Vec3f s_ddot = (sp - s0 * 2.f + sm) / (h * h);
 
 		ControlInput in;
-		in.t_s = t;
 		in.state = p.state();
 		p.model.kinematics(in.state, in.f1, in.g1);
 		in.g2 = p.model.g2(in.state);
