@@ -18,14 +18,6 @@ bool clampedV(float error, float eps_safe, float kl, float ku, float delta, floa
 	return false;
 }
 
-// |error| / the bound on its side (1 = on the bound), before the clamp.
-float boundRatio(float error, const PpfEnvelope &env, int i)
-{
-	const float bound = error >= 0.f ? env.upper_rad(i) : -env.lower_rad(i);
-	const float r = std::fabs(error) / (bound > 1e-9f ? bound : 1e-9f);
-	return std::isfinite(r) ? r : 1e9f;
-}
-
 }  // namespace
 
 void PrescribedPerformance::fill(int i, float decay, PpfEnvelope &out) const
@@ -87,11 +79,11 @@ float PrescribedPerformance::lambda(float s, float kl, float ku)
 void PrescribedPerformance::check(const Vec3f &error_rad, const PpfEnvelope &env, PpfTransform &out) const
 {
 	for (int i = 0; i < 3; i++) {
-		out.bound_reached[i] = clampedV(error_rad(i), safeEps(env.eps(i)), _c.kl(i), _c.ku(i), _c.clamp_delta, out.v(i));
+		float v;
+		out.bound_reached[i] = clampedV(error_rad(i), safeEps(env.eps(i)), _c.kl(i), _c.ku(i), _c.clamp_delta, v);
 		out.s(i) = 0.f;
 		out.xi(i) = 0.f;
 		out.dxi_dv(i) = 0.f;
-		out.ratio(i) = boundRatio(error_rad(i), env, i);
 	}
 }
 
@@ -100,11 +92,9 @@ void PrescribedPerformance::transform(const Vec3f &error_rad, const PpfEnvelope 
 	for (int i = 0; i < 3; i++) {
 		float v, s, xi, dxi;
 		const bool clamped = transformAxis(error_rad(i), env.eps(i), _c.kl(i), _c.ku(i), _c.clamp_delta, v, s, xi, dxi);
-		out.v(i) = v;
 		out.s(i) = s;
 		out.xi(i) = xi;
 		out.dxi_dv(i) = dxi;
-		out.ratio(i) = boundRatio(error_rad(i), env, i);
 		out.bound_reached[i] = clamped;
 	}
 }

@@ -26,12 +26,10 @@ struct PpfEnvelope {
 };
 
 struct PpfTransform {
-	Vec3f v;              // error / eps, after the clamp
 	Vec3f s;              // transformed error (eq. 22)
 	Vec3f xi;             // ds/dv / eps (derivative of eq. 22), 1/rad
 	Vec3f dxi_dv;         // d xi / dv at fixed eps, 1/rad (for the feed-forward)
-	Vec3f ratio;          // |error| / bound on its side, before the clamp (1 = on the bound)
-	bool bound_reached[3];
+	bool bound_reached[3]; // the clamp acted (the error met its bound)
 };
 
 class PrescribedPerformance {
@@ -47,8 +45,8 @@ public:
 	void envelopeFromDecay(PpfEnvelope &out) const;
 	// Transform the tracking error x1 - x1d at envelope env. Always finite.
 	void transform(const Vec3f &error_rad, const PpfEnvelope &env, PpfTransform &out) const;
-	// Only v (clamped), ratio and bound_reached, no logarithms (s, xi, dxi_dv set to 0):
-	// what the logs and the judge need from every controller.
+	// Only bound_reached, no logarithms (s, xi, dxi_dv set to 0): what the logs and the judge
+	// need from every controller (they form |error| / bound themselves, from the envelope).
 	void check(const Vec3f &error_rad, const PpfEnvelope &env, PpfTransform &out) const;
 
 	// One axis, exposed for the unit tests. Returns true if the clamp was active.

@@ -145,8 +145,6 @@ TEST(PrescribedPerformance, FiniteWithFlagAtAndBeyondBounds)
 	EXPECT_FALSE(tr.bound_reached[0]);
 	EXPECT_TRUE(tr.bound_reached[1]);
 	EXPECT_TRUE(tr.bound_reached[2]);
-	EXPECT_GT(tr.ratio(1), 1.f);
-	EXPECT_NEAR(tr.ratio(1), 10.f / env.upper_rad(1), 1e-3f);
 }
 
 TEST(PrescribedPerformance, CheckAgreesWithTransform)
@@ -162,8 +160,8 @@ TEST(PrescribedPerformance, CheckAgreesWithTransform)
 			ppf.check(err, env, b);
 			for (int i = 0; i < 3; i++) {
 				EXPECT_EQ(a.bound_reached[i], b.bound_reached[i]) << f;
-				EXPECT_FLOAT_EQ(a.ratio(i), b.ratio(i));
-				EXPECT_FLOAT_EQ(a.v(i), b.v(i));
+				// kl = ku: flagged from (1 - delta) = 0.99 of the bound on (away from that edge).
+				if (std::fabs(std::fabs(f) - 0.99f) > 1e-4f) { EXPECT_EQ(b.bound_reached[i], std::fabs(f) > 0.99f) << f; }
 			}
 		}
 	}
