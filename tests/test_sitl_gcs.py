@@ -16,9 +16,10 @@ from mavsdk.plugins.failure import Failure, FailureError, FailureResult, Failure
 from mavsdk.plugins.param import Param, ParamError  # noqa: E402
 
 from ftc_hil import mavlink_dialect  # noqa: E402
+from ftc_hil.gcs import GcsConfig  # noqa: E402
 from test_sitl_support import pick_ports, sitl_binary, start_sitl, stop  # noqa: E402
 
-DISCOVERY_TIMEOUT_S = 5.0
+DISCOVERY_TIMEOUT_S = GcsConfig.connect_timeout_s  # what the harness allows (5 s failed once on a loaded machine)
 
 
 def list_params(binary) -> list[dict]:
