@@ -1,4 +1,4 @@
-"""The airframe's numbers: c1..c9 from J against aircraft-model.md, the JSBSim file's mass,
+"""The airframe's numbers: c1..c9 from J against docs/airframe.md, the JSBSim file's mass,
 inertia, geometry and coefficients against AirframeParams, the sign conventions, and that the
 file loads silently and writes nothing into the working directory."""
 from __future__ import annotations
@@ -14,7 +14,7 @@ import pytest
 from ftc_hil.airframe import AEROSONDE
 from ftc_hil.jsbsim_plant import FT_M, JsbsimPlant, PlantConfig, PlantError, SLUG_KG
 
-# printed in /work/shared/design/aircraft-model.md (6 decimals)
+# printed in docs/airframe.md (6 decimals)
 DOC_INERTIA_TERMS = {"gamma": 1.435623, "c1": -0.774655, "c2": 0.121472, "c3": 1.225252, "c4": 0.083866,
                      "c5": 0.823436, "c6": 0.106079, "c7": 0.881057, "c8": -0.168263, "c9": 0.574245}
 COEFFICIENTS = ("CL0", "CLa", "CD0", "CDa", "CDa2", "CY0", "CYb", "Cl0", "Clb", "Clp", "Clr", "Clda", "Cldr",

@@ -19,7 +19,7 @@ PAPER = paths.SCENARIO_DIR / "paper.toml"
 def test_bounds_are_the_papers_numbers() -> None:
     sc = load(PAPER)
     lo, hi = prescribed_bounds(np.array([0.0, 1000.0]), sc.performance)
-    # control-law.md section 5: +-1.03/2.75/1.03 deg at t = 0, +-0.34/1.37/0.17 deg late.
+    # docs/control-law.md section 5: +-1.03/2.75/1.03 deg at t = 0, +-0.34/1.37/0.17 deg late.
     np.testing.assert_allclose(np.degrees(hi[0]), [1.032, 2.748, 1.032], atol=1e-3)
     np.testing.assert_allclose(np.degrees(-lo[1]), [0.342, 1.374, 0.174], atol=1e-3)
     t = np.array([5.0])

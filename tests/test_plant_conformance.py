@@ -1,4 +1,4 @@
-"""Conformance: the JSBSim airframe equals the paper's eq. 5 with aircraft-model.md's numbers,
+"""Conformance: the JSBSim airframe equals the paper's eq. 5 with docs/airframe.md's numbers,
 and its body-rate derivatives equal f2 + g2 u (eqs. 7, 9, 11), over 1200 random states.
 
 States (ftc_hil.bench_plant.random_states): V 15..35 m/s, alpha -6..14 deg, beta -12..12 deg,

@@ -3,7 +3,7 @@
 Needs a PX4 build that contains the module (px4_module/README.md, "Building it in a real PX4
 tree"); CI has none, so the test is skipped unless FTPPC_PX4_BUILD names that build directory:
 
-    FTPPC_PX4_BUILD=/work/px4/build/px4_sitl_default .venv/bin/python -m pytest -q tests/test_px4_sitl.py
+    FTPPC_PX4_BUILD=$PX4_TREE/build/px4_sitl_default .venv/bin/python -m pytest -q tests/test_px4_sitl.py
 
 The rudder fault goes the way a scenario's faults go: the harness's MAVSDK ground station
 (ftc_hil.gcs.Gcs) over PX4's MAVLink onboard link sets FTC_FLT_R_* and sends

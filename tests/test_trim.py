@@ -13,13 +13,13 @@ from ftc_hil.wind_axes import wind_axes_angles
 
 
 def test_eq5_trim_at_book_density_matches_the_documented_numbers() -> None:
-    # aircraft-model.md: about 5.36 deg, -6.75 deg, 0.334 (25 m/s, level, 1.2682 kg/m^3)
+    # docs/airframe.md: about 5.36 deg, -6.75 deg, 0.334 (25 m/s, level, 1.2682 kg/m^3)
     r = trim.trim_eq5(AEROSONDE, 25.0, 0.0, RHO_BOOK_KGPM3)
     assert math.degrees(r.alpha_rad) == pytest.approx(5.356, abs=1e-3)
     assert math.degrees(r.elevator_rad) == pytest.approx(-6.749, abs=1e-3)
     assert r.throttle == pytest.approx(0.3340, abs=1e-4)
     assert r.aileron_rad == 0.0 and r.rudder_rad == 0.0
-    # control-law.md's independent simulation (g = 9.81): 5.359 deg, -6.752 deg, 0.334
+    # docs/control-law.md's independent simulation (g = 9.81): 5.359 deg, -6.752 deg, 0.334
     r981 = trim.trim_eq5(AEROSONDE, 25.0, 0.0, RHO_BOOK_KGPM3, gravity_mps2=9.81)
     assert math.degrees(r981.alpha_rad) == pytest.approx(5.359, abs=1e-3)
     assert math.degrees(r981.elevator_rad) == pytest.approx(-6.752, abs=1e-3)

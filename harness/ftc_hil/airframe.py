@@ -1,6 +1,6 @@
 """The airframe's numbers: the paper's eq. 5 model form with the public Aerosonde numbers.
 
-Source: /work/shared/design/aircraft-model.md (Beard & McLain, *Small Unmanned Aircraft*,
+Source: docs/airframe.md (Beard & McLain, *Small Unmanned Aircraft*,
 1st ed.). The JSBSim airframe `jsbsim_aircraft/aircraft/ftc_aerosonde/ftc_aerosonde.xml`
 carries the same numbers; tests/test_plant_conformance.py checks one against the other.
 """

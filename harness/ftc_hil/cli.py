@@ -1,6 +1,6 @@
 """`ftc-hil`: run a scenario in lockstep against the autopilot, or compare controllers.
 
-Exit status (architecture.md): 0 every criterion held; 1 a criterion failed; 2 bad input
+Exit status (docs/architecture.md): 0 every criterion held; 1 a criterion failed; 2 bad input
 (one line naming the file and the key, nothing run or written); 3 the run could not be
 carried out (the autopilot did not connect, died, or the link was lost).
 `compare` exits 0 when every run was carried out and judged: which controller passed is its

@@ -140,7 +140,7 @@ def _json_number(x: float) -> float | str:
 
 def summary(scenario: Scenario, judgement: Judgement, sim_time_s: float, wall_time_s: float,
             end_reason: str) -> dict[str, Any]:
-    """The summary.json contract of architecture.md (plus a few extras)."""
+    """The summary.json contract of docs/architecture.md (plus a few extras)."""
     out: dict[str, Any] = {
         "scenario": scenario.run.name,
         "scenario_file": str(scenario.path),

@@ -152,7 +152,7 @@ def path_rates(ap: AirframeParams, rho_kgpm3: ArrayLike, airspeed_mps: ArrayLike
 
 
 def path_rates_from_kinematics(v_air_ned_mps: ArrayLike, accel_ned_mps2: ArrayLike) -> tuple[FloatArray, FloatArray]:
-    """(chi', gamma') from measured air-relative velocity and acceleration (control-law.md 1)."""
+    """(chi', gamma') from measured air-relative velocity and acceleration (docs/control-law.md 1)."""
     v, acc = _a(v_air_ned_mps), _a(accel_ned_mps2)
     vn, ve, vd = v[..., 0], v[..., 1], v[..., 2]
     an, ae, ad = acc[..., 0], acc[..., 1], acc[..., 2]

@@ -3,7 +3,7 @@
 This is the judge's truth for mu: JSBSim has no bank-about-velocity property.
 Frames: NED, body (x fwd, y right, z down); q_wxyz rotates body vectors into NED.
 Wind axes: R_wn = (R_y(alpha) R_z(-beta))^T R_bn, read as 3-2-1 Euler (chi, gamma, mu)
-(control-law.md section 1). Every function takes single samples or stacks (N, ...).
+(docs/control-law.md section 1). Every function takes single samples or stacks (N, ...).
 """
 from __future__ import annotations
 

@@ -1,5 +1,5 @@
 # The PX4-free controller core: a static library, its GoogleTest suite (one *_test.cpp
-# beside each part) and the bench program. Owned by the core (issue 3).
+# beside each part) and the bench program. Owned by the core.
 include(GoogleTest)
 
 file(GLOB FTPPC_CORE_SOURCES CONFIGURE_DEPENDS ${FTPPC_CORE_DIR}/*.cpp)

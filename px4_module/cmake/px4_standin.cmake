@@ -1,4 +1,4 @@
-# The PX4 shell without a PX4 tree (issue 5):
+# The PX4 shell without a PX4 tree:
 #  - ftppc_px4_shell_check: compiles src/modules/ftppc_control/FtppcControl.cpp against the
 #    stand-in of PX4's headers in px4_standin/ with PX4's own warning flags (object library,
 #    part of the default build, so `make cpp` and `make test` fail when the shell breaks);

@@ -1,4 +1,4 @@
-# ftppc_sitl: the host autopilot (issue 4 part 1). The core's ControlStack behind a
+# ftppc_sitl: the host autopilot. The core's ControlStack behind a
 # MAVLink shell: TCP client of the simulator (lockstep on HIL_SENSOR), UDP GCS/API link.
 # MAVLink C headers are generated here from px4_module/mavlink/ftppc.xml (which includes
 # pymavlink's common.xml) by pymavlink's mavgen: nothing of MAVLink is vendored.

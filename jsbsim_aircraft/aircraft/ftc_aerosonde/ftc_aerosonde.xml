@@ -3,7 +3,7 @@
   ftc_aerosonde: the PIDFTPPC paper's model form (its eq. 5 linear-coefficient aerodynamics)
   with the public Aerosonde numbers of Beard & McLain, "Small Unmanned Aircraft" (1st ed.).
   It is NOT the paper's own aircraft (the paper's reference [35] could not be found).
-  Numbers: /work/shared/design/aircraft-model.md, mirrored in harness/ftc_hil/airframe.py;
+  Numbers: docs/airframe.md, mirrored in harness/ftc_hil/airframe.py;
   tests/test_plant_conformance.py checks this file against those numbers.
 
   All reference points (CG, AERORP, EYEPOINT, VRP) coincide, so aerodynamic moments are
@@ -193,7 +193,7 @@
   </external_reactions>
 
   <aerodynamics>
-    <!-- Eq. 5 coefficients (aircraft-model.md). Angles in rad; p, r scaled by b/(2V), q by c/(2V). -->
+    <!-- Eq. 5 coefficients (docs/airframe.md). Angles in rad; p, r scaled by b/(2V), q by c/(2V). -->
     <property value="0.28"> aero/coeff/CL0 </property>
     <property value="3.45"> aero/coeff/CLa </property>
     <property value="0.04552"> aero/coeff/CD0 </property>

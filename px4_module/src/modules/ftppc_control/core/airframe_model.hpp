@@ -1,4 +1,4 @@
-// The paper's model terms (eqs. 1-12, control-law.md section 1): x1' = f1 + g1 x2,
+// The paper's model terms (eqs. 1-12, docs/control-law.md section 1): x1' = f1 + g1 x2,
 // x2' = f2 + g2 u with x1 = (mu, alpha, beta), x2 = (p, q, r), u = (da, de, dr).
 #pragma once
 

@@ -10,7 +10,7 @@ using namespace ftppc;
 TEST(AirframeModel, InertiaTermsMatchAircraftModelDoc)
 {
 	const AirframeModel m;
-	// aircraft-model.md: G = 1.435623; c1..c9
+	// docs/airframe.md: G = 1.435623; c1..c9
 	const float expected[9] = {-0.774655f, 0.121472f, 1.225252f, 0.083866f, 0.823436f,
 				   0.106079f, 0.881057f, -0.168263f, 0.574245f};
 	for (int i = 0; i < 9; i++) { EXPECT_NEAR(m.inertiaTerm(i), expected[i], 2e-6f) << "c" << i + 1; }
@@ -27,7 +27,7 @@ TEST(AirframeModel, G2IsTheInputJacobianAndF2TheRest)
 	const Vec3f u{0.05f, -0.1f, 0.02f};
 	// Independently of c1..c9: Euler's equation x2' = J^-1 (M - w x J w) with the inertia tensor
 	// (Jxz = integral of xz dm, so the tensor's off-diagonal is -Jxz) and the moments
-	// qbar S (b Cl, c Cm, b Cn) of aircraft-model.md, surfaces included.
+	// qbar S (b Cl, c Cm, b Cn) of docs/airframe.md, surfaces included.
 	const AirframeParams &a = m.params();
 	const Mat3f inertia = Mat3f::fromRows({a.jx_kgm2, 0.f, -a.jxz_kgm2}, {0.f, a.jy_kgm2, 0.f}, {-a.jxz_kgm2, 0.f, a.jz_kgm2});
 	Mat3f j_inv;

@@ -1,4 +1,4 @@
-// Backstepping on (x1, x2) with the nominal model (control-law.md section 6), the paper's
+// Backstepping on (x1, x2) with the nominal model (docs/control-law.md section 6), the paper's
 // comparison: z1 = x~, x2c = g1^-1 (-K1 z1 - f1 + x1d'), z2 = x2 - x2c,
 // u0 = g2^-1 (-K2 z2 - f2 + x2c' - g1^T z1), x2c' from a first-order filter of x2c.
 // No integrator, so saturation needs no anti-windup beyond the clip.

@@ -1,5 +1,5 @@
 // Second-order Butterworth low-pass on three channels, bilinear transform with the
-// cutoff pre-warped (control-law.md section 4: breaks the u0 -> F algebraic loop).
+// cutoff pre-warped (docs/control-law.md section 4: breaks the u0 -> F algebraic loop).
 #pragma once
 
 #include "math3.hpp"

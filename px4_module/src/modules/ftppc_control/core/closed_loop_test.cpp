@@ -26,10 +26,10 @@ constexpr double kPlantDt = 0.001;
 // acceleration it implies (so the stack's own formula returns exactly eq. 12's values).
 enum class PathEstimate { Measured, MeasuredNoisy, Eq12, Eq12NoThrust, Eq12Lift10, Zero };
 
-// Lift and side force of aircraft-model.md (the core's model has no force terms: it needs none).
+// Lift and side force of docs/airframe.md (the core's model has no force terms: it needs none).
 constexpr float kCL0 = 0.28f, kCLa = 3.45f, kCY0 = 0.f, kCYb = -0.98f;
 constexpr float kGravity = 9.80665f;
-constexpr float kMassKg = 13.5f;  // aircraft-model.md (the core's model needs no mass)
+constexpr float kMassKg = 13.5f;  // docs/airframe.md (the core's model needs no mass)
 
 struct Plant {
 	AirframeModel model;
@@ -43,7 +43,7 @@ struct Plant {
 	float chi{0.f};
 	float gamma{0.f};
 
-	// Eq. 12 (control-law.md 1; as harness plant_model.path_rates) with lift scaled by lift_scale.
+	// Eq. 12 (docs/control-law.md 1; as harness plant_model.path_rates) with lift scaled by lift_scale.
 	void pathRates(const Vec3f &a, float gamma_rad, float lift_scale, float thrust, float &chi_dot, float &gamma_dot) const
 	{
 		const float qs = 0.5f * kRho * kAirspeed * kAirspeed * model.params().wing_area_m2;
@@ -439,7 +439,7 @@ void printFit(const char *label, int hz, const DecayFit &f)
 
 }  // namespace
 
-// Issue 3: "with no fault and the feed-forward on, e decays at rate k8 as eq. 34 predicts".
+// The claim checked: with no fault and the feed-forward on, e decays at rate k8 as eq. 34 predicts.
 // Eq. 34 is e' = -k8 e + W~^T phi + D~; with the model exact and fed forward the true F is
 // the nominal one, so with nothing learned acting (k6 = 0 keeps W^ = 0, FTC_DOB_EN = 0 keeps
 // D^ = 0) it is e' = -k8 e: a pure exponential at k8. Measured directly, by a log-linear fit.
@@ -507,7 +507,7 @@ float settlingTime(const RunResult &r, int i, float tol)
 }
 }  // namespace
 
-// control-law.md 4.6: the feed-forward speeds fault-free settling (0.22-0.28 s vs
+// docs/control-law.md 4.6: the feed-forward speeds fault-free settling (0.22-0.28 s vs
 // 0.32-0.50 s there). From the paper's initial errors, no fault, the default gains.
 TEST(ClosedLoop, SettlingWithAndWithoutFeedForward)
 {
@@ -638,7 +638,7 @@ TEST(ClosedLoop, ComparisonControllers)
 	EXPECT_LT(faulty[1].first_exit_s[1], 31.f);
 }
 
-// The open choices of control-law.md, measured on this reduced model through the paper's
+// The open choices of docs/control-law.md, measured on this reduced model through the paper's
 // three faults (DESIGN.md quotes these lines). Asserts only what the choice rests on.
 namespace {
 void printChoice(const char *label, const RunResult &r)
@@ -883,7 +883,7 @@ TEST(OpenChoices, RecoveryAfterTheBound)
 	}
 }
 
-// control-law.md 1 (open): chi', gamma' from the measured acceleration (the core's way) or
+// docs/control-law.md 1 (open): chi', gamma' from the measured acceleration (the core's way) or
 // from the model-based eq. 12. The plant's flight path here follows eq. 12 (alpha and beta
 // excursions bend it); the stack is handed either the true acceleration (exact or with
 // noise) or the acceleration eq. 12 implies with what a controller would know: the nominal

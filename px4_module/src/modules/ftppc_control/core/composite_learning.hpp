@@ -1,7 +1,7 @@
-// The composite learning of control-law.md section 4 (paper eqs. 26-32): the PID-type
+// The composite learning of docs/control-law.md section 4 (paper eqs. 26-32): the PID-type
 // error filter, the predictor, the disturbance observer and the adaptive law of the
 // RBF weights. Each integrates its own state by forward Euler (adequate at 50-500 Hz,
-// control-law.md 4.8). "known" below is everything of e' the controller can compute:
+// docs/control-law.md 4.8). "known" below is everything of e' the controller can compute:
 // 2 k1 k2 s' + k1^2 k2 s + k2 xi g1 g2 u0 - k2 xi x1d'' (+ the nominal F if fed forward).
 #pragma once
 
@@ -15,7 +15,7 @@ class PidErrorFilter {
 public:
 	void setGains(float k1, float k2) { _k1 = k1; _k2 = k2; }
 	void reset() { _integral = Vec3f{}; }
-	// Choose Int(s)(0) so that e(0) = 0 (control-law.md 4.2).
+	// Choose Int(s)(0) so that e(0) = 0 (docs/control-law.md 4.2).
 	void initialiseForZeroError(const Vec3f &s, const Vec3f &s_dot);
 	Vec3f filtered(const Vec3f &s, const Vec3f &s_dot) const;
 	// Int(s) += s dt on every axis not held (anti-windup).
@@ -54,7 +54,7 @@ public:
 		const Vec3f zeta_dot = _zeta * (-k4) - (nn_out + known + e * k4) * k4 + y * k5 + e;
 		_zeta += zeta_dot * dt_s;
 	}
-	// D^_i *= ratio_i with e unchanged (learning in physical units, control-law.md 4.1).
+	// D^_i *= ratio_i with e unchanged (learning in physical units, docs/control-law.md 4.1).
 	void scaleEstimate(const Vec3f &ratio, const Vec3f &e, float k4)
 	{
 		const Vec3f d = estimate(e, k4).emult(ratio);

@@ -20,7 +20,7 @@
 namespace ftppc {
 
 enum class ControllerType : int32_t {
-	Pidftppc = 0,         // the paper's law with control-law.md section 4 corrections
+	Pidftppc = 0,         // the paper's law with docs/control-law.md section 4 corrections
 	PidftppcLiteral = 1,  // the law exactly as the paper writes it (reference only)
 	Bsc = 2,              // backstepping, K1 = K2 = 20 (paper's comparison, fair gains)
 	BscSoft = 3,          // backstepping, K = 5

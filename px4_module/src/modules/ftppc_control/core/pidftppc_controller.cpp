@@ -175,7 +175,7 @@ void PidftppcController::update(const ControlInput &in, ControlOutput &out)
 	if (observer_on) { _observer.update(in.dt_s, g.k4, g.k5, nn, known, e, y); }
 	const float w_norm = _w.update(in.dt_s, g.k6, g.k7, phi, n, y * g.k5 + e, nn);
 
-	// Per-axis anti-windup (control-law.md 4.4): hold Int(s_i) while a saturated surface j
+	// Per-axis anti-windup (docs/control-law.md 4.4): hold Int(s_i) while a saturated surface j
 	// carries more than the set share of axis i's pseudo-control.
 	bool hold[3] = {false, false, false};
 	if (!inverse_failed && (sat[0] || sat[1] || sat[2])) {

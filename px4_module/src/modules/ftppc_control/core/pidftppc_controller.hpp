@@ -1,4 +1,4 @@
-// PIDFTPPC (control-law.md section 4, paper eqs. 26-35): PID-type filter of the
+// PIDFTPPC (docs/control-law.md section 4, paper eqs. 26-35): PID-type filter of the
 // transformed error, composite learning (RBF network + disturbance observer + predictor),
 // and u0 = (k2 xi g1 g2)^-1 (-k8 e - 2 k1 k2 s' - k1^2 k2 s + k2 xi x1d'' - W^T phi - D^).
 // The corrected form (default) and the literal form differ only in the flags of

@@ -1,5 +1,5 @@
 // Prescribed performance function and error transform (paper eqs. 19-24, restated in
-// control-law.md section 3). Per axis i: eps_i(t) decays from eps0 to epsinf at rate eta,
+// docs/control-law.md section 3). Per axis i: eps_i(t) decays from eps0 to epsinf at rate eta,
 // the error must stay in (-kl eps, ku eps), and s = 0.5 ln((kl ku + ku v)/(kl ku - kl v))
 // with v = error / eps maps that interval onto the whole real line.
 #pragma once

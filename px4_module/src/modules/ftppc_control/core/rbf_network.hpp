@@ -1,6 +1,6 @@
 // Gaussian RBF network phi_j(z) = exp(-|z - c_j|^2 / w^2) on the 12 scaled inputs
 // z = [s, s'/sc, x2/rate_sc, u0_f/limit]. Centres on the diagonal of the input cube,
-// c_j = linspace(-1, 1, N)_j * ones(12) (control-law.md 4.7), so
+// c_j = linspace(-1, 1, N)_j * ones(12) (docs/control-law.md 4.7), so
 // |z - c_j 1|^2 = |z|^2 - 2 c_j sum(z) + 12 c_j^2 costs O(N), not O(12 N). The exponent
 // is then quadratic in j, so phi_(j+1)/phi_j is geometric: three exp() calls per step
 // instead of N, walking out from the largest node so nothing overflows.

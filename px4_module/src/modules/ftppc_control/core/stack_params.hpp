@@ -1,6 +1,6 @@
 // Every user-settable value of the control stack, in the units of its parameter row
 // (angles the user types are in degrees, as PX4 parameters are). Defaults are the
-// paper's section 4 values and aircraft-model.md's airframe; the table in
+// paper's section 4 values and docs/airframe.md's airframe; the table in
 // stack_params.cpp names each field once (FTC_ prefix, <= 16 chars).
 #pragma once
 
@@ -10,7 +10,7 @@
 
 namespace ftppc {
 
-// Airframe numbers for the model terms f2 and g2 (aircraft-model.md). No mass: the law
+// Airframe numbers for the model terms f2 and g2 (docs/airframe.md). No mass: the law
 // takes chi' and gamma' from the measured acceleration, not from the forces (eq. 12).
 struct AirframeParams {
 	float jx_kgm2{0.8244f}, jy_kgm2{1.135f}, jz_kgm2{1.759f}, jxz_kgm2{0.1204f};
@@ -34,7 +34,7 @@ struct PpfParams {
 struct PidftppcParams {
 	float k1{20.f}, k2{11.6f}, k3{2.f}, k4{1.5f}, k5{3.2f}, k6{10.f}, k7{0.4f};
 	Vec3f k8{20.f, 20.f, 20.f};
-	int32_t feedforward{0};       // 1: feed forward the nominal part of F (control-law.md 4.6)
+	int32_t feedforward{0};       // 1: feed forward the nominal part of F (docs/control-law.md 4.6)
 	int32_t observer{1};          // 0: D^ = 0 in the law (diagnosis: with k6 = 0 nothing learned acts,
 	                              // and eq. 34 predicts e' = -k8 e exactly; DESIGN.md 4)
 	int32_t nn_nodes{25};         // RBF centres on the diagonal of the input cube

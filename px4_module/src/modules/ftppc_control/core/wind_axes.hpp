@@ -1,4 +1,4 @@
-// Wind-axes attitude from what any autopilot has (control-law.md section 1):
+// Wind-axes attitude from what any autopilot has (docs/control-law.md section 1):
 // body air velocity [u v w] = R_bn (v_ned - wind), alpha = atan2(w, u), beta = asin(v/V),
 // R_wn = R_wb R_bn, and (chi, gamma, mu) read off R_wn as 3-2-1 Euler angles.
 #pragma once

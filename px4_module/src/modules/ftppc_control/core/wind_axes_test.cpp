@@ -93,7 +93,7 @@ TEST(WindAxes, UndefinedBelowMinimumAirspeedOrBadInput)
 	EXPECT_EQ(gd, 0.f);
 }
 
-// control-law.md's check "beta = 0, level: mu equals roll" is exact only at alpha = 0.
+// docs/control-law.md's check "beta = 0, level: mu equals roll" is exact only at alpha = 0.
 TEST(WindAxes, BankEqualsRollOnlyAtZeroAlpha)
 {
 	const float mu = 30.f * kDegToRad, alpha = 5.36f * kDegToRad;
