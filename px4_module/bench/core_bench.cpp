@@ -20,6 +20,7 @@
 #include <cstring>
 
 #include "control_stack.hpp"
+#include "surface_fault_stage.hpp"
 
 using namespace ftppc;
 
@@ -51,6 +52,7 @@ float record(Flight flight)
 	AirframeModel model;
 	ControlStack stack;
 	SurfaceFaultStage faults;
+	const FaultParams fault;
 	StackParams p;
 	stack.setParams(p);
 	Noise noise;
@@ -70,7 +72,7 @@ float record(Flight flight)
 		g_sp[k] = Setpoint{mu_cmd, alpha_cmd, 0.f, 25.f};
 		for (int i = 0; i < 3; i++) {
 			if (std::fabs(t - 15.f * static_cast<float>(i + 1)) < 0.5f * kDt) {
-				faults.setFromParams(i, SurfaceFault::Wrong, p.fault);
+				faults.setFromParams(i, SurfaceFault::Wrong, fault);
 			}
 		}
 		Measurement &m = g_meas[k];

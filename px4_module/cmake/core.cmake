@@ -18,7 +18,8 @@ target_compile_options(ftppc_core PRIVATE ${FTPPC_CORE_WARNINGS} -fno-exceptions
 set_target_properties(ftppc_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(ftppc_core_tests ${FTPPC_CORE_TESTS})
-target_link_libraries(ftppc_core_tests PRIVATE ftppc_core GTest::gtest GTest::gtest_main)
+# The closed-loop tests put the fault stage between the stack and the plant, as a shell does.
+target_link_libraries(ftppc_core_tests PRIVATE ftppc_core ftppc_fault_injection GTest::gtest GTest::gtest_main)
 target_compile_options(ftppc_core_tests PRIVATE -Wall -Wextra -Wshadow -Werror)
 gtest_discover_tests(ftppc_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
@@ -26,7 +27,7 @@ gtest_discover_tests(ftppc_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cor
 set(FTPPC_BENCH_SOURCE ${CMAKE_CURRENT_LIST_DIR}/../bench/core_bench.cpp)
 if(EXISTS ${FTPPC_BENCH_SOURCE})
   add_executable(ftppc_core_bench ${FTPPC_BENCH_SOURCE})
-  target_link_libraries(ftppc_core_bench PRIVATE ftppc_core)
+  target_link_libraries(ftppc_core_bench PRIVATE ftppc_core ftppc_fault_injection)
   target_compile_options(ftppc_core_bench PRIVATE ${FTPPC_CORE_WARNINGS} -fno-exceptions -fno-rtti)
 endif()
 

@@ -4,7 +4,7 @@
 #    part of the default build, so `make cpp` and `make test` fail when the shell breaks);
 #  - ftppc_shell_mapping_test: GoogleTest of the PX4-free mapping the shell applies
 #    (attitude set-point -> (mu, alpha, beta), surfaces -> torque, engagement; the fault
-#    commands are decoded by the core, decodeServoFailure, tested in filters_test.cpp).
+#    commands are decoded by the fault-injection part, fault_injection/, with its own tests).
 include(GoogleTest)
 
 set(FTPPC_STANDIN_DIR ${CMAKE_CURRENT_LIST_DIR}/../px4_standin)
@@ -44,8 +44,9 @@ gtest_discover_tests(ftppc_shell_mapping_test DISCOVERY_TIMEOUT 60 PROPERTIES LA
 # (-Wfloat-equal, -Wlogical-op, -Wcast-align ...). Checked as a test rather than in the
 # default build, so a core change that PX4 would reject fails `make test` with the offending
 # line without stopping everyone's build.
-# The same sources as the core library (cmake/core.cmake, included before this file).
-add_library(ftppc_core_px4_flags_check OBJECT EXCLUDE_FROM_ALL ${FTPPC_CORE_SOURCES})
+# The same sources as the core and fault-injection libraries (cmake/core.cmake and
+# cmake/fault_injection.cmake, included before this file).
+add_library(ftppc_core_px4_flags_check OBJECT EXCLUDE_FROM_ALL ${FTPPC_CORE_SOURCES} ${FTPPC_FAULT_SOURCES})
 target_include_directories(ftppc_core_px4_flags_check PRIVATE ${FTPPC_CORE_DIR})
 target_compile_options(ftppc_core_px4_flags_check PRIVATE ${FTPPC_PX4_FLAGS})
 add_test(NAME px4_flags.core_compiles

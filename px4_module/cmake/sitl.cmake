@@ -39,7 +39,7 @@ add_dependencies(ftppc_sitl_shell ftppc_mavlink_c)
 # SYSTEM: the generated headers are not warning-free under -Wall.
 target_include_directories(ftppc_sitl_shell SYSTEM PUBLIC ${FTPPC_MAVLINK_C_DIR})
 target_include_directories(ftppc_sitl_shell PUBLIC ${FTPPC_SITL_DIR})
-target_link_libraries(ftppc_sitl_shell PUBLIC ftppc_core)
+target_link_libraries(ftppc_sitl_shell PUBLIC ftppc_core ftppc_fault_injection)
 target_compile_options(ftppc_sitl_shell PRIVATE ${FTPPC_SITL_WARNINGS})
 
 add_executable(ftppc_sitl ${FTPPC_SITL_DIR}/main.cpp)

@@ -167,7 +167,7 @@ void GcsServer::onParamSet(const mavlink_message_t &msg)
 	const float value = decodeWire(req.param_value, _params.isInt(i));
 	if (_params.set(i, value)) {
 		// The stack restarts only what the change touches: an unchanged value, an FTC_FLT_*
-		// size (read by the output stage at injection) or SYS_FAILURE_EN disturb nothing.
+		// size (read by the fault stage at injection) or SYS_FAILURE_EN disturb nothing.
 		_stack.setParams(_working);
 	} else {
 		std::fprintf(stderr, "ftppc_sitl: PARAM_SET %s = %g rejected (outside %g..%g); value kept\n", id,
@@ -178,7 +178,7 @@ void GcsServer::onParamSet(const mavlink_message_t &msg)
 	sendParamValue(i);
 }
 
-uint8_t GcsServer::injectFailure(float unit, float type, float instance, bool enabled, const ftppc::StackParams &params,
+uint8_t GcsServer::injectFailure(float unit, float type, float instance, bool enabled, const ftppc::FaultParams &sizes,
 				 ftppc::SurfaceFaultStage &faults)
 {
 	ftppc::FailureRequest req{};
@@ -194,11 +194,7 @@ uint8_t GcsServer::injectFailure(float unit, float type, float instance, bool en
 	case ftppc::FailureDecision::Accepted:
 		break;
 	}
-	for (int s = 0; s < 3; ++s) {
-		if (req.mask & (1u << s)) {
-			faults.setFromParams(s, req.type, params.fault);
-		}
-	}
+	faults.inject(req, sizes);
 	return MAV_RESULT_ACCEPTED;
 }
 
@@ -212,7 +208,8 @@ void GcsServer::onCommandLong(const mavlink_message_t &msg)
 	switch (cmd.command) {
 	case MAV_CMD_INJECT_FAILURE:
 		sendAck(cmd.command,
-			injectFailure(cmd.param1, cmd.param2, cmd.param3, _params.failureInjectionEnabled(), _working, _faults),
+			injectFailure(cmd.param1, cmd.param2, cmd.param3, _params.failureInjectionEnabled(), _params.faultParams(),
+				      _faults),
 			msg);
 		break;
 	case MAV_CMD_REQUEST_MESSAGE:

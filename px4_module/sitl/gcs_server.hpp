@@ -7,10 +7,12 @@
 #include <cstdint>
 
 #include "control_stack.hpp"
+#include "fault_params.hpp"
 #include "links.hpp"
 #include "sitl_mavlink.hpp"
 #include "sitl_params.hpp"
 #include "stack_params.hpp"
+#include "surface_fault_stage.hpp"
 
 namespace ftppc_sitl {
 
@@ -24,9 +26,10 @@ public:
 	void sendAttitude(const mavlink_hil_state_quaternion_t &state, uint32_t time_boot_ms);
 
 	// Pure: the COMMAND_ACK result of MAV_CMD_INJECT_FAILURE (params 1..3) given
-	// SYS_FAILURE_EN; applies the fault to `faults` when the result is ACCEPTED.
+	// SYS_FAILURE_EN; applies the fault, with the FTC_FLT_* sizes, to `faults` when the
+	// result is ACCEPTED.
 	static uint8_t injectFailure(float unit, float type, float instance, bool enabled,
-				     const ftppc::StackParams &params, ftppc::SurfaceFaultStage &faults);
+				     const ftppc::FaultParams &sizes, ftppc::SurfaceFaultStage &faults);
 
 private:
 	bool addressedToUs(uint8_t target_system, uint8_t target_component) const;

@@ -138,7 +138,8 @@ int main(int argc, char **argv)
 		return kExitOk;
 	}
 	static ftppc::StackParams params;  // defaults: the paper's values
-	ParamTable table(params);
+	static ftppc::FaultParams fault_params;
+	ParamTable table(params, fault_params);
 	if (opt.list_params != ListFormat::None) {
 		listParams(table, opt.list_params);
 		return kExitOk;

@@ -9,6 +9,7 @@
 
 #include "control_stack.hpp"
 #include "links.hpp"
+#include "surface_fault_stage.hpp"
 #include "sitl_mavlink.hpp"
 
 namespace ftppc_sitl {

@@ -8,6 +8,7 @@
 #include "control_stack.hpp"
 #include "gcs_server.hpp"
 #include "links.hpp"
+#include "surface_fault_stage.hpp"
 #include "sim_bridge.hpp"
 #include "sitl_options.hpp"
 #include "sitl_params.hpp"

@@ -9,7 +9,7 @@ namespace ftppc_sitl {
 
 namespace {
 
-// Rows owned by the shell, after the core's. PX4 spells failure injection this way and
+// Rows owned by the shell, after the core's and the fault-injection part's. PX4 spells failure injection this way and
 // MAVSDK's failure plugin reads it.
 const ftppc::ParamInfo kShellParams[] = {
 	{"SYS_FAILURE_EN", "Enable failure injection (MAV_CMD_INJECT_FAILURE)", ftppc::ParamType::Int32,
@@ -27,13 +27,17 @@ bool sameName(const char *a, const char *b)
 
 size_t ParamTable::count() const
 {
-	return ftppc::paramCount() + kShellParamCount;
+	return ftppc::paramCount() + ftppc::faultParamCount() + kShellParamCount;
 }
 
 const ftppc::ParamInfo &ParamTable::info(size_t index) const
 {
 	const size_t core = ftppc::paramCount();
-	return index < core ? ftppc::paramInfo(index) : kShellParams[index - core];
+	const size_t fault = core + ftppc::faultParamCount();
+	if (index < core) {
+		return ftppc::paramInfo(index);
+	}
+	return index < fault ? ftppc::faultParamInfo(index - core) : kShellParams[index - fault];
 }
 
 int ParamTable::index(const char *name) const
@@ -52,6 +56,9 @@ float ParamTable::get(size_t index) const
 	if (index < core) {
 		return ftppc::getParam(_stack, index);
 	}
+	if (index < core + ftppc::faultParamCount()) {
+		return ftppc::getFaultParam(_fault, index - core);
+	}
 	return static_cast<float>(_sys_failure_en);  // the only shell row (kSysFailureEn)
 }
 
@@ -63,6 +70,9 @@ bool ParamTable::set(size_t index, float value)
 	const size_t core = ftppc::paramCount();
 	if (index < core) {
 		return ftppc::setParam(_stack, index, value);  // range and whole-number rules are the core's
+	}
+	if (index < core + ftppc::faultParamCount()) {
+		return ftppc::setFaultParam(_fault, index - core, value);
 	}
 	static_assert(kSysFailureEn == 0, "one shell row");
 	const ftppc::ParamInfo &row = info(index);

@@ -1,12 +1,14 @@
 // The parameter table ftppc_sitl serves over MAVLink: every row of the core's table
-// (indices 0..paramCount()-1, same order) followed by the rows the shell itself owns
-// (SYS_FAILURE_EN, as in PX4). Values live in the core's StackParams and here.
+// (indices 0..paramCount()-1, same order), then the fault-injection part's (FTC_FLT_*),
+// then the rows the shell itself owns (SYS_FAILURE_EN, as in PX4). Values live in the
+// core's StackParams, the fault-injection part's FaultParams and here.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 
 #include "control_stack.hpp"
+#include "fault_params.hpp"
 #include "stack_params.hpp"
 
 namespace ftppc_sitl {
@@ -15,7 +17,8 @@ enum class SetResult { Ok, UnknownName, OutOfRange, NotANumber, NotAnInteger };
 
 class ParamTable {
 public:
-	explicit ParamTable(ftppc::StackParams &stack_params) : _stack(stack_params) {}
+	ParamTable(ftppc::StackParams &stack_params, ftppc::FaultParams &fault_params)
+		: _stack(stack_params), _fault(fault_params) {}
 
 	size_t count() const;
 	const ftppc::ParamInfo &info(size_t index) const;
@@ -28,9 +31,11 @@ public:
 	SetResult setFromText(const char *name, const char *value_text);
 
 	bool failureInjectionEnabled() const { return _sys_failure_en != 0; }
+	const ftppc::FaultParams &faultParams() const { return _fault; }
 
 private:
 	ftppc::StackParams &_stack;
+	ftppc::FaultParams &_fault;
 	int32_t _sys_failure_en{0};
 };
 

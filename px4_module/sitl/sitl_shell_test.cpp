@@ -110,8 +110,10 @@ TEST(SitlConversions, AirDensityIdealGas)
 TEST(SitlParams, CoreRowsThenSysFailureEn)
 {
 	ftppc::StackParams p;
-	ParamTable t(p);
-	ASSERT_EQ(t.count(), ftppc::paramCount() + 1);
+	ftppc::FaultParams f;
+	ParamTable t(p, f);
+	ASSERT_EQ(t.count(), ftppc::paramCount() + ftppc::faultParamCount() + 1);
+	EXPECT_STREQ(t.info(ftppc::paramCount()).name, ftppc::faultParamInfo(0).name);
 	EXPECT_STREQ(t.info(t.count() - 1).name, "SYS_FAILURE_EN");
 	EXPECT_TRUE(t.isInt(t.count() - 1));
 	EXPECT_FALSE(t.failureInjectionEnabled());
@@ -124,14 +126,16 @@ TEST(SitlParams, CoreRowsThenSysFailureEn)
 TEST(SitlParams, WritesReachStackParams)
 {
 	ftppc::StackParams p;
-	ParamTable t(p);
+	ftppc::FaultParams f;
+	ParamTable t(p, f);
 	EXPECT_EQ(t.setFromText("FTC_CTRL", "2"), SetResult::Ok);
 	EXPECT_EQ(p.controller, 2);
 	EXPECT_EQ(t.setFromText("FTC_CTRL", "2.5"), SetResult::NotAnInteger);
 	EXPECT_FALSE(t.set(static_cast<size_t>(t.index("FTC_CTRL")), 3.0005f));  // PARAM_SET path: the core refuses it
 	EXPECT_EQ(p.controller, 2);
 	EXPECT_EQ(t.setFromText("FTC_FLT_E_EFF", "0.25"), SetResult::Ok);
-	EXPECT_FLOAT_EQ(p.fault.effectiveness.y, 0.25f);
+	EXPECT_FLOAT_EQ(f.effectiveness.y, 0.25f);
+	EXPECT_FLOAT_EQ(t.faultParams().effectiveness.y, 0.25f);
 	EXPECT_EQ(t.setFromText("FTC_FLT_E_EFF", "1.5"), SetResult::OutOfRange);
 	EXPECT_EQ(t.setFromText("FTC_NOPE", "1"), SetResult::UnknownName);
 	EXPECT_EQ(t.setFromText("FTC_K1", "1e"), SetResult::NotANumber);
@@ -143,7 +147,7 @@ TEST(SitlParams, WritesReachStackParams)
 
 TEST(SitlFailureInjection, Decisions)
 {
-	ftppc::StackParams p;
+	ftppc::FaultParams p;
 	ftppc::SurfaceFaultStage faults;
 	const float servo = FAILURE_UNIT_SYSTEM_SERVO;
 	EXPECT_EQ(GcsServer::injectFailure(servo, FAILURE_TYPE_WRONG, 1, false, p, faults), MAV_RESULT_DENIED);
@@ -154,8 +158,8 @@ TEST(SitlFailureInjection, Decisions)
 	EXPECT_EQ(GcsServer::injectFailure(servo, FAILURE_TYPE_WRONG, 4, true, p, faults), MAV_RESULT_UNSUPPORTED);
 	EXPECT_EQ(GcsServer::injectFailure(servo, FAILURE_TYPE_WRONG, 1.5f, true, p, faults), MAV_RESULT_UNSUPPORTED);
 
-	p.fault.effectiveness = {0.7f, 0.5f, 0.6f};
-	p.fault.bias_deg = {1.f, -2.f, 3.f};
+	p.effectiveness = {0.7f, 0.5f, 0.6f};
+	p.bias_deg = {1.f, -2.f, 3.f};
 	EXPECT_EQ(GcsServer::injectFailure(servo, FAILURE_TYPE_WRONG, 2, true, p, faults), MAV_RESULT_ACCEPTED);
 	EXPECT_EQ(faults.state(0).type, ftppc::SurfaceFault::Ok);
 	EXPECT_EQ(faults.state(1).type, ftppc::SurfaceFault::Wrong);

@@ -1,12 +1,14 @@
 ############################################################################
 # ftppc_control: PX4 shell around the PX4-free controller core in core/.
 # Works both copied into PX4's src/modules/ (CONFIG_MODULES_FTPPC_CONTROL=y) and through
-# EXTERNAL_MODULES_LOCATION (px4_module/src/CMakeLists.txt). The core is listed here,
-# not copied: core/ travels with this directory.
+# EXTERNAL_MODULES_LOCATION (px4_module/src/CMakeLists.txt). The core and the
+# fault-injection part are listed here, not copied: core/ and fault_injection/ travel with
+# this directory.
 ############################################################################
 
-# Every core source (the core's own *_test.cpp files are host-only).
-file(GLOB FTPPC_CORE_SRCS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+# Every source of the core and of the fault-injection part (their *_test.cpp files are
+# host-only).
+file(GLOB FTPPC_CORE_SRCS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/fault_injection/*.cpp)
 list(FILTER FTPPC_CORE_SRCS EXCLUDE REGEX "_test\\.cpp$")
 
 # Through EXTERNAL_MODULES_LOCATION this directory is added before PX4's own libraries

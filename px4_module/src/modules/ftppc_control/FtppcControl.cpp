@@ -23,17 +23,6 @@ bool fresh(hrt_abstime stamp, hrt_abstime now)
 {
 	return stamp != 0 && now >= stamp && (now - stamp) < kInputTimeoutUs;
 }
-
-const char *faultName(ftppc::SurfaceFault t)
-{
-	switch (t) {
-	case ftppc::SurfaceFault::Ok: return "ok";
-	case ftppc::SurfaceFault::Off: return "off";
-	case ftppc::SurfaceFault::Stuck: return "stuck";
-	case ftppc::SurfaceFault::Wrong: return "wrong";
-	}
-	return "?";
-}
 }  // namespace
 
 ModuleBase::Descriptor FtppcControl::desc{task_spawn, custom_command, print_usage};
@@ -58,6 +47,24 @@ FtppcControl::FtppcControl() :
 
 		if (_core_param_handles[i] == PARAM_INVALID) {
 			PX4_ERR("parameter %s missing from module.yaml", ftppc::paramInfo(i).name);
+			_param_table_ok = false;
+		}
+	}
+
+	_fault_param_count = ftppc::faultParamCount();
+
+	if (_fault_param_count > kMaxFaultParams) {
+		PX4_ERR("fault injection has %u parameters, shell holds %u", static_cast<unsigned>(_fault_param_count),
+			static_cast<unsigned>(kMaxFaultParams));
+		_fault_param_count = kMaxFaultParams;
+		_param_table_ok = false;
+	}
+
+	for (size_t i = 0; i < _fault_param_count; i++) {
+		_fault_param_handles[i] = param_find(ftppc::faultParamInfo(i).name);
+
+		if (_fault_param_handles[i] == PARAM_INVALID) {
+			PX4_ERR("parameter %s missing from module.yaml", ftppc::faultParamInfo(i).name);
 			_param_table_ok = false;
 		}
 	}
@@ -88,6 +95,19 @@ bool FtppcControl::init()
 	return true;
 }
 
+float FtppcControl::readParam(param_t handle, const ftppc::ParamInfo &info) const
+{
+	if (info.type == ftppc::ParamType::Int32) {
+		int32_t v = 0;
+		param_get(handle, &v);
+		return static_cast<float>(v);
+	}
+
+	float value = 0.f;
+	param_get(handle, &value);
+	return value;
+}
+
 void FtppcControl::updateStackParams()
 {
 	ftppc::StackParams p = _stack.params();
@@ -98,22 +118,29 @@ void FtppcControl::updateStackParams()
 		}
 
 		const ftppc::ParamInfo &info = ftppc::paramInfo(i);
-		float value = 0.f;
-
-		if (info.type == ftppc::ParamType::Int32) {
-			int32_t v = 0;
-			param_get(_core_param_handles[i], &v);
-			value = static_cast<float>(v);
-
-		} else {
-			param_get(_core_param_handles[i], &value);
-		}
+		const float value = readParam(_core_param_handles[i], info);
 
 		if (!ftppc::setParam(p, i, value)) {
 			// module.yaml carries the same min/max, so this only happens on a stale yaml.
 			PX4_WARN("%s = %.4f outside [%.4f, %.4f], kept %.4f", info.name, static_cast<double>(value),
 				 static_cast<double>(info.min_value), static_cast<double>(info.max_value),
 				 static_cast<double>(ftppc::getParam(p, i)));
+		}
+	}
+
+	// The fault sizes are read at injection, so a change takes effect with the next one.
+	for (size_t i = 0; i < _fault_param_count; i++) {
+		if (_fault_param_handles[i] == PARAM_INVALID) {
+			continue;
+		}
+
+		const ftppc::ParamInfo &info = ftppc::faultParamInfo(i);
+		const float value = readParam(_fault_param_handles[i], info);
+
+		if (!ftppc::setFaultParam(_fault_params, i, value)) {
+			PX4_WARN("%s = %.4f outside [%.4f, %.4f], kept %.4f", info.name, static_cast<double>(value),
+				 static_cast<double>(info.min_value), static_cast<double>(info.max_value),
+				 static_cast<double>(ftppc::getFaultParam(_fault_params, i)));
 		}
 	}
 
@@ -170,10 +197,11 @@ void FtppcControl::handleVehicleCommands()
 			break;
 
 		case ftppc::FailureDecision::Accepted:
-			for (int s = 0; s < 3; s++) {
+			_fault_stage.inject(req, _fault_params);
+
+			for (int s = 0; s < ftppc::kSurfaceCount; s++) {
 				if (req.mask & (1u << s)) {
-					_fault_stage.setFromParams(s, req.type, _stack.params().fault);
-					PX4_INFO("CMD_INJECT_FAILURE, servo %d %s", s + 1, faultName(req.type));
+					PX4_INFO("CMD_INJECT_FAILURE, servo %d %s", s + 1, ftppc::surfaceFaultName(req.type));
 				}
 			}
 
@@ -426,7 +454,7 @@ int FtppcControl::print_status()
 		PX4_INFO("%s cmd %7.2f deg applied %7.2f deg%s fault %s (eff %.2f bias %.2f deg)", surface[i],
 			 static_cast<double>(_output.surfaces_rad(i) * ftppc::kRadToDeg),
 			 static_cast<double>(_surfaces_applied_rad(i) * ftppc::kRadToDeg), _output.saturated[i] ? " SAT" : "",
-			 faultName(f.type), static_cast<double>(f.effectiveness), static_cast<double>(f.bias_rad * ftppc::kRadToDeg));
+			 ftppc::surfaceFaultName(f.type), static_cast<double>(f.effectiveness), static_cast<double>(f.bias_rad * ftppc::kRadToDeg));
 	}
 
 	perf_print_counter(_loop_perf);

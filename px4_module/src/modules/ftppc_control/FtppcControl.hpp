@@ -3,7 +3,7 @@
  * PX4 shell of the fault-tolerant prescribed-performance attitude controller.
  *
  * Thin: uORB in -> ftppc::ControlStack (the PX4-free core in core/) -> SurfaceFaultStage
- * -> vehicle_torque_setpoint / vehicle_thrust_setpoint, normalised as fw_rate_control
+ * (the fault-injection part in fault_injection/) -> vehicle_torque_setpoint / vehicle_thrust_setpoint, normalised as fw_rate_control
  * publishes them. Replaces fw_rate_control in fixed-wing flight (see README.md).
  */
 #pragma once
@@ -40,6 +40,8 @@
 
 #include "core/control_stack.hpp"
 #include "core/stack_params.hpp"
+#include "fault_injection/fault_params.hpp"
+#include "fault_injection/surface_fault_stage.hpp"
 #include "ftppc_shell_mapping.hpp"
 
 using namespace time_literals;
@@ -67,17 +69,22 @@ private:
 	void Run() override;
 
 	void updateStackParams();
+	float readParam(param_t handle, const ftppc::ParamInfo &info) const;
 	void handleVehicleCommands();
 	bool buildMeasurement(ftppc::Measurement &m);
 	void publishOutputs(const ftppc::Vec3f &torque, float thrust, hrt_abstime timestamp_sample);
 	void publishStatus(hrt_abstime timestamp_sample);
 	void answerCommand(const vehicle_command_s &cmd, uint8_t result);
 
-	// Every core parameter by its table row (core/stack_params.cpp); the names exist in
-	// PX4 because module.yaml defines them (tests/test_px4_params.py checks the match).
+	// Every core parameter by its table row (core/stack_params.cpp), and every fault size
+	// (fault_injection/fault_params.cpp); the names exist in PX4 because module.yaml
+	// defines them (tests/test_px4_params.py checks the match).
 	static constexpr size_t kMaxCoreParams = 160;
 	param_t _core_param_handles[kMaxCoreParams] {};
 	size_t _core_param_count{0};
+	static constexpr size_t kMaxFaultParams = 8;
+	param_t _fault_param_handles[kMaxFaultParams] {};
+	size_t _fault_param_count{0};
 	param_t _sys_failure_en_handle{PARAM_INVALID};
 
 	uORB::SubscriptionCallbackWorkItem _vehicle_angular_velocity_sub{this, ORB_ID(vehicle_angular_velocity)};
@@ -113,6 +120,7 @@ private:
 
 	ftppc::ControlStack _stack;
 	ftppc::SurfaceFaultStage _fault_stage;
+	ftppc::FaultParams _fault_params{};
 	ftppc::Setpoint _setpoint{};
 	ftppc::StackOutput _output{};
 	ftppc::Vec3f _surfaces_applied_rad{};

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "control_stack.hpp"
+#include "surface_fault_stage.hpp"
 
 using namespace ftppc;
 
@@ -202,8 +203,9 @@ RunResult run(const RunOptions &o)
 	p.pid.nn_sdot_scale = o.nn_sdot_scale;
 	p.pid.nn_rate_scale_radps = o.nn_rate_scale_radps;
 	p.pid.recovery_rate_per_s = o.recovery_rate_per_s;
-	p.fault.effectiveness = Vec3f{1.f, 1.f, 1.f} * o.fault_effectiveness;
-	p.fault.bias_deg = Vec3f{1.f, 1.f, 1.f} * o.fault_bias_deg;
+	FaultParams fault;
+	fault.effectiveness = Vec3f{1.f, 1.f, 1.f} * o.fault_effectiveness;
+	fault.bias_deg = Vec3f{1.f, 1.f, 1.f} * o.fault_bias_deg;
 	ControlStack stack;
 	stack.setParams(p);
 	stack.reset();
@@ -231,7 +233,7 @@ RunResult run(const RunOptions &o)
 		if (o.faults) {
 			for (int i = 0; i < 3; i++) {
 				if (!fault_on[i] && t >= fault_time[i]) {
-					faults.setFromParams(i, SurfaceFault::Wrong, p.fault);
+					faults.setFromParams(i, SurfaceFault::Wrong, fault);
 					fault_on[i] = true;
 				}
 			}

@@ -55,9 +55,9 @@ void ControlStack::setParams(const StackParams &p)
 		reset();
 		return;
 	}
-	// Re-initialise only what a change touches: the fault sizes are the output stage's,
-	// the airspeed hold and the shaper keep their state, a controller restarts (its
-	// learning, integrators, filters) only when one of its own inputs changed.
+	// Re-initialise only what a change touches: the airspeed hold and the shaper keep
+	// their state, a controller restarts (its learning, integrators, filters) only when
+	// one of its own inputs changed.
 	const bool shared = !same(p.airframe, old.airframe) || !same(p.ppf, old.ppf)
 			    || !same(p.surface_limit_deg, old.surface_limit_deg);
 	const bool pid_changed = shared || !same(p.pid, old.pid);

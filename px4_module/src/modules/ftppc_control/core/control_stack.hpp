@@ -14,7 +14,8 @@
 #include "pidftppc_controller.hpp"
 #include "prescribed_performance.hpp"
 #include "reference_shaper.hpp"
-#include "stack_params.hpp"  // StackParams and its parts (FaultParams: FTC_FLT_* sizes)
+#include "param_info.hpp"
+#include "stack_params.hpp"
 #include "wind_axes.hpp"
 
 namespace ftppc {
@@ -56,7 +57,7 @@ struct Setpoint {
 };
 
 struct StackOutput {
-	Vec3f surfaces_rad;   // aileron, elevator, rudder after saturation, before any fault
+	Vec3f surfaces_rad;   // aileron, elevator, rudder after saturation
 	Vec3f surfaces_norm;  // surfaces_rad / surface limit, in [-1, 1]
 	float throttle;       // [0, 1]
 	bool saturated[3];
@@ -81,19 +82,9 @@ struct ControllerStatus {
 	float gamma_dot_radps;
 };
 
-// Parameter table: one row per user-settable value, names <= 16 chars (PX4 limit),
-// descriptions <= 70 chars. Shared by the MAVLink parameter protocol of ftppc_sitl
-// and checked against the PX4 module's module.yaml.
-enum class ParamType : uint8_t { Float, Int32 };
-struct ParamInfo {
-	const char *name;
-	const char *description;
-	ParamType type;
-	float default_value;
-	float min_value;
-	float max_value;
-	const char *unit;   // "", "rad", "deg", "s", "1/s", ...
-};
+// Parameter table: one row (ParamInfo) per user-settable value of the stack. Shared by
+// the MAVLink parameter protocol of ftppc_sitl and checked against the PX4 module's
+// module.yaml.
 
 // All parameters of the stack (controller selection, gains, prescribed performance,
 // airframe model, surface limits, airspeed hold). Plain data; defaults = paper's values.
@@ -110,8 +101,8 @@ class ControlStack {
 public:
 	ControlStack();
 	// Takes effect next update. A new FTC_CTRL re-engages (reset()); a changed gain restarts
-	// only the controller it belongs to (the bounds' clock runs on); FTC_FLT_* changes
-	// nothing here (the SurfaceFaultStage reads them); an identical table changes nothing.
+	// only the controller it belongs to (the bounds' clock runs on); an identical table
+	// changes nothing.
 	void setParams(const StackParams &p);
 	const StackParams &params() const;
 	void reset();                           // re-engage: prescribed-bound clock to zero
@@ -143,42 +134,6 @@ private:
 	bool _engaged{false};
 	float _time_s{0.f};
 	uint32_t _restarts{0};
-};
-
-// Output stage fault injection, applied AFTER the controller (the controller never reads it).
-enum class SurfaceFault : uint8_t { Ok = 0, Off = 1, Stuck = 2, Wrong = 4 };  // MAVLink FAILURE_TYPE values
-struct SurfaceFaultState { SurfaceFault type; float effectiveness; float bias_rad; float stuck_rad; };
-// MAV_CMD_INJECT_FAILURE (param1 unit, param2 type, param3 instance), decoded once for both
-// shells: servo instance 1/2/3 = aileron/elevator/rudder, 0 = all three. Non-whole values are
-// refused rather than rounded.
-enum class FailureDecision : uint8_t {
-	NotOurs,      // not FAILURE_UNIT_SYSTEM_SERVO: the autopilot's other injectors (or nobody) answer
-	Accepted,     // apply `type` to the surfaces in `mask`
-	Denied,       // failure injection disabled (SYS_FAILURE_EN 0)
-	Unsupported,  // a servo, but a type or instance not implemented
-};
-struct FailureRequest {
-	SurfaceFault type{SurfaceFault::Ok};
-	uint8_t mask{0};  // bit i: surface i (0 aileron, 1 elevator, 2 rudder)
-};
-constexpr int kFailureUnitSystemServo = 102;  // MAVLink FAILURE_UNIT_SYSTEM_SERVO
-FailureDecision decodeServoFailure(float unit, float type, float instance, bool injection_enabled,
-				   FailureRequest &out);
-
-class SurfaceFaultStage {
-public:
-	// surface: 0 aileron, 1 elevator, 2 rudder (MAVLink servo instance minus 1)
-	void set(int surface, SurfaceFault type, float effectiveness, float bias_rad);
-	// u = rho u0 + b (Wrong), held value (Stuck), 0 (Off); then clipped to +-limit_rad
-	void apply(const Vec3f &commanded_rad, float limit_rad, Vec3f &applied_rad);
-	const SurfaceFaultState &state(int surface) const;
-	// Wrong takes its sizes from FaultParams (FTC_FLT_*); Stuck, Off and Ok take none.
-	void setFromParams(int surface, SurfaceFault type, const FaultParams &p);
-
-private:
-	SurfaceFaultState _state[3]{{SurfaceFault::Ok, 1.f, 0.f, 0.f}, {SurfaceFault::Ok, 1.f, 0.f, 0.f},
-				    {SurfaceFault::Ok, 1.f, 0.f, 0.f}};
-	Vec3f _last_applied;
 };
 
 }  // namespace ftppc

@@ -89,15 +89,13 @@ TEST(ControlStack, ResetRestartsTheBoundsClockAndSelectionChangeResets)
 	stack.setParams(p);
 	stack.update(cruise(), sp, 0.004f, out);
 	EXPECT_NEAR(stack.status().time_s, 0.004f, 1e-6f);
-	// Fault sizes and identical tables leave the running controller alone.
+	// Identical tables leave the running controller alone.
 	p.controller = static_cast<int32_t>(ControllerType::Pidftppc);
 	stack.setParams(p);
 	for (int k = 0; k < 100; k++) { stack.update(cruise(), Setpoint{0.05f, 0.0935f, 0.f, 25.f}, 0.004f, out); }
 	const Vec3f e_before = stack.status().e;
 	ASSERT_GT(e_before.norm(), 0.f);
 	StackParams same_p = stack.params();
-	same_p.fault.bias_deg.x = 3.f;
-	stack.setParams(same_p);
 	stack.setParams(same_p);
 	stack.update(cruise(), Setpoint{0.05f, 0.0935f, 0.f, 25.f}, 0.004f, out);
 	EXPECT_GT(stack.status().e.norm(), 1.f);  // not restarted (a restart gives e = 0)

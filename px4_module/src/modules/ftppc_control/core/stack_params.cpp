@@ -118,12 +118,6 @@ const Row kRows[] = {
 	FTC_PF("FTC_AF_CNDA", "Yawing moment per aileron Cn_da", airframe.cnda, -10.f, 10.f, "1/rad"),
 	FTC_PF("FTC_AF_CNDR", "Yawing moment per rudder Cn_dr", airframe.cndr, -10.f, 10.f, "1/rad"),
 
-	FTC_PF("FTC_FLT_A_EFF", "Injected WRONG fault: aileron effectiveness", fault.effectiveness.x, 0.f, 1.f, ""),
-	FTC_PF("FTC_FLT_A_BIAS", "Injected WRONG fault: aileron bias", fault.bias_deg.x, -45.f, 45.f, "deg"),
-	FTC_PF("FTC_FLT_E_EFF", "Injected WRONG fault: elevator effectiveness", fault.effectiveness.y, 0.f, 1.f, ""),
-	FTC_PF("FTC_FLT_E_BIAS", "Injected WRONG fault: elevator bias", fault.bias_deg.y, -45.f, 45.f, "deg"),
-	FTC_PF("FTC_FLT_R_EFF", "Injected WRONG fault: rudder effectiveness", fault.effectiveness.z, 0.f, 1.f, ""),
-	FTC_PF("FTC_FLT_R_BIAS", "Injected WRONG fault: rudder bias", fault.bias_deg.z, -45.f, 45.f, "deg"),
 };
 
 #undef FTC_PF

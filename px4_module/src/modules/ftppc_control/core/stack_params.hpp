@@ -74,12 +74,6 @@ struct AirspeedHoldParams {
 	float int_max{0.3f};
 };
 
-// Output-stage fault sizes used when FAILURE_TYPE_WRONG is injected (per surface).
-struct FaultParams {
-	Vec3f effectiveness{0.5f, 0.5f, 0.5f};   // aileron, elevator, rudder, 0..1
-	Vec3f bias_deg{2.f, 2.f, 2.f};
-};
-
 struct StackParams {
 	int32_t controller{0};                 // ControllerType value
 	float surface_limit_deg{25.f};
@@ -90,7 +84,6 @@ struct StackParams {
 	CascadeParams cascade;
 	AirspeedHoldParams speed;
 	AirframeParams airframe;
-	FaultParams fault;
 };
 
 }  // namespace ftppc

@@ -27,10 +27,10 @@ TEST(StackParams, TableNamesAreUniqueShortAndDescribed)
 	EXPECT_EQ(paramIndex("FTC_NOPE"), -1);
 	EXPECT_EQ(paramIndex(nullptr), -1);
 	for (const char *n : {"FTC_CTRL", "FTC_FF_EN", "FTC_K1", "FTC_K8_BE", "FTC_EPS0_AL", "FTC_SURF_LIM",
-			      "FTC_FLT_A_EFF", "FTC_FLT_A_BIAS", "FTC_FLT_E_EFF", "FTC_FLT_E_BIAS", "FTC_FLT_R_EFF",
-			      "FTC_FLT_R_BIAS", "FTC_BSC_K1", "FTC_CAS_P_P", "FTC_SPD_P", "FTC_AF_CLLDR"}) {
+			      "FTC_BSC_K1", "FTC_CAS_P_P", "FTC_SPD_P", "FTC_AF_CLLDR"}) {
 		EXPECT_GE(paramIndex(n), 0) << n;
 	}
+	EXPECT_EQ(paramIndex("FTC_FLT_A_EFF"), -1);   // the fault-injection part's, added by the shells
 	EXPECT_EQ(paramIndex("SYS_FAILURE_EN"), -1);  // PX4's, added by the shells
 }
 
@@ -42,8 +42,6 @@ TEST(StackParams, DefaultsArePaperValuesAndRoundTrip)
 	EXPECT_FLOAT_EQ(getParam(p, paramIndex("FTC_K7")), 0.4f);
 	EXPECT_FLOAT_EQ(getParam(p, paramIndex("FTC_EPS0_AL")), 4.58f);
 	EXPECT_FLOAT_EQ(getParam(p, paramIndex("FTC_EPSI_BE")), 0.29f);
-	EXPECT_FLOAT_EQ(getParam(p, paramIndex("FTC_FLT_R_EFF")), 0.5f);
-	EXPECT_FLOAT_EQ(getParam(p, paramIndex("FTC_FLT_R_BIAS")), 2.f);
 	EXPECT_FLOAT_EQ(getParam(p, paramIndex("FTC_BSC_SOFT_K")), 5.f);
 	for (size_t i = 0; i < paramCount(); i++) {
 		EXPECT_FLOAT_EQ(getParam(p, i), paramInfo(i).default_value) << paramInfo(i).name;

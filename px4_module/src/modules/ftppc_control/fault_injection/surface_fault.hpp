@@ -1,0 +1,16 @@
+// The control-surface failure types, numbered as MAVLink's FAILURE_TYPE (and PX4's
+// failure_injection topic), so a decoded command and an applied fault share one value.
+#pragma once
+
+#include <cstdint>
+
+namespace ftppc {
+
+enum class SurfaceFault : uint8_t { Ok = 0, Off = 1, Stuck = 2, Wrong = 4 };
+
+// Surfaces by index: 0 aileron, 1 elevator, 2 rudder (MAVLink servo instance minus 1).
+constexpr int kSurfaceCount = 3;
+
+const char *surfaceFaultName(SurfaceFault type);  // "ok", "off", "stuck", "wrong"
+
+}  // namespace ftppc

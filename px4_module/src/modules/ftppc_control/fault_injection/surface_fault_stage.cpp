@@ -1,0 +1,69 @@
+#include "surface_fault_stage.hpp"
+
+#include <cmath>
+
+namespace ftppc {
+
+const char *surfaceFaultName(SurfaceFault type)
+{
+	switch (type) {
+	case SurfaceFault::Ok: return "ok";
+	case SurfaceFault::Off: return "off";
+	case SurfaceFault::Stuck: return "stuck";
+	case SurfaceFault::Wrong: return "wrong";
+	}
+	return "?";
+}
+
+void SurfaceFaultStage::set(int surface, SurfaceFault type, float effectiveness, float bias_rad)
+{
+	if (surface < 0 || surface >= kSurfaceCount) { return; }
+	SurfaceFaultState &st = _state[surface];
+	st.type = type;
+	st.effectiveness = std::isfinite(effectiveness) ? clampf(effectiveness, 0.f, 1.f) : 1.f;
+	st.bias_rad = std::isfinite(bias_rad) ? bias_rad : 0.f;
+	// Stuck holds what the surface was doing when the fault arrived.
+	st.stuck_rad = _last_applied(surface);
+}
+
+void SurfaceFaultStage::setFromParams(int surface, SurfaceFault type, const FaultParams &p)
+{
+	if (surface < 0 || surface >= kSurfaceCount) { return; }
+	if (type == SurfaceFault::Wrong) {
+		set(surface, type, p.effectiveness(surface), p.bias_deg(surface) * kDegToRad);
+	} else {
+		set(surface, type, 1.f, 0.f);
+	}
+}
+
+void SurfaceFaultStage::inject(const FailureRequest &request, const FaultParams &p)
+{
+	for (int s = 0; s < kSurfaceCount; s++) {
+		if (request.mask & (1u << s)) {
+			setFromParams(s, request.type, p);
+		}
+	}
+}
+
+void SurfaceFaultStage::apply(const Vec3f &commanded_rad, float limit_rad, Vec3f &applied_rad)
+{
+	for (int i = 0; i < kSurfaceCount; i++) {
+		const SurfaceFaultState &st = _state[i];
+		float u = std::isfinite(commanded_rad(i)) ? commanded_rad(i) : 0.f;
+		switch (st.type) {
+		case SurfaceFault::Wrong: u = st.effectiveness * u + st.bias_rad; break;
+		case SurfaceFault::Stuck: u = st.stuck_rad; break;
+		case SurfaceFault::Off: u = 0.f; break;
+		case SurfaceFault::Ok: break;
+		}
+		applied_rad(i) = clampf(u, -limit_rad, limit_rad);
+	}
+	_last_applied = applied_rad;
+}
+
+const SurfaceFaultState &SurfaceFaultStage::state(int surface) const
+{
+	return _state[surface < 0 ? 0 : (surface >= kSurfaceCount ? kSurfaceCount - 1 : surface)];
+}
+
+}  // namespace ftppc

@@ -1,0 +1,54 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "surface_fault_stage.hpp"
+
+using namespace ftppc;
+
+TEST(SurfaceFaultStage, WrongStuckOffOkThenClip)
+{
+	SurfaceFaultStage st;
+	const float lim = 25.f * kDegToRad;
+	Vec3f applied;
+	st.apply(Vec3f{0.1f, -0.2f, 0.05f}, lim, applied);
+	EXPECT_FLOAT_EQ(applied.y, -0.2f);
+	st.setFromParams(1, SurfaceFault::Wrong, FaultParams{});  // 0.5, 2 deg
+	st.set(2, SurfaceFault::Stuck, 1.f, 0.f);
+	st.set(0, SurfaceFault::Off, 1.f, 0.f);
+	st.apply(Vec3f{0.3f, -0.2f, -0.3f}, lim, applied);
+	EXPECT_FLOAT_EQ(applied.x, 0.f);
+	EXPECT_NEAR(applied.y, 0.5f * -0.2f + 2.f * kDegToRad, 1e-6f);
+	EXPECT_FLOAT_EQ(applied.z, 0.05f);  // held where it was when the fault arrived
+	EXPECT_EQ(st.state(1).type, SurfaceFault::Wrong);
+	EXPECT_FLOAT_EQ(st.state(1).effectiveness, 0.5f);
+	st.set(1, SurfaceFault::Wrong, 1.f, 30.f * kDegToRad);
+	st.apply(Vec3f{0.3f, 0.2f, NAN}, lim, applied);
+	EXPECT_FLOAT_EQ(applied.y, lim);  // clipped after the fault
+	EXPECT_TRUE(applied.isFinite());
+	st.set(1, SurfaceFault::Ok, 1.f, 0.f);
+	st.set(7, SurfaceFault::Off, 1.f, 0.f);  // no such surface: ignored
+	st.apply(Vec3f{0.3f, 0.2f, 0.f}, lim, applied);
+	EXPECT_FLOAT_EQ(applied.y, 0.2f);
+}
+
+TEST(SurfaceFaultStage, InjectAppliesTheRequestToItsMask)
+{
+	SurfaceFaultStage st;
+	FaultParams sizes;
+	sizes.effectiveness = {0.7f, 0.3f, 0.6f};
+	sizes.bias_deg = {1.f, -2.f, 3.f};
+	st.inject(FailureRequest{SurfaceFault::Wrong, 0x2u}, sizes);
+	EXPECT_EQ(st.state(0).type, SurfaceFault::Ok);
+	EXPECT_EQ(st.state(1).type, SurfaceFault::Wrong);
+	EXPECT_EQ(st.state(2).type, SurfaceFault::Ok);
+	EXPECT_FLOAT_EQ(st.state(1).effectiveness, 0.3f);
+	EXPECT_NEAR(st.state(1).bias_rad, -2.f * kDegToRad, 1e-7f);
+	st.inject(FailureRequest{SurfaceFault::Off, 0x7u}, sizes);
+	for (int s = 0; s < kSurfaceCount; s++) {
+		EXPECT_EQ(st.state(s).type, SurfaceFault::Off);
+		EXPECT_FLOAT_EQ(st.state(s).effectiveness, 1.f);  // sizes belong to Wrong only
+	}
+	EXPECT_STREQ(surfaceFaultName(st.state(0).type), "off");
+	EXPECT_STREQ(surfaceFaultName(SurfaceFault::Wrong), "wrong");
+}
