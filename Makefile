@@ -61,7 +61,7 @@ docs: run
 
 # The trimmed airframe flown open loop for 60 s (the plant on its own).
 open-loop: $(STAMP)
-	$(PY) -m ftc_hil.main_job --out $(OUT)/open_loop
+	$(PY) -m ftc_hil.plant.open_loop --out $(OUT)/open_loop
 
 bench: cpp
 	$(PY) -m ftc_hil.bench --build $(CPPDIR)

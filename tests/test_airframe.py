@@ -11,8 +11,9 @@ from dataclasses import fields
 
 import pytest
 
-from ftc_hil.airframe import AEROSONDE
-from ftc_hil.jsbsim_plant import FT_M, JsbsimPlant, PlantConfig, PlantError, SLUG_KG
+from ftc_hil.plant.airframe import AEROSONDE
+from ftc_hil.plant.jsbsim_plant import JsbsimPlant, PlantConfig, PlantError
+from ftc_hil.plant.units import FT_M, SLUG_KG
 
 # printed in docs/airframe.md (6 decimals)
 DOC_INERTIA_TERMS = {"gamma": 1.435623, "c1": -0.774655, "c2": 0.121472, "c3": 1.225252, "c4": 0.083866,
@@ -71,7 +72,7 @@ def test_sign_conventions(fdm) -> None:
 
 
 def test_loads_silently_and_writes_nothing_into_the_cwd(tmp_path) -> None:
-    code = ("from ftc_hil.jsbsim_plant import *\n"
+    code = ("from ftc_hil.plant.jsbsim_plant import *\n"
             "p = JsbsimPlant(PlantConfig()); p.start(InitialCondition()); p.step(1000)\n")
     proc = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=60,
                           env={**os.environ, "PYTHONDONTWRITEBYTECODE": "1"})

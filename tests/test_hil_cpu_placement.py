@@ -8,7 +8,7 @@ import time
 
 import pytest
 
-from ftc_hil.cpu_placement import SLOW_STEP_US, CpuPlacement, idlest_cpu
+from ftc_hil.autopilot.cpu_placement import SLOW_STEP_US, CpuPlacement, idlest_cpu
 from test_hil_support import cpu_ticks as _cpu_ticks
 
 ALLOWED = os.sched_getaffinity(0)

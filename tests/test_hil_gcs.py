@@ -6,9 +6,9 @@ from pathlib import Path
 
 import pytest
 
-from ftc_hil.autopilot_process import AutopilotProcess, find_binary, free_udp_port
-from ftc_hil.gcs import Gcs, GcsConfig, GcsError, UnknownParamError
-from ftc_hil.scenario import Fault
+from ftc_hil.autopilot.process import AutopilotProcess, find_binary, free_udp_port
+from ftc_hil.link.gcs import Gcs, GcsConfig, GcsError, UnknownParamError
+from ftc_hil.scenario.spec import Fault
 from test_hil_support import build_dir
 
 

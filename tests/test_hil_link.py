@@ -9,8 +9,8 @@ import pytest
 
 os.environ.setdefault("MAVLINK20", "1")
 
-from ftc_hil import mavlink_dialect  # noqa: E402
-from ftc_hil.sim_link import (Decoder, Encoder, LinkError, SerialTransport, SimLink, Specs,  # noqa: E402
+from ftc_hil.link import mavlink_dialect  # noqa: E402
+from ftc_hil.link.sim_link import (Decoder, Encoder, LinkError, SerialTransport, SimLink, Specs,  # noqa: E402
                               TcpServerTransport)
 
 
@@ -145,9 +145,9 @@ def test_plant_gone_non_finite_ends_the_flight_as_diverged(dialect) -> None:
     """An autopilot that sends NaN: JSBSim goes non-finite, and the flight ends judged as
     diverged (not with an exception out of the loop)."""
     from ftc_hil import paths
-    from ftc_hil.lockstep import Silence, StepFrames, fly
-    from ftc_hil.runner import _start_plant
-    from ftc_hil.scenario import load, reference_commands
+    from ftc_hil.run.lockstep import Silence, StepFrames, fly
+    from ftc_hil.run.runner import _start_plant
+    from ftc_hil.scenario.spec import load, reference_commands
 
     scenario = load(paths.SCENARIO_DIR / "paper.toml", ("scenario.duration_s=1", "fault=[]"))
     plant, trim = _start_plant(scenario)

@@ -8,7 +8,7 @@ import time
 from pathlib import Path
 
 from ftc_hil import paths
-from ftc_hil.autopilot_process import free_udp_port
+from ftc_hil.autopilot.process import free_udp_port
 from test_hil_support import FTC_HIL, alive, build_dir, children, command_line, cpu_ticks, ftc_hil
 
 PAPER = str(paths.SCENARIO_DIR / "paper.toml")

@@ -13,7 +13,7 @@ import threading
 from pathlib import Path
 
 from ftc_hil import paths
-from ftc_hil.autopilot_process import find_binary, free_udp_port
+from ftc_hil.autopilot.process import find_binary, free_udp_port
 from test_hil_support import build_dir, ftc_hil
 
 

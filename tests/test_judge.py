@@ -8,10 +8,11 @@ import xml.etree.ElementTree as ET
 import numpy as np
 import pytest
 
-from ftc_hil import junit, paths
-from ftc_hil.judge import bound_ratio, evaluate, prescribed_bounds, summary
-from ftc_hil.run_log import PLANT_COLUMNS
-from ftc_hil.scenario import load
+from ftc_hil import paths
+from ftc_hil.report import junit
+from ftc_hil.judge.verdict import bound_ratio, evaluate, prescribed_bounds, summary
+from ftc_hil.run.run_log import PLANT_COLUMNS
+from ftc_hil.scenario.spec import load
 
 PAPER = paths.SCENARIO_DIR / "paper.toml"
 

@@ -6,7 +6,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from ftc_hil import log_csv
+from ftc_hil.run import log_csv
 
 
 def test_header_then_one_row_per_step_in_fixed_formats(tmp_path: Path) -> None:

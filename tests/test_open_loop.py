@@ -15,8 +15,8 @@ import math
 import numpy as np
 import pytest
 
-from ftc_hil.airframe import AEROSONDE
-from ftc_hil.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig
+from ftc_hil.plant.airframe import AEROSONDE
+from ftc_hil.plant.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig
 
 
 def _fly(ic: InitialCondition, seconds: float) -> tuple[object, np.ndarray]:
@@ -61,13 +61,13 @@ def test_bank_disturbance_decays_slowly() -> None:
     assert np.abs(log[:, 1] - 25.0).max() < 0.2  # no divergence in speed either
 
 
-def test_main_job_writes_log_and_figure(tmp_path) -> None:
+def test_open_loop_writes_log_and_figure(tmp_path) -> None:
     import csv
     import subprocess
     import sys
 
     out = tmp_path / "run"
-    proc = subprocess.run([sys.executable, "-m", "ftc_hil.main_job", "--out", str(out), "--duration-s", "2"],
+    proc = subprocess.run([sys.executable, "-m", "ftc_hil.plant.open_loop", "--out", str(out), "--duration-s", "2"],
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stderr
     assert "open_loop_max_airspeed_dev" in proc.stdout
@@ -81,12 +81,12 @@ def test_main_job_writes_log_and_figure(tmp_path) -> None:
     assert sorted(p.name for p in out.iterdir()) == ["log.csv", "open_loop.png"]  # no temp left
 
 
-def test_main_job_bad_input_exits_2_and_writes_nothing(tmp_path) -> None:
+def test_open_loop_bad_input_exits_2_and_writes_nothing(tmp_path) -> None:
     import subprocess
     import sys
 
     out = tmp_path / "never"
-    proc = subprocess.run([sys.executable, "-m", "ftc_hil.main_job", "--out", str(out), "--duration-s", "nan"],
+    proc = subprocess.run([sys.executable, "-m", "ftc_hil.plant.open_loop", "--out", str(out), "--duration-s", "nan"],
                           capture_output=True, text=True, timeout=60)
     assert proc.returncode == 2
     assert "--duration-s" in proc.stderr and len(proc.stderr.strip().splitlines()) == 1

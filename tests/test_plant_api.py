@@ -7,9 +7,9 @@ import math
 import numpy as np
 import pytest
 
-from ftc_hil.airframe import AEROSONDE
-from ftc_hil.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig, PlantError
-from ftc_hil.wind_axes import quat_to_dcm_nb, wind_axes_angles
+from ftc_hil.plant.airframe import AEROSONDE
+from ftc_hil.plant.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig, PlantError
+from ftc_hil.plant.wind_axes import quat_to_dcm_nb, wind_axes_angles
 
 
 def _manoeuvre(plant: JsbsimPlant, seconds: float) -> list:

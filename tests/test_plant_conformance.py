@@ -1,7 +1,7 @@
 """Conformance: the JSBSim airframe equals the paper's eq. 5 with docs/airframe.md's numbers,
 and its body-rate derivatives equal f2 + g2 u (eqs. 7, 9, 11), over 1200 random states.
 
-States (ftc_hil.bench_plant.random_states): V 15..35 m/s, alpha -6..14 deg, beta -12..12 deg,
+States (ftc_hil.bench.plant.random_states): V 15..35 m/s, alpha -6..14 deg, beta -12..12 deg,
 p +-2 rad/s, q, r +-1 rad/s, altitude 0..3000 m (JSBSim's density is the input rho), any
 attitude (pitch within +-70 deg), surfaces anywhere in +-25 deg, throttle 0..1. JSBSim is put
 at each state with run_ic (no time passes) and its forces/f*-aero-lbs, moments/*-aero-lbsft,
@@ -26,9 +26,9 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from ftc_hil import plant_model
-from ftc_hil.airframe import AEROSONDE
-from ftc_hil.bench_plant import CONFORMANCE_SAMPLES, conformance_errors, conformance_samples
+from ftc_hil.plant import plant_model
+from ftc_hil.plant.airframe import AEROSONDE
+from ftc_hil.bench.plant import CONFORMANCE_SAMPLES, conformance_errors, conformance_samples
 
 LIM = AEROSONDE.surface_limit_rad
 
@@ -100,8 +100,8 @@ def _eq1_error_along_a_flight(rotational_integrator: int | None) -> tuple[float,
     """(max |x1' - (f1 + g1 x2)|, max |x1'|) in rad/s along a manoeuvring JSBSim flight: x1'
     by central differences of the reconstructed (mu, alpha, beta), chi' and gamma' from the
     measured kinematics."""
-    from ftc_hil.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig
-    from ftc_hil.wind_axes import wind_axes_angles
+    from ftc_hil.plant.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig
+    from ftc_hil.plant.wind_axes import wind_axes_angles
     plant = JsbsimPlant(PlantConfig())
     if rotational_integrator is not None:
         plant.fdm["simulation/integrator/rate/rotational"] = rotational_integrator

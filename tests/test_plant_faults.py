@@ -6,9 +6,9 @@ import math
 
 import pytest
 
-from ftc_hil import plant_model
-from ftc_hil.airframe import AEROSONDE
-from ftc_hil.jsbsim_plant import SURFACES, InitialCondition, JsbsimPlant, PlantConfig
+from ftc_hil.plant import plant_model
+from ftc_hil.plant.airframe import AEROSONDE
+from ftc_hil.plant.jsbsim_plant import SURFACES, InitialCondition, JsbsimPlant, PlantConfig
 
 LIM = math.radians(25.0)
 

@@ -1,4 +1,4 @@
-"""ftppc_control flying inside real PX4 SITL, with the JSBSim plant and ftc_hil.sensors as its simulator.
+"""ftppc_control flying inside real PX4 SITL, with the JSBSim plant and ftc_hil.plant.sensors as its simulator.
 
 Needs a PX4 build that contains the module (px4_module/README.md, "Building it in a real PX4
 tree"); CI has none, so the test is skipped unless FTPPC_PX4_BUILD names that build directory:
@@ -6,7 +6,7 @@ tree"); CI has none, so the test is skipped unless FTPPC_PX4_BUILD names that bu
     FTPPC_PX4_BUILD=$PX4_TREE/build/px4_sitl_default .venv/bin/python -m pytest -q tests/test_px4_sitl.py
 
 The rudder fault goes the way a scenario's faults go: the harness's MAVSDK ground station
-(ftc_hil.gcs.Gcs) over PX4's MAVLink onboard link sets FTC_FLT_R_* and sends
+(ftc_hil.link.gcs.Gcs) over PX4's MAVLink onboard link sets FTC_FLT_R_* and sends
 MAV_CMD_INJECT_FAILURE, and waits for ftppc_control's COMMAND_ACK.
 
 PX4 boots "landed" while the harness's aircraft is already flying, so the plant is held on its
@@ -32,12 +32,12 @@ import pytest
 
 os.environ.setdefault("MAVLINK20", "1")
 
-from ftc_hil import sensors  # noqa: E402
-from ftc_hil.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig  # noqa: E402
-from ftc_hil.mavlink_dialect import load as load_dialect  # noqa: E402
-from ftc_hil.gcs import Gcs, GcsConfig  # noqa: E402
-from ftc_hil.scenario import Fault  # noqa: E402
-from ftc_hil.sim_link import Decoder, Encoder, LinkError, Specs, TcpServerTransport  # noqa: E402
+from ftc_hil.plant import sensors  # noqa: E402
+from ftc_hil.plant.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig  # noqa: E402
+from ftc_hil.link.mavlink_dialect import load as load_dialect  # noqa: E402
+from ftc_hil.link.gcs import Gcs, GcsConfig  # noqa: E402
+from ftc_hil.scenario.spec import Fault  # noqa: E402
+from ftc_hil.link.sim_link import Decoder, Encoder, LinkError, Specs, TcpServerTransport  # noqa: E402
 
 PX4_BUILD = os.environ.get("FTPPC_PX4_BUILD", "")
 INSTANCE = 7  # PX4 SITL instance: simulator TCP port 4560 + 7, MAVLink ports offset by 7

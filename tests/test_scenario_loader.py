@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from ftc_hil import paths
-from ftc_hil.scenario import ScenarioError, load, performance_params, reference_commands
+from ftc_hil.scenario.spec import ScenarioError, load, performance_params, reference_commands
 
 PAPER = paths.SCENARIO_DIR / "paper.toml"
 MINIMAL = '[scenario]\nname = "t"\ndescription = "d"\nduration_s = 10.0\n'

@@ -1,4 +1,4 @@
-"""Physical consistency of the simulator messages PX4 reads (ftc_hil.sensors) against JSBSim states."""
+"""Physical consistency of the simulator messages PX4 reads (ftc_hil.plant.sensors) against JSBSim states."""
 from __future__ import annotations
 
 import math
@@ -10,8 +10,8 @@ os.environ.setdefault("MAVLINK20", "1")
 
 from pymavlink.dialects.v20 import common as mavlink  # noqa: E402
 
-from ftc_hil import sensors  # noqa: E402
-from ftc_hil.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig  # noqa: E402
+from ftc_hil.plant import sensors  # noqa: E402
+from ftc_hil.plant.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig  # noqa: E402
 
 G = sensors.G0_MPS2
 EARTH_RADIUS_GEOPOTENTIAL_M = 6356766.0  # ISA's radius for geopotential altitude

@@ -15,8 +15,8 @@ from mavsdk import ComponentType, Configuration, Mavsdk  # noqa: E402
 from mavsdk.plugins.failure import Failure, FailureError, FailureResult, FailureType, FailureUnit  # noqa: E402
 from mavsdk.plugins.param import Param, ParamError  # noqa: E402
 
-from ftc_hil import mavlink_dialect  # noqa: E402
-from ftc_hil.gcs import GcsConfig  # noqa: E402
+from ftc_hil.link import mavlink_dialect  # noqa: E402
+from ftc_hil.link.gcs import GcsConfig  # noqa: E402
 from test_sitl_support import pick_ports, sitl_binary, start_sitl, stop  # noqa: E402
 
 DISCOVERY_TIMEOUT_S = GcsConfig.connect_timeout_s  # what the harness allows (5 s failed once on a loaded machine)

@@ -13,7 +13,7 @@ from mavsdk import ComponentType, Configuration, Mavsdk
 from mavsdk.plugins.failure import Failure, FailureType, FailureUnit
 from mavsdk.plugins.param import Param
 
-from ftc_hil.scenario import CONTROLLERS as SCENARIO_CONTROLLERS
+from ftc_hil.scenario.spec import CONTROLLERS as SCENARIO_CONTROLLERS
 from test_sitl_support import (
     FlightState,
     SimServer,

@@ -19,9 +19,9 @@ from types import ModuleType
 
 import pytest
 
-from ftc_hil import mavlink_dialect
-from ftc_hil.airframe import STANDARD_GRAVITY_MPS2
-from ftc_hil.autopilot_process import _die_with_parent
+from ftc_hil.link import mavlink_dialect
+from ftc_hil.plant.airframe import STANDARD_GRAVITY_MPS2
+from ftc_hil.autopilot.process import _die_with_parent
 from test_hil_support import build_dir
 
 GRAVITY_MPS2 = STANDARD_GRAVITY_MPS2

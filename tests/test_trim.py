@@ -6,10 +6,10 @@ import math
 
 import pytest
 
-from ftc_hil import trim
-from ftc_hil.airframe import AEROSONDE, RHO_BOOK_KGPM3
-from ftc_hil.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig
-from ftc_hil.wind_axes import wind_axes_angles
+from ftc_hil.plant import trim
+from ftc_hil.plant.airframe import AEROSONDE, RHO_BOOK_KGPM3
+from ftc_hil.plant.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig
+from ftc_hil.plant.wind_axes import wind_axes_angles
 
 
 def test_eq5_trim_at_book_density_matches_the_documented_numbers() -> None:

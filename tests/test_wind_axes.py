@@ -1,4 +1,4 @@
-"""Wind-axes reconstruction (ftc_hil.wind_axes) against JSBSim's own angles.
+"""Wind-axes reconstruction (ftc_hil.plant.wind_axes) against JSBSim's own angles.
 
 JSBSim's aero/alpha-rad and aero/beta-rad are air-relative (they see the wind);
 flight-path/gamma-rad is ground-relative. Random attitudes, velocities and winds.
@@ -13,9 +13,10 @@ import warnings
 import numpy as np
 import pytest
 
-from ftc_hil.jsbsim_plant import FT_M, JsbsimPlant, PlantConfig
-from ftc_hil.trim import FlightCondition, set_flight_condition
-from ftc_hil.wind_axes import body_euler_from_wind_axes, euler_to_quat, quat_to_dcm_nb, wind_axes_angles
+from ftc_hil.plant.jsbsim_plant import JsbsimPlant, PlantConfig
+from ftc_hil.plant.trim import FlightCondition, set_flight_condition
+from ftc_hil.plant.units import FT_M
+from ftc_hil.plant.wind_axes import body_euler_from_wind_axes, euler_to_quat, quat_to_dcm_nb, wind_axes_angles
 
 N = 400
 

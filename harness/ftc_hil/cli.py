@@ -18,8 +18,8 @@ from typing import NoReturn
 os.environ.setdefault("MAVLINK20", "1")
 
 from ftc_hil import paths  # noqa: E402
-from ftc_hil.scenario import AXES, CONTROLLERS, Scenario, ScenarioError, load  # noqa: E402
-from ftc_hil.sim_link import BAUD_RATES  # noqa: E402
+from ftc_hil.scenario.spec import AXES, CONTROLLERS, Scenario, ScenarioError, load  # noqa: E402
+from ftc_hil.link.sim_link import BAUD_RATES  # noqa: E402
 
 EXIT_PASSED, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_NOT_RUN = 0, 1, 2, 3
 
@@ -82,7 +82,7 @@ def _load(args: argparse.Namespace, controller: str | None, path: Path | None = 
 
 
 def _options(args: argparse.Namespace, out_dir: Path, progress: bool) -> "object":
-    from ftc_hil.runner import RunOptions
+    from ftc_hil.run.runner import RunOptions
 
     spawn = not args.no_spawn
     return RunOptions(out_dir=out_dir, build_dir=args.build, spawn=spawn,
@@ -100,7 +100,7 @@ def _check_out_dir(out_dir: Path) -> None:
 
 def _print_result(summary: dict) -> None:
     """One line on stdout: verdict, worst bound ratio per axis, failed criteria, speed."""
-    from ftc_hil.compare import fmt_value as _fmt
+    from ftc_hil.report.compare import fmt_value as _fmt
 
     ratios = ", ".join(f"{a} {_fmt(summary[a]['max_bound_ratio'])}" for a in AXES)
     failed = [c["name"] for c in summary["criteria"] if not c["passed"]]
@@ -111,7 +111,7 @@ def _print_result(summary: dict) -> None:
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
-    from ftc_hil.runner import run
+    from ftc_hil.run.runner import run
 
     scenario = _load(args, args.controller)
     out_dir = args.out or (Path("out") / scenario.run.name / scenario.run.controller)
@@ -133,8 +133,8 @@ def _controller_names(text: str) -> list[str]:
 
 def _compare_runs(args: argparse.Namespace, scenarios: list[Scenario], out_dir: Path) -> list[dict]:
     """Each controller's run into out_dir/<controller>/, then the overlaid figures and tables."""
-    from ftc_hil import compare
-    from ftc_hil.runner import run
+    from ftc_hil.report import compare
+    from ftc_hil.run.runner import run
 
     summaries, runs = [], []
     for sc in scenarios:
@@ -147,7 +147,7 @@ def _compare_runs(args: argparse.Namespace, scenarios: list[Scenario], out_dir: 
 
 
 def _cmd_compare(args: argparse.Namespace) -> int:
-    from ftc_hil import compare
+    from ftc_hil.report import compare
 
     names = _controller_names(args.controllers)
     scenarios = [_load(args, c) for c in names]   # every one validated before anything runs
@@ -164,7 +164,7 @@ def _terminate(signum: int, _frame: object) -> NoReturn:
 
 
 def _cmd_matrix(args: argparse.Namespace) -> int:
-    from ftc_hil import compare
+    from ftc_hil.report import compare
 
     names = _controller_names(args.controllers)
     files = [args.scenario, *args.more_scenarios]
@@ -185,7 +185,7 @@ def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     signal.signal(signal.SIGTERM, _terminate)
     try:
-        from ftc_hil.runner import RunNotPossible
+        from ftc_hil.run.runner import RunNotPossible
         try:
             commands = {"run": _cmd_run, "compare": _cmd_compare, "matrix": _cmd_matrix}
             return commands[args.command](args)

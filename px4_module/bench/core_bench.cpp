@@ -11,7 +11,7 @@
 // recovery path runs for most of the flight (the dearer step). Then a fresh stack of
 // CONTROLLER runs update() over the first STEPS samples. Under callgrind, the
 // difference between two STEPS values divided by their difference is the cost of one
-// update (ftc_hil.bench_core does that). With --time it also prints the best of
+// update (ftc_hil.bench.core does that). With --time it also prints the best of
 // REPEATS wall-clock passes over the whole recording, in ns per update. --nodes sets the
 // RBF network size of the benched stack (FTC_NN_NODES; the recording is unchanged).
 #include <chrono>

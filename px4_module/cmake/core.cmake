@@ -23,7 +23,7 @@ target_link_libraries(ftppc_core_tests PRIVATE ftppc_core ftppc_fault_injection 
 target_compile_options(ftppc_core_tests PRIVATE -Wall -Wextra -Wshadow -Werror)
 gtest_discover_tests(ftppc_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
-# Bench: runs ControlStack::update over a recorded-like sequence (ftc_hil.bench_core).
+# Bench: runs ControlStack::update over a recorded-like sequence (ftc_hil.bench.core).
 set(FTPPC_BENCH_SOURCE ${CMAKE_CURRENT_LIST_DIR}/../bench/core_bench.cpp)
 if(EXISTS ${FTPPC_BENCH_SOURCE})
   add_executable(ftppc_core_bench ${FTPPC_BENCH_SOURCE})

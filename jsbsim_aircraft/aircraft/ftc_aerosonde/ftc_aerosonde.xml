@@ -3,7 +3,7 @@
   ftc_aerosonde: the PIDFTPPC paper's model form (its eq. 5 linear-coefficient aerodynamics)
   with the public Aerosonde numbers of Beard & McLain, "Small Unmanned Aircraft" (1st ed.).
   It is NOT the paper's own aircraft (the paper's reference [35] could not be found).
-  Numbers: docs/airframe.md, mirrored in harness/ftc_hil/airframe.py;
+  Numbers: docs/airframe.md, mirrored in harness/ftc_hil/plant/airframe.py;
   tests/test_plant_conformance.py checks this file against those numbers.
 
   All reference points (CG, AERORP, EYEPOINT, VRP) coincide, so aerodynamic moments are

@@ -20,12 +20,11 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ftc_hil import plant_model
-from ftc_hil.airframe import AirframeParams, STANDARD_GRAVITY_MPS2
-from ftc_hil.wind_axes import body_euler_from_wind_axes, rot_x, rot_y, rot_z
+from ftc_hil.plant import plant_model
+from ftc_hil.plant.airframe import AirframeParams, STANDARD_GRAVITY_MPS2
+from ftc_hil.plant.units import FT_M, SLUGFT3_KGPM3
+from ftc_hil.plant.wind_axes import body_euler_from_wind_axes, rot_x, rot_y, rot_z
 
-FT_M = 0.3048
-SLUGFT3_KGPM3 = 515.378818
 _NEWTON_MAX_ITER = 20
 
 
@@ -226,46 +225,3 @@ def _jsbsim_trimmer(fdm, ap: AirframeParams) -> tuple[float, float, float] | Non
     elevator_norm = fdm["fcs/elevator-cmd-norm"] + fdm["fcs/pitch-trim-cmd-norm"]
     fdm["fcs/pitch-trim-cmd-norm"] = 0.0
     return (fdm["aero/alpha-rad"], elevator_norm * ap.surface_limit_rad, fdm["fcs/throttle-cmd-norm"])
-
-
-def main(argv: list[str] | None = None) -> int:
-    """`python -m ftc_hil.trim [--airspeed-mps 25] [--altitude-m 300] [--gamma-deg 0]`: print both
-    trims as NAME VALUE UNIT (eq. 5 at the book's density, JSBSim at its atmosphere)."""
-    import argparse
-    import sys
-
-    from ftc_hil.airframe import AEROSONDE, RHO_BOOK_KGPM3
-    from ftc_hil.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig
-    from ftc_hil.trim import TrimError, trim_eq5  # as `python -m`, this file is __main__, not ftc_hil.trim
-
-    parser = argparse.ArgumentParser(prog="ftc_hil.trim", description="trim the airframe")
-    parser.add_argument("--airspeed-mps", type=float, default=25.0)
-    parser.add_argument("--altitude-m", type=float, default=300.0)
-    parser.add_argument("--gamma-deg", type=float, default=0.0)
-    args = parser.parse_args(argv)
-    gamma = math.radians(args.gamma_deg)
-    try:
-        book = trim_eq5(AEROSONDE, args.airspeed_mps, gamma, RHO_BOOK_KGPM3)
-        plant = JsbsimPlant(PlantConfig())
-        jsb = plant.start(InitialCondition(airspeed_mps=args.airspeed_mps, altitude_m=args.altitude_m, gamma_rad=gamma))
-    except TrimError as e:
-        print(f"ftc_hil.trim: {e}", file=sys.stderr)
-        return 3
-    for tag, r in (("eq5_book_rho", book), ("jsbsim", jsb)):
-        print(f"trim_{tag}_density {r.density_kgpm3:.6g} kg/m^3")
-        print(f"trim_{tag}_alpha {math.degrees(r.alpha_rad):.6g} deg")
-        print(f"trim_{tag}_elevator {math.degrees(r.elevator_rad):.6g} deg")
-        print(f"trim_{tag}_throttle {r.throttle:.6g} 1")
-        print(f"trim_{tag}_aileron {math.degrees(r.aileron_rad):.3g} deg")
-        print(f"trim_{tag}_rudder {math.degrees(r.rudder_rad):.3g} deg")
-    if jsb.jsbsim_trimmer is not None:  # JSBSim's own trimmer, before the Newton polish
-        alpha, elevator, throttle = jsb.jsbsim_trimmer
-        print(f"trim_jsbsim_trimmer_alpha {math.degrees(alpha):.6g} deg")
-        print(f"trim_jsbsim_trimmer_elevator {math.degrees(elevator):.6g} deg")
-        print(f"trim_jsbsim_trimmer_throttle {throttle:.6g} 1")
-    print(f"trim_jsbsim_method {jsb.method}")
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

@@ -14,8 +14,8 @@ import time
 from dataclasses import dataclass
 from typing import Any, Callable
 
-from ftc_hil.run_log import plant_row
-from ftc_hil.scenario import Scenario
+from ftc_hil.run.run_log import plant_row
+from ftc_hil.scenario.spec import Scenario
 
 MAV_SYS_ID, MAV_COMP_ID = 1, 51           # the simulator's own ids on the sim link (not the autopilot's)
 WINDOW_STEPS = 512                        # steps per speed check (2 s simulated at 250 Hz)
@@ -30,8 +30,8 @@ class StepFrames:
     """Packs one step's frames from a plant state, pre-resolved (no per-step lookups or numpy)."""
 
     def __init__(self, dialect: Any, scenario: Scenario) -> None:
-        from ftc_hil import sensors
-        from ftc_hil.sim_link import Encoder, Specs
+        from ftc_hil.plant import sensors
+        from ftc_hil.link.sim_link import Encoder, Specs
 
         self.specs = Specs.from_dialect(dialect)
         self.enc = Encoder(MAV_SYS_ID, MAV_COMP_ID)
@@ -111,7 +111,7 @@ class Silence:
 def lenient_exchange(link: Any, outgoing: bytes, time_usec: int,
                       silence: Silence) -> tuple[bytes | None, bytes | None]:
     """External autopilots (PX4) may skip an answer: the previous controls stay, the plant goes on."""
-    from ftc_hil.sim_link import LinkError
+    from ftc_hil.link.sim_link import LinkError
 
     status, actuators = link.offer(outgoing, time_usec, silence.ANSWER_WAIT_S)
     if actuators is not None:
@@ -133,9 +133,9 @@ def fly(scenario: Scenario, plant: Any, link: Any, inject: Callable[[Any, Any, A
 
     on_window(us_per_step) is called after every WINDOW_STEPS steps (wall time per step).
     """
-    from ftc_hil.gcs import GcsError
-    from ftc_hil.jsbsim_plant import PlantError
-    from ftc_hil.sim_link import LinkError
+    from ftc_hil.link.gcs import GcsError
+    from ftc_hil.plant.jsbsim_plant import PlantError
+    from ftc_hil.link.sim_link import LinkError
 
     n = scenario.n_steps
     sub = scenario.plant_steps_per_control

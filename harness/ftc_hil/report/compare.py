@@ -9,7 +9,7 @@ from typing import Any
 
 import numpy as np
 
-from ftc_hil.scenario import AXES, Scenario
+from ftc_hil.scenario.spec import AXES, Scenario
 
 TABLE_NAME = "comparison.md"
 JSON_NAME = "comparison.json"
@@ -57,7 +57,7 @@ def markdown_table(scenario: Scenario, rows: list[dict[str, Any]]) -> str:
 
 def write(out_dir: Path, scenario: Scenario, summaries: list[dict[str, Any]],
           runs: list[tuple[str, dict[str, np.ndarray]]], figures: bool) -> None:
-    from ftc_hil import figures as fig
+    from ftc_hil.report import figures as fig
 
     rows = metrics_rows(summaries)
     out_dir.mkdir(parents=True, exist_ok=True)

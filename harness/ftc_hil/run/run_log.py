@@ -10,7 +10,7 @@ from typing import Any
 
 import numpy as np
 
-from ftc_hil.scenario import AXES
+from ftc_hil.scenario.spec import AXES
 
 PLANT_COLUMNS = ("time_s", "qw", "qx", "qy", "qz", "p_radps", "q_radps", "r_radps",
                  "vn_mps", "ve_mps", "vd_mps", "alpha_rad", "beta_rad", "gamma_rad", "airspeed_mps", "alt_m",

@@ -12,16 +12,12 @@ from pathlib import Path
 import jsbsim
 
 from ftc_hil import paths
-from ftc_hil.airframe import AEROSONDE, AirframeParams
-from ftc_hil.trim import FT_M, SLUGFT3_KGPM3, FlightCondition, TrimResult, set_flight_condition, trim_jsbsim
+from ftc_hil.plant.airframe import AEROSONDE, AirframeParams
+from ftc_hil.plant.trim import FlightCondition, TrimResult, set_flight_condition, trim_jsbsim
+from ftc_hil.plant.units import FT_M, KNOT_MPS, PSF_PA, RANKINE_K, SLUGFT3_KGPM3
 
-PSF_PA = 47.88025898
-LBS_N = 4.4482216152605
-SLUG_KG = 14.59390294
-RANKINE_K = 5.0 / 9.0
 SURFACES = ("aileron", "elevator", "rudder")
 TURBULENCE_TUSTIN = 4  # JSBSim atmosphere/turb-type: 3 = Milspec Dryden, 4 = Milspec Tustin
-KNOT_MPS = 0.514444
 INTEGRATOR_AB2 = 3  # JSBSim simulation/integrator/*: 1 Euler, 2 trapezoidal, 3 AB2, 4 AB3
 
 

@@ -14,7 +14,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from ftc_hil.scenario import AXES, Scenario  # noqa: E402
+from ftc_hil.scenario.spec import AXES, Scenario  # noqa: E402
 
 AXIS_LABEL = {"mu": r"$\mu$ (deg)", "alpha": r"$\alpha$ (deg)", "beta": r"$\beta$ (deg)"}
 SURFACE_LABEL = (("da", "aileron (deg)"), ("de", "elevator (deg)"), ("dr", "rudder (deg)"))

@@ -1,6 +1,6 @@
 """`make open-loop`: fly the trimmed airframe open loop and record it (the plant on its own).
 
-    python -m ftc_hil.main_job --out DIR [--duration-s 60]
+    python -m ftc_hil.plant.open_loop --out DIR [--duration-s 60]
 
 Writes DIR/log.csv (one row per 4 ms lockstep step, SI units, header row) and
 DIR/open_loop.png. Exit status: 0 done, 2 bad input, 3 the plant could not be run.
@@ -17,11 +17,11 @@ from pathlib import Path
 
 import numpy as np
 
-from ftc_hil import log_csv
-from ftc_hil.airframe import AEROSONDE
-from ftc_hil.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig, PlantError, PlantState
-from ftc_hil.trim import TrimError, TrimResult
-from ftc_hil.wind_axes import wind_axes_angles
+from ftc_hil.run import log_csv
+from ftc_hil.plant.airframe import AEROSONDE
+from ftc_hil.plant.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig, PlantError, PlantState
+from ftc_hil.plant.trim import TrimError, TrimResult
+from ftc_hil.plant.wind_axes import wind_axes_angles
 
 LOCKSTEP_HZ = 250
 PLANT_HZ = 1000.0
@@ -112,7 +112,7 @@ def _plot(path: Path, col: dict[str, np.ndarray], trim: TrimResult) -> None:
 
 
 def _parse(argv: list[str] | None) -> JobConfig:
-    parser = argparse.ArgumentParser(prog="ftc_hil.main_job", description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(prog="ftc_hil.plant.open_loop", description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path, required=True, help="output directory (created)")
     parser.add_argument("--duration-s", type=float, default=60.0, help="simulated seconds (default 60)")
     args = parser.parse_args(argv)
@@ -127,16 +127,16 @@ def main(argv: list[str] | None = None) -> int:
     try:
         cfg = _parse(argv)
     except ValueError as e:
-        print(f"ftc_hil.main_job: {e}", file=sys.stderr)
+        print(f"ftc_hil.plant.open_loop: {e}", file=sys.stderr)
         return EXIT_BAD_INPUT
     try:
         trim, cols = _fly(cfg)
     except (PlantError, TrimError) as e:
-        print(f"ftc_hil.main_job: {e}", file=sys.stderr)
+        print(f"ftc_hil.plant.open_loop: {e}", file=sys.stderr)
         return EXIT_RUN_FAILED
     cfg.out_dir.mkdir(parents=True, exist_ok=True)
     # write beside the targets, then rename: a crash never leaves half a log
-    with tempfile.TemporaryDirectory(dir=cfg.out_dir, prefix=".main_job-") as tmp:
+    with tempfile.TemporaryDirectory(dir=cfg.out_dir, prefix=".open_loop-") as tmp:
         log_csv.write(Path(tmp) / "log.csv", cols, list(COLUMNS))
         _plot(Path(tmp) / "open_loop.png", cols, trim)
         for name in ("log.csv", "open_loop.png"):

@@ -19,10 +19,10 @@ from typing import Any
 import numpy as np
 
 from ftc_hil import paths
-from ftc_hil.cpu_placement import CpuPlacement
-from ftc_hil.lockstep import HoldFeeder, RunNotPossible, Silence, StepFrames, fly
-from ftc_hil.run_log import LOG_ORDER, assemble, status_columns
-from ftc_hil.scenario import CONTROLLERS, Scenario, ScenarioError, performance_params, reference_commands
+from ftc_hil.autopilot.cpu_placement import CpuPlacement
+from ftc_hil.run.lockstep import HoldFeeder, RunNotPossible, Silence, StepFrames, fly
+from ftc_hil.run.run_log import LOG_ORDER, assemble, status_columns
+from ftc_hil.scenario.spec import CONTROLLERS, Scenario, ScenarioError, performance_params, reference_commands
 
 __all__ = ["RunNotPossible", "RunOptions", "RunResult", "run", "EXIT_PASSED", "EXIT_FAILED"]
 
@@ -75,7 +75,7 @@ def _check_ranges(scenario: Scenario, ranges: dict[str, tuple[float, float]]) ->
 
 def _configure_autopilot(scenario: Scenario, gcs: Any) -> None:
     """Every setting of _autopilot_settings, by MAVLink."""
-    from ftc_hil.gcs import ParamValueError, UnknownParamError
+    from ftc_hil.link.gcs import ParamValueError, UnknownParamError
 
     for name, value, key in _autopilot_settings(scenario):
         try:
@@ -86,8 +86,9 @@ def _configure_autopilot(scenario: Scenario, gcs: Any) -> None:
 
 def _write_outputs(out_dir: Path, scenario: Scenario, columns: dict[str, np.ndarray], summary: dict[str, Any],
                    judgement: Any, figures: bool) -> None:
-    from ftc_hil import figures as fig
-    from ftc_hil import junit, log_csv
+    from ftc_hil.report import figures as fig
+    from ftc_hil.report import junit
+    from ftc_hil.run import log_csv
 
     out_dir.mkdir(parents=True, exist_ok=True)
     log_csv.write(out_dir / "log.csv", columns, LOG_ORDER)
@@ -106,10 +107,10 @@ class _Session:
 
     def __init__(self, scenario: Scenario, options: RunOptions, step_frames: StepFrames, initial_state: Any,
                  initial_command: tuple[float, float, float, float]) -> None:
-        from ftc_hil.autopilot_process import (AutopilotError, AutopilotProcess, find_binary, free_udp_port,
+        from ftc_hil.autopilot.process import (AutopilotError, AutopilotProcess, find_binary, free_udp_port,
                                                parameter_ranges)
-        from ftc_hil.gcs import Gcs, GcsConfig, GcsError
-        from ftc_hil.sim_link import LinkError, SerialTransport, SimLink, TcpServerTransport
+        from ftc_hil.link.gcs import Gcs, GcsConfig, GcsError
+        from ftc_hil.link.sim_link import LinkError, SerialTransport, SimLink, TcpServerTransport
 
         self.transport: Any = None
         self.autopilot: AutopilotProcess | None = None
@@ -195,8 +196,8 @@ class _Session:
 def _start_plant(scenario: Scenario) -> tuple[Any, Any]:
     """JSBSim trimmed at the scenario's initial condition, then set off trim by its offsets.
     A condition the airframe cannot be trimmed at is bad input in [initial] (exit 2)."""
-    from ftc_hil.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig
-    from ftc_hil.trim import TrimError
+    from ftc_hil.plant.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig
+    from ftc_hil.plant.trim import TrimError
 
     plant = JsbsimPlant(PlantConfig(rate_hz=scenario.run.plant_rate_hz,
                                     turbulence_severity=scenario.environment.turbulence_severity,
@@ -215,7 +216,8 @@ def _start_plant(scenario: Scenario) -> tuple[Any, Any]:
 
 def run(scenario: Scenario, options: RunOptions) -> RunResult:
     """Fly the scenario; raises ScenarioError (exit 2) or RunNotPossible (exit 3)."""
-    from ftc_hil import judge, mavlink_dialect
+    from ftc_hil.judge import verdict
+    from ftc_hil.link import mavlink_dialect
 
     t_start = time.perf_counter()
     dialect = mavlink_dialect.load()
@@ -237,9 +239,9 @@ def run(scenario: Scenario, options: RunOptions) -> RunResult:
         raise RunNotPossible(f"no step was flown ({flight.end_reason})")
     columns = assemble(flight.raw_plant, status_columns(dialect, flight.status), commands,
                         1.0 / scenario.run.controller_rate_hz, flight.surfaces_after_rad)
-    judgement = judge.evaluate(scenario, columns, flight.sim_time_s)
+    judgement = verdict.evaluate(scenario, columns, flight.sim_time_s)
     columns.update(judgement.derived)
-    summary = judge.summary(scenario, judgement, flight.sim_time_s, flight.wall_time_s, flight.end_reason)
+    summary = verdict.summary(scenario, judgement, flight.sim_time_s, flight.wall_time_s, flight.end_reason)
     summary["trim"] = {"alpha_deg": math.degrees(trim.alpha_rad), "elevator_deg": math.degrees(trim.elevator_rad),
                        "throttle": trim.throttle}
     summary["steps"] = len(flight.raw_plant)

@@ -1,6 +1,6 @@
 """`make bench`: run every benchmark part, print `NAME VALUE UNIT` lines, save JSON under build/bench/.
 
-Each part is a module `ftc_hil.bench_<part>` with `run(build_dir: Path) -> list[tuple[str, float, str]]`.
+Each part is a module `ftc_hil.bench.<part>` with `run(build_dir: Path) -> list[tuple[str, float, str]]`.
 """
 from __future__ import annotations
 
@@ -16,7 +16,7 @@ PARTS = ("plant", "core", "hil")
 
 
 def _run_part(part: str, build_dir: Path) -> list[tuple[str, float, str]]:
-    module = importlib.import_module(f"ftc_hil.bench_{part}")
+    module = importlib.import_module(f"ftc_hil.bench.{part}")
     return list(module.run(build_dir))
 
 

@@ -72,7 +72,7 @@ class EnvironmentSection:
 
 @dataclass(frozen=True)
 class SensorsSection:
-    """HIL_SENSOR white noise (ftc_hil.sensors.NoiseConfig sizes), seeded so runs still repeat."""
+    """HIL_SENSOR white noise (ftc_hil.plant.sensors.NoiseConfig sizes), seeded so runs still repeat."""
     noise: bool = False
     seed: int = 1
 

@@ -15,7 +15,7 @@ from mavsdk import ComponentType, Configuration, LogLevel, Mavsdk, log_subscribe
 from mavsdk.plugins.failure import Failure, FailureError, FailureType, FailureUnit
 from mavsdk.plugins.param import Param, ParamError
 
-from ftc_hil.scenario import FAULT_PARAM_PREFIX, FAULT_TYPE_MAVLINK, SURFACES, Fault
+from ftc_hil.scenario.spec import FAULT_PARAM_PREFIX, FAULT_TYPE_MAVLINK, SURFACES, Fault
 
 SERVO_INSTANCE = {s: i + 1 for i, s in enumerate(SURFACES)}  # MAVLink servo instance 1/2/3
 _FAILURE_TYPE = {v: FailureType(v) for v in FAULT_TYPE_MAVLINK.values()}

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ftc_hil.airframe import AirframeParams, STANDARD_GRAVITY_MPS2
+from ftc_hil.plant.airframe import AirframeParams, STANDARD_GRAVITY_MPS2
 
 FloatArray = NDArray[np.float64]
 

@@ -21,7 +21,7 @@ import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
-from ftc_hil.scenario import CONTROLLERS
+from ftc_hil.scenario.spec import CONTROLLERS
 
 BENCH_PROGRAM = "ftppc_core_bench"
 TIMEOUT_S = 600.0

@@ -14,8 +14,9 @@ import subprocess
 import tempfile
 from pathlib import Path
 
-from ftc_hil import paths, runner
-from ftc_hil.scenario import CONTROLLERS, load
+from ftc_hil import paths
+from ftc_hil.run import runner
+from ftc_hil.scenario.spec import CONTROLLERS, load
 
 REPEATS = 3
 TARGET_REAL_TIME_FACTOR = 50.0

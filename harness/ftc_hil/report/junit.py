@@ -5,7 +5,7 @@ import math
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
-from ftc_hil.judge import Judgement
+from ftc_hil.judge.verdict import Judgement
 
 
 def render(suite: str, judgement: Judgement, sim_time_s: float) -> str:

@@ -1,0 +1,1 @@
+"""The autopilot process the harness starts, and its CPU placement."""

@@ -1,0 +1,1 @@
+"""`make bench`: benchmarks of the plant, the core and the HIL loop."""

@@ -1,0 +1,1 @@
+"""The judge: prescribed bounds and verdicts from the plant's truth."""

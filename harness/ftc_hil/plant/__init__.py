@@ -1,0 +1,1 @@
+"""The plant: JSBSim airframe, trim, the reduced model, sensors, frames."""

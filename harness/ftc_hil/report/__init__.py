@@ -1,0 +1,1 @@
+"""Reports from judged runs: JUnit, figures, the controller comparison."""
