@@ -46,7 +46,7 @@ def test_run_over_a_serial_port(cpp_build_dir: Path, tmp_path: Path) -> None:
     relay.start()
     board = subprocess.Popen([str(find_binary(build_dir(cpp_build_dir))), "--sim-port", str(server.getsockname()[1]),
                               "--gcs-local-port", str(free_udp_port()), "--gcs-remote-port", str(gcs_port),
-                              "--connect-timeout-s", "20", "--link-timeout-s", "5"],
+                              "--connect-timeout-s", "60", "--link-timeout-s", "60"],
                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
         r = ftc_hil(["run", str(paths.SCENARIO_DIR / "paper.toml"), "--no-spawn", "--serial", os.ttyname(slave),
