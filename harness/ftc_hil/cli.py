@@ -17,9 +17,12 @@ from typing import NoReturn
 
 os.environ.setdefault("MAVLINK20", "1")
 
-from ftc_hil import paths  # noqa: E402
-from ftc_hil.scenario.spec import AXES, CONTROLLERS, Scenario, ScenarioError, load  # noqa: E402
+from ftc_hil import cli_checks, paths  # noqa: E402
+from ftc_hil.cli_checks import OptionError, controller_names  # noqa: E402
+from ftc_hil.run.out_dir import OutDirError, StagedOutDir  # noqa: E402
+from ftc_hil.run.out_dir import check as check_out_dir  # noqa: E402
 from ftc_hil.link.sim_link import BAUD_RATES  # noqa: E402
+from ftc_hil.scenario.spec import AXES, CONTROLLERS, Scenario, ScenarioError, load  # noqa: E402
 
 EXIT_PASSED, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_NOT_RUN = 0, 1, 2, 3
 
@@ -28,8 +31,12 @@ class _Parser(argparse.ArgumentParser):
     """argparse, but a usage error is one line and exit 2 (bad input)."""
 
     def error(self, message: str) -> NoReturn:
-        print(f"ftc-hil: error: {message}", file=sys.stderr)
+        print(f"ftc-hil: error: {_one_line(message)}", file=sys.stderr)
         raise SystemExit(EXIT_BAD_INPUT)
+
+
+def _one_line(text: str) -> str:
+    return " ".join(text.splitlines())
 
 
 def _common(p: argparse.ArgumentParser) -> None:
@@ -93,9 +100,10 @@ def _options(args: argparse.Namespace, out_dir: Path, progress: bool) -> "object
                       progress=progress and not args.no_progress, write_figures=not args.no_figures)
 
 
-def _check_out_dir(out_dir: Path) -> None:
-    if out_dir.exists() and not out_dir.is_dir():
-        raise ScenarioError(str(out_dir), "--out", "exists and is not a directory")
+def _preflight(args: argparse.Namespace, scenarios: list[Scenario]) -> None:
+    """What needs the scenarios and the options together, before anything starts."""
+    if not args.no_spawn:
+        cli_checks.check_parameter_ranges(scenarios, args.build)
 
 
 def _print_result(summary: dict) -> None:
@@ -114,21 +122,13 @@ def _cmd_run(args: argparse.Namespace) -> int:
     from ftc_hil.run.runner import run
 
     scenario = _load(args, args.controller)
-    out_dir = args.out or (Path("out") / scenario.run.name / scenario.run.controller)
-    _check_out_dir(out_dir)
-    result = run(scenario, _options(args, out_dir, True))  # type: ignore[arg-type]
+    out_dir = check_out_dir(args.out or (Path("out") / scenario.run.name / scenario.run.controller))
+    _preflight(args, [scenario])
+    with StagedOutDir(out_dir) as staged:
+        result = run(scenario, _options(args, staged.path, True))  # type: ignore[arg-type]
+        staged.commit()
     _print_result(result.summary)
     return result.exit_code
-
-
-def _controller_names(text: str) -> list[str]:
-    names = [c.strip() for c in text.split(",") if c.strip()]
-    if not names:
-        raise ScenarioError("--controllers", text, "no controller given")
-    for c in names:
-        if c not in CONTROLLERS:
-            raise ScenarioError("--controllers", c, f"unknown controller (one of {', '.join(CONTROLLERS)})")
-    return names
 
 
 def _compare_runs(args: argparse.Namespace, scenarios: list[Scenario], out_dir: Path) -> list[dict]:
@@ -149,11 +149,13 @@ def _compare_runs(args: argparse.Namespace, scenarios: list[Scenario], out_dir: 
 def _cmd_compare(args: argparse.Namespace) -> int:
     from ftc_hil.report import compare
 
-    names = _controller_names(args.controllers)
+    names = controller_names(args.controllers)
     scenarios = [_load(args, c) for c in names]   # every one validated before anything runs
-    out_dir = args.out or (Path("out") / scenarios[0].run.name / "compare")
-    _check_out_dir(out_dir)
-    _compare_runs(args, scenarios, out_dir)
+    out_dir = check_out_dir(args.out or (Path("out") / scenarios[0].run.name / "compare"))
+    _preflight(args, scenarios)
+    with StagedOutDir(out_dir) as staged:
+        _compare_runs(args, scenarios, staged.path)
+        staged.commit()
     print(f"comparison: {out_dir / compare.TABLE_NAME}", flush=True)
     return EXIT_PASSED
 
@@ -166,17 +168,19 @@ def _terminate(signum: int, _frame: object) -> NoReturn:
 def _cmd_matrix(args: argparse.Namespace) -> int:
     from ftc_hil.report import compare
 
-    names = _controller_names(args.controllers)
+    names = controller_names(args.controllers)
     files = [args.scenario, *args.more_scenarios]
     plans = [[_load(args, c, f) for c in names] for f in files]
-    _check_out_dir(args.out)
+    cli_checks.distinct_names(p[0] for p in plans)
+    out_dir = check_out_dir(args.out)
+    _preflight(args, [sc for p in plans for sc in p])
     results = []
-    for scenarios in plans:                     # every file validated above, before anything runs
-        out_dir = args.out / scenarios[0].run.name
-        summaries = _compare_runs(args, scenarios, out_dir)
-        results.append((scenarios[0].run.name, compare.metrics_rows(summaries)))
-    args.out.mkdir(parents=True, exist_ok=True)
-    (args.out / "matrix.md").write_text(compare.matrix_table(results, names))
+    with StagedOutDir(out_dir) as staged:
+        for scenarios in plans:                 # every file validated above, before anything runs
+            summaries = _compare_runs(args, scenarios, staged.path / scenarios[0].run.name)
+            results.append((scenarios[0].run.name, compare.metrics_rows(summaries)))
+        (staged.path / "matrix.md").write_text(compare.matrix_table(results, names))
+        staged.commit()
     print(f"matrix: {args.out / 'matrix.md'}", flush=True)
     return EXIT_PASSED
 
@@ -187,13 +191,14 @@ def main(argv: list[str] | None = None) -> int:
     try:
         from ftc_hil.run.runner import RunNotPossible
         try:
+            cli_checks.check_options(args)
             commands = {"run": _cmd_run, "compare": _cmd_compare, "matrix": _cmd_matrix}
             return commands[args.command](args)
         except RunNotPossible as err:
             print(f"ftc-hil: run not possible: {err}", file=sys.stderr)
             return EXIT_NOT_RUN
-    except ScenarioError as err:
-        print(f"ftc-hil: error: {err}", file=sys.stderr)
+    except (ScenarioError, OptionError, OutDirError) as err:
+        print(f"ftc-hil: error: {_one_line(str(err))}", file=sys.stderr)
         return EXIT_BAD_INPUT
     except KeyboardInterrupt:
         print("ftc-hil: interrupted", file=sys.stderr)

@@ -63,7 +63,7 @@ def _autopilot_settings(scenario: Scenario) -> list[tuple[str, float, str]]:
     return settings
 
 
-def _check_ranges(scenario: Scenario, ranges: dict[str, tuple[float, float]]) -> None:
+def check_ranges(scenario: Scenario, ranges: dict[str, tuple[float, float]]) -> None:
     """Bad input before anything starts: a value the autopilot's table would refuse (names it lacks
     are left to the GCS, which asks the autopilot itself)."""
     for name, value, key in _autopilot_settings(scenario):
@@ -133,7 +133,7 @@ class _Session:
                 # The autopilot's own link timeout is generous: simulated time is held (no HIL_SENSOR)
                 # while faults are injected; a harness that dies takes it along anyway (PDEATHSIG).
                 binary = find_binary(options.build_dir)
-                _check_ranges(scenario, parameter_ranges(binary))
+                check_ranges(scenario, parameter_ranges(binary))
                 self.autopilot = AutopilotProcess(binary, self.transport.port, gcs_port, options.connect_timeout_s,
                                                   max(10.0, options.step_timeout_s))
                 self.placement.pin()          # before start(): the child inherits the CPU

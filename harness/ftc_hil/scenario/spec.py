@@ -7,10 +7,14 @@ raise ScenarioError whose text is ONE line naming the file and the key (the CLI 
 from __future__ import annotations
 
 import math
+import os
+import re
+import reprlib
+import stat
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 SURFACES = ("aileron", "elevator", "rudder")
 AXES = ("mu", "alpha", "beta")
@@ -32,7 +36,8 @@ class ScenarioError(Exception):
     """Bad input: str(err) is one line naming file and key."""
 
     def __init__(self, file: str, key: str, message: str) -> None:
-        super().__init__(f"{file}: {key}: {message}")
+        # One line whatever the parts hold (a file name or a TOML error may carry a newline).
+        super().__init__(" ".join(f"{file}: {key}: {message}".splitlines()))
         self.file = file
         self.key = key
 
@@ -138,149 +143,328 @@ class Scenario:
         return int(round(self.run.plant_rate_hz / self.run.controller_rate_hz))
 
 
-# ---------------------------------------------------------------- field checking helpers
+# ---------------------------------------------------------------- the schema: every key, its kind and range
 
-_Check = Callable[[Any], Any]
+@dataclass(frozen=True)
+class Number:
+    """A finite number in lo..hi (lo excluded when lo_open)."""
+    lo: float
+    hi: float
+    lo_open: bool = False
+
+
+@dataclass(frozen=True)
+class RunTime:
+    """A time within the run: 0 <= t <= the last step's time (anything later is never reached)."""
+
+
+@dataclass(frozen=True)
+class Integer:
+    lo: int
+    hi: int
+
+
+@dataclass(frozen=True)
+class Text:
+    """One line of printable text; one of choices when given; a safe file name when path_safe."""
+    choices: tuple[str, ...] = ()
+    path_safe: bool = False
+    max_len: int = 200
+
+
+@dataclass(frozen=True)
+class Flag:
+    """true or false."""
+
+
+@dataclass(frozen=True)
+class Triple:
+    """Three numbers, one per axis (mu, alpha, beta) or per component (north, east, down)."""
+    item: Number
+
+
+@dataclass(frozen=True)
+class NameList:
+    """A list of distinct names out of choices."""
+    choices: tuple[str, ...]
+
+
+Kind = Number | RunTime | Integer | Text | Flag | Triple | NameList
+
+
+@dataclass(frozen=True)
+class Key:
+    name: str
+    kind: Kind
+    required: bool = False
+
+
+@dataclass(frozen=True)
+class Section:
+    name: str                       # the TOML table: [name], or [[name]] when array
+    keys: tuple[Key, ...]
+    array: bool = False
+    required: bool = False
+
+
+NAME_MAX_LEN = 64
+SCHEMA: tuple[Section, ...] = (
+    Section("scenario", (
+        Key("name", Text(path_safe=True, max_len=NAME_MAX_LEN), required=True),
+        Key("description", Text(), required=True),
+        Key("duration_s", Number(0.0, 3600.0, lo_open=True), required=True),
+        Key("controller", Text(CONTROLLERS)),
+        Key("controller_rate_hz", Number(10.0, 2000.0)),
+        Key("plant_rate_hz", Number(10.0, 10000.0)),
+        Key("gps_rate_hz", Number(1.0, 100.0)),
+    ), required=True),
+    Section("initial", (
+        Key("airspeed_mps", Number(10.0, 60.0)),
+        Key("altitude_m", Number(10.0, 10000.0)),
+        Key("gamma_deg", Number(-30.0, 30.0)),
+        Key("heading_deg", Number(-360.0, 360.0)),
+        Key("lat_deg", Number(-89.0, 89.0)),
+        Key("lon_deg", Number(-180.0, 180.0)),
+        Key("mu_offset_deg", Number(-60.0, 60.0)),
+        Key("alpha_offset_deg", Number(-10.0, 10.0)),
+        Key("beta_offset_deg", Number(-20.0, 20.0)),
+    )),
+    Section("environment", (
+        Key("wind_ned_mps", Triple(Number(-20.0, 20.0))),
+        # JSBSim's Milspec/Tustin severity table has 7 levels above "off".
+        Key("turbulence_severity", Integer(0, 7)),
+        Key("wind_estimate", Text(WIND_ESTIMATES)),
+    )),
+    Section("sensors", (
+        Key("noise", Flag()),
+        Key("seed", Integer(0, 2**31 - 1)),
+    )),
+    Section("performance", (
+        Key("eta_per_s", Triple(Number(0.0, 100.0))),
+        Key("kl", Triple(Number(0.0, 10.0, lo_open=True))),
+        Key("ku", Triple(Number(0.0, 10.0, lo_open=True))),
+        Key("eps0_deg", Triple(Number(0.0, 90.0, lo_open=True))),
+        Key("epsinf_deg", Triple(Number(0.0, 90.0, lo_open=True))),
+    )),
+    Section("reference", (
+        Key("time_s", RunTime(), required=True),
+        Key("mu_deg", Number(-60.0, 60.0)),
+        Key("alpha_from_trim_deg", Number(-10.0, 10.0)),
+        Key("beta_deg", Number(-20.0, 20.0)),
+        Key("airspeed_mps", Number(10.0, 60.0)),
+        Key("ramp_s", Number(0.0, 600.0)),
+    ), array=True),
+    Section("fault", (
+        Key("time_s", RunTime(), required=True),
+        Key("surface", Text(SURFACES), required=True),
+        Key("type", Text(FAULT_TYPES), required=True),
+        Key("effectiveness", Number(0.0, 1.0)),
+        Key("bias_deg", Number(-25.0, 25.0)),
+    ), array=True),
+    Section("criteria", (
+        Key("bounds_axes", NameList(AXES)),
+        Key("min_altitude_m", Number(-1000.0, 10000.0)),
+        Key("min_airspeed_mps", Number(0.0, 100.0)),
+        Key("max_airspeed_mps", Number(0.0, 200.0)),
+        Key("max_abs_rate_radps", Number(0.0, 100.0, lo_open=True)),
+    )),
+)
+PARAMS = "params"       # [params]: NAME = number, free names (the autopilot's table decides)
+SECTIONS = {s.name: s for s in SCHEMA}
+FILE_MAX_BYTES = 1 << 20
+
+
+def step_at(time_s: float, controller_rate_hz: float) -> int:
+    """The first controller step at or after time_s (where a fault is injected, a point starts)."""
+    return int(math.ceil(time_s * controller_rate_hz - 1e-9))
+
+
+# ---------------------------------------------------------------- checking values against the schema
+
+_SHOW = reprlib.Repr()
+_SHOW.maxstring = _SHOW.maxother = 40
+_SHOW.maxlist = _SHOW.maxdict = 4
+_SHOW.maxlevel = 2
+_PATH_SAFE = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.-]*")
+
+
+def show(value: Any) -> str:
+    """A value in an error line: short, whatever its size or depth."""
+    if isinstance(value, int) and not isinstance(value, bool) and abs(value) >= 10**15:
+        return f"an integer of {len(str(abs(value)))} digits"
+    return _SHOW.repr(value)
+
+
+def clip(text: str, limit: int = 60) -> str:
+    """A name from the input in an error line: control characters escaped, long ones cut."""
+    if not text.isprintable():
+        text = text.encode("unicode_escape").decode("ascii")
+    return text if len(text) <= limit else text[:limit - 3] + "..."
 
 
 class _Ctx:
-    """Where we are in the file, so errors name the key."""
+    """Where we are in the file, so errors name the key; last_step bounds every RunTime."""
 
     def __init__(self, file: str) -> None:
         self.file = file
+        self.rate_hz = 1.0
+        self.last_step = 2**62
 
     def fail(self, key: str, message: str) -> ScenarioError:
         return ScenarioError(self.file, key, message)
 
 
-def _number(ctx: _Ctx, key: str, value: Any, lo: float | None = None, hi: float | None = None,
-            lo_open: bool = False) -> float:
+def _number(ctx: _Ctx, key: str, value: Any, kind: Number | None = None) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ctx.fail(key, f"expected a number, got {type(value).__name__} {value!r}")
-    v = float(value)
+        raise ctx.fail(key, f"expected a number, got {type(value).__name__} {show(value)}")
+    try:
+        v = float(value)
+    except OverflowError:
+        raise ctx.fail(key, f"{show(value)} is too large for a number") from None
     if not math.isfinite(v):
         raise ctx.fail(key, f"expected a finite number, got {value!r}")
-    if lo is not None and (v <= lo if lo_open else v < lo):
-        raise ctx.fail(key, f"{value!r} is below the allowed range ({'>' if lo_open else '>='} {lo:g})")
-    if hi is not None and v > hi:
-        raise ctx.fail(key, f"{value!r} is above the allowed range (<= {hi:g})")
+    if kind is not None:
+        if v <= kind.lo if kind.lo_open else v < kind.lo:
+            raise ctx.fail(key, f"{show(value)} is below the allowed range "
+                                f"({'>' if kind.lo_open else '>='} {kind.lo:g})")
+        if v > kind.hi:
+            raise ctx.fail(key, f"{show(value)} is above the allowed range (<= {kind.hi:g})")
     return v
 
 
-def _integer(ctx: _Ctx, key: str, value: Any, lo: int, hi: int) -> int:
+def _run_time(ctx: _Ctx, key: str, value: Any) -> float:
+    v = _number(ctx, key, value)
+    if not (0.0 <= v and step_at(v, ctx.rate_hz) <= ctx.last_step):
+        raise ctx.fail(key, f"{show(value)} is outside the run (0 <= t <= {ctx.last_step / ctx.rate_hz:g} s, "
+                            "the last controller step)")
+    return v
+
+
+def _integer(ctx: _Ctx, key: str, value: Any, kind: Integer) -> int:
     if isinstance(value, bool) or not isinstance(value, int):
-        raise ctx.fail(key, f"expected an integer, got {type(value).__name__} {value!r}")
-    if not lo <= value <= hi:
-        raise ctx.fail(key, f"{value!r} is outside {lo}..{hi}")
+        raise ctx.fail(key, f"expected an integer, got {type(value).__name__} {show(value)}")
+    if not kind.lo <= value <= kind.hi:
+        raise ctx.fail(key, f"{show(value)} is outside {kind.lo}..{kind.hi}")
     return value
 
 
-def _string(ctx: _Ctx, key: str, value: Any, choices: tuple[str, ...] | None = None) -> str:
+def _string(ctx: _Ctx, key: str, value: Any, kind: Text) -> str:
     if not isinstance(value, str):
-        raise ctx.fail(key, f"expected a string, got {type(value).__name__} {value!r}")
-    if choices is not None and value not in choices:
-        raise ctx.fail(key, f"{value!r} is not one of {', '.join(choices)}")
+        raise ctx.fail(key, f"expected a string, got {type(value).__name__} {show(value)}")
+    if kind.choices:
+        if value not in kind.choices:
+            raise ctx.fail(key, f"{show(value)} is not one of {', '.join(kind.choices)}")
+        return value
+    if not 1 <= len(value) <= kind.max_len:
+        raise ctx.fail(key, f"expected 1 to {kind.max_len} characters, got {len(value)}")
+    if not value.isprintable():
+        raise ctx.fail(key, f"{show(value)} holds a control character (one printable line expected)")
+    if kind.path_safe and (not _PATH_SAFE.fullmatch(value) or value in (".", "..")):
+        raise ctx.fail(key, f"{show(value)} is not a safe file name (letters, digits, _ . -; "
+                            "not starting with . or -): it names output directories")
     return value
 
 
-def _triple(ctx: _Ctx, key: str, value: Any, lo: float | None = None, lo_open: bool = False,
-            hi: float | None = None) -> tuple[float, float, float]:
+def _flag(ctx: _Ctx, key: str, value: Any) -> bool:
+    if not isinstance(value, bool):
+        raise ctx.fail(key, f"expected true or false, got {type(value).__name__} {show(value)}")
+    return value
+
+
+def _triple(ctx: _Ctx, key: str, value: Any, kind: Triple) -> tuple[float, float, float]:
     if not isinstance(value, list) or len(value) != 3:
-        raise ctx.fail(key, f"expected a list of 3 numbers, got {value!r}")
-    a, b, c = (_number(ctx, f"{key}[{i}]", v, lo, hi, lo_open) for i, v in enumerate(value))
+        raise ctx.fail(key, f"expected a list of 3 numbers, got {show(value)}")
+    a, b, c = (_number(ctx, f"{key}[{i}]", v, kind.item) for i, v in enumerate(value))
     return (a, b, c)
+
+
+def _names(ctx: _Ctx, key: str, value: Any, kind: NameList) -> tuple[str, ...]:
+    if not isinstance(value, list):
+        raise ctx.fail(key, f"expected a list of names, got {show(value)}")
+    names = tuple(_string(ctx, f"{key}[{i}]", a, Text(kind.choices)) for i, a in enumerate(value))
+    if len(set(names)) != len(names):
+        raise ctx.fail(key, f"{show(value)} names an entry twice")
+    return names
+
+
+def check_value(ctx: _Ctx, key: str, kind: Kind, value: Any) -> Any:
+    """One value against its kind in the schema; raises ScenarioError naming key."""
+    if isinstance(kind, Number):
+        return _number(ctx, key, value, kind)
+    if isinstance(kind, RunTime):
+        return _run_time(ctx, key, value)
+    if isinstance(kind, Integer):
+        return _integer(ctx, key, value, kind)
+    if isinstance(kind, Text):
+        return _string(ctx, key, value, kind)
+    if isinstance(kind, Flag):
+        return _flag(ctx, key, value)
+    if isinstance(kind, Triple):
+        return _triple(ctx, key, value, kind)
+    return _names(ctx, key, value, kind)
 
 
 def _table(ctx: _Ctx, key: str, value: Any) -> dict[str, Any]:
     if not isinstance(value, dict):
-        raise ctx.fail(key, f"expected a table, got {type(value).__name__} {value!r}")
+        raise ctx.fail(key, f"expected a table, got {type(value).__name__} {show(value)}")
     return value
 
 
-def _fields(ctx: _Ctx, prefix: str, table: dict[str, Any], spec: dict[str, _Check],
-            required: tuple[str, ...] = ()) -> dict[str, Any]:
+def _fields(ctx: _Ctx, prefix: str, table: dict[str, Any], section: Section) -> dict[str, Any]:
+    keys = {k.name: k for k in section.keys}
     for k in table:
-        if k not in spec:
-            raise ctx.fail(f"{prefix}.{k}", f"unknown key (known: {', '.join(spec)})")
-    for k in required:
-        if k not in table:
-            raise ctx.fail(f"{prefix}.{k}", "missing required key")
-    return {k: spec[k](table[k]) for k in table}
+        if k not in keys:
+            raise ctx.fail(f"{prefix}.{clip(k)}",
+                           f"unknown key (known: {', '.join(keys)})")
+    for key in section.keys:
+        if key.required and key.name not in table:
+            raise ctx.fail(f"{prefix}.{key.name}", "missing required key")
+    return {k: check_value(ctx, f"{prefix}.{k}", keys[k].kind, v) for k, v in table.items()}
+
+
+def _entries(ctx: _Ctx, section: Section, value: Any) -> list[tuple[str, dict[str, Any]]]:
+    """[[name]] tables: (key prefix, checked fields) per entry."""
+    if not isinstance(value, list):
+        raise ctx.fail(section.name, f"expected an array of tables [[{section.name}]], got {show(value)}")
+    out = []
+    for i, item in enumerate(value):
+        p = f"{section.name}[{i}]"
+        out.append((p, _fields(ctx, p, _table(ctx, p, item), section)))
+    return out
 
 
 # ---------------------------------------------------------------- sections
 
 def _run_section(ctx: _Ctx, t: dict[str, Any]) -> RunSection:
     p = "scenario"
-    spec: dict[str, _Check] = {
-        "name": lambda v: _string(ctx, f"{p}.name", v),
-        "description": lambda v: _string(ctx, f"{p}.description", v),
-        "duration_s": lambda v: _number(ctx, f"{p}.duration_s", v, 0.0, 3600.0, lo_open=True),
-        "controller": lambda v: _string(ctx, f"{p}.controller", v, CONTROLLERS),
-        "controller_rate_hz": lambda v: _number(ctx, f"{p}.controller_rate_hz", v, 10.0, 2000.0),
-        "plant_rate_hz": lambda v: _number(ctx, f"{p}.plant_rate_hz", v, 10.0, 10000.0),
-        "gps_rate_hz": lambda v: _number(ctx, f"{p}.gps_rate_hz", v, 1.0, 100.0),
-    }
-    r = RunSection(**_fields(ctx, p, t, spec, ("name", "description", "duration_s")))
+    r = RunSection(**_fields(ctx, p, t, SECTIONS[p]))
     ratio = r.plant_rate_hz / r.controller_rate_hz
     if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
         raise ctx.fail(f"{p}.plant_rate_hz",
                        f"{r.plant_rate_hz:g} is not a whole multiple of controller_rate_hz {r.controller_rate_hz:g}")
+    steps = int(round(r.duration_s * r.controller_rate_hz))
+    if steps < 1:
+        raise ctx.fail(f"{p}.duration_s", f"{r.duration_s:g} s is shorter than one controller step "
+                                          f"({1.0 / r.controller_rate_hz:g} s at {r.controller_rate_hz:g} Hz)")
+    ctx.rate_hz, ctx.last_step = r.controller_rate_hz, steps - 1
     return r
 
 
 def _initial_section(ctx: _Ctx, t: dict[str, Any]) -> InitialSection:
-    p = "initial"
-    spec: dict[str, _Check] = {
-        "airspeed_mps": lambda v: _number(ctx, f"{p}.airspeed_mps", v, 10.0, 60.0),
-        "altitude_m": lambda v: _number(ctx, f"{p}.altitude_m", v, 10.0, 10000.0),
-        "gamma_deg": lambda v: _number(ctx, f"{p}.gamma_deg", v, -30.0, 30.0),
-        "heading_deg": lambda v: _number(ctx, f"{p}.heading_deg", v, -360.0, 360.0),
-        "lat_deg": lambda v: _number(ctx, f"{p}.lat_deg", v, -89.0, 89.0),
-        "lon_deg": lambda v: _number(ctx, f"{p}.lon_deg", v, -180.0, 180.0),
-        "mu_offset_deg": lambda v: _number(ctx, f"{p}.mu_offset_deg", v, -60.0, 60.0),
-        "alpha_offset_deg": lambda v: _number(ctx, f"{p}.alpha_offset_deg", v, -10.0, 10.0),
-        "beta_offset_deg": lambda v: _number(ctx, f"{p}.beta_offset_deg", v, -20.0, 20.0),
-    }
-    return InitialSection(**_fields(ctx, p, t, spec))
+    return InitialSection(**_fields(ctx, "initial", t, SECTIONS["initial"]))
 
 
 def _environment_section(ctx: _Ctx, t: dict[str, Any]) -> EnvironmentSection:
-    p = "environment"
-    spec: dict[str, _Check] = {
-        "wind_ned_mps": lambda v: _triple(ctx, f"{p}.wind_ned_mps", v, -20.0, hi=20.0),
-        # JSBSim's Milspec/Tustin severity table has 7 levels above "off".
-        "turbulence_severity": lambda v: _integer(ctx, f"{p}.turbulence_severity", v, 0, 7),
-        "wind_estimate": lambda v: _string(ctx, f"{p}.wind_estimate", v, WIND_ESTIMATES),
-    }
-    return EnvironmentSection(**_fields(ctx, p, t, spec))
+    return EnvironmentSection(**_fields(ctx, "environment", t, SECTIONS["environment"]))
 
 
 def _sensors_section(ctx: _Ctx, t: dict[str, Any]) -> SensorsSection:
-    p = "sensors"
-
-    def flag(v: Any) -> bool:
-        if not isinstance(v, bool):
-            raise ctx.fail(f"{p}.noise", f"expected true or false, got {type(v).__name__} {v!r}")
-        return v
-
-    spec: dict[str, _Check] = {
-        "noise": flag,
-        "seed": lambda v: _integer(ctx, f"{p}.seed", v, 0, 2**31 - 1),
-    }
-    return SensorsSection(**_fields(ctx, p, t, spec))
+    return SensorsSection(**_fields(ctx, "sensors", t, SECTIONS["sensors"]))
 
 
 def _performance_section(ctx: _Ctx, t: dict[str, Any]) -> PerformanceSection:
     p = "performance"
-    spec: dict[str, _Check] = {
-        "eta_per_s": lambda v: _triple(ctx, f"{p}.eta_per_s", v, 0.0, hi=100.0),
-        "kl": lambda v: _triple(ctx, f"{p}.kl", v, 0.0, lo_open=True, hi=10.0),
-        "ku": lambda v: _triple(ctx, f"{p}.ku", v, 0.0, lo_open=True, hi=10.0),
-        "eps0_deg": lambda v: _triple(ctx, f"{p}.eps0_deg", v, 0.0, lo_open=True, hi=90.0),
-        "epsinf_deg": lambda v: _triple(ctx, f"{p}.epsinf_deg", v, 0.0, lo_open=True, hi=90.0),
-    }
-    perf = PerformanceSection(**_fields(ctx, p, t, spec))
+    perf = PerformanceSection(**_fields(ctx, p, t, SECTIONS[p]))
     for i, axis in enumerate(AXES):
         if perf.epsinf_deg[i] > perf.eps0_deg[i]:
             raise ctx.fail(f"{p}.epsinf_deg[{i}]",
@@ -288,50 +472,19 @@ def _performance_section(ctx: _Ctx, t: dict[str, Any]) -> PerformanceSection:
     return perf
 
 
-def _reference_points(ctx: _Ctx, value: Any, duration_s: float) -> tuple[ReferencePoint, ...]:
-    if not isinstance(value, list):
-        raise ctx.fail("reference", f"expected an array of tables [[reference]], got {value!r}")
-    points = []
-    for i, item in enumerate(value):
-        p = f"reference[{i}]"
-        t = _table(ctx, p, item)
-        spec: dict[str, _Check] = {
-            "time_s": lambda v, p=p: _time_in_run(ctx, f"{p}.time_s", v, duration_s),
-            "mu_deg": lambda v, p=p: _number(ctx, f"{p}.mu_deg", v, -60.0, 60.0),
-            "alpha_from_trim_deg": lambda v, p=p: _number(ctx, f"{p}.alpha_from_trim_deg", v, -10.0, 10.0),
-            "beta_deg": lambda v, p=p: _number(ctx, f"{p}.beta_deg", v, -20.0, 20.0),
-            "airspeed_mps": lambda v, p=p: _number(ctx, f"{p}.airspeed_mps", v, 10.0, 60.0),
-            "ramp_s": lambda v, p=p: _number(ctx, f"{p}.ramp_s", v, 0.0, 600.0),
-        }
-        pt = ReferencePoint(**_fields(ctx, p, t, spec, ("time_s",)))
+def _reference_points(ctx: _Ctx, value: Any) -> tuple[ReferencePoint, ...]:
+    points: list[ReferencePoint] = []
+    for p, fields in _entries(ctx, SECTIONS["reference"], value):
+        pt = ReferencePoint(**fields)
         if points and pt.time_s < points[-1].time_s + points[-1].ramp_s:
             raise ctx.fail(f"{p}.time_s", f"{pt.time_s:g} starts before the previous point's ramp ends")
         points.append(pt)
     return tuple(points)
 
 
-def _time_in_run(ctx: _Ctx, key: str, value: Any, duration_s: float) -> float:
-    v = _number(ctx, key, value)
-    if not 0.0 <= v < duration_s:
-        raise ctx.fail(key, f"{value!r} is outside the run (0 <= t < duration_s = {duration_s:g})")
-    return v
-
-
-def _faults(ctx: _Ctx, value: Any, duration_s: float) -> tuple[Fault, ...]:
-    if not isinstance(value, list):
-        raise ctx.fail("fault", f"expected an array of tables [[fault]], got {value!r}")
+def _faults(ctx: _Ctx, value: Any) -> tuple[Fault, ...]:
     faults = []
-    for i, item in enumerate(value):
-        p = f"fault[{i}]"
-        t = _table(ctx, p, item)
-        spec: dict[str, _Check] = {
-            "time_s": lambda v, p=p: _time_in_run(ctx, f"{p}.time_s", v, duration_s),
-            "surface": lambda v, p=p: _string(ctx, f"{p}.surface", v, SURFACES),
-            "type": lambda v, p=p: _string(ctx, f"{p}.type", v, FAULT_TYPES),
-            "effectiveness": lambda v, p=p: _number(ctx, f"{p}.effectiveness", v, 0.0, 1.0),
-            "bias_deg": lambda v, p=p: _number(ctx, f"{p}.bias_deg", v, -25.0, 25.0),
-        }
-        fields = _fields(ctx, p, t, spec, ("time_s", "surface", "type"))
+    for p, fields in _entries(ctx, SECTIONS["fault"], value):
         if fields["type"] != "wrong":
             for k in ("effectiveness", "bias_deg"):
                 if k in fields:
@@ -344,11 +497,12 @@ def _faults(ctx: _Ctx, value: Any, duration_s: float) -> tuple[Fault, ...]:
 
 
 def _params(ctx: _Ctx, value: Any) -> tuple[tuple[str, float], ...]:
-    t = _table(ctx, "params", value)
+    t = _table(ctx, PARAMS, value)
     out = []
     for name, v in t.items():
-        key = f"params.{name}"
-        if not (1 <= len(name) <= 16 and name.replace("_", "").isalnum() and name.upper() == name):
+        key = f"{PARAMS}.{clip(name)}"
+        if not (1 <= len(name) <= 16 and name.replace("_", "").isalnum() and name.isascii()
+                and name.upper() == name):
             raise ctx.fail(key, "parameter names are upper case, at most 16 characters (PX4 rule)")
         if any(name.startswith(pre) for pre in FAULT_PARAM_PREFIX.values()) or name == "SYS_FAILURE_EN":
             raise ctx.fail(key, "fault sizes and SYS_FAILURE_EN come from [[fault]] entries, not [params]")
@@ -362,30 +516,51 @@ def _params(ctx: _Ctx, value: Any) -> tuple[tuple[str, float], ...]:
 
 def _criteria_section(ctx: _Ctx, t: dict[str, Any]) -> CriteriaSection:
     p = "criteria"
-
-    def axes(v: Any) -> tuple[str, ...]:
-        if not isinstance(v, list):
-            raise ctx.fail(f"{p}.bounds_axes", f"expected a list of axis names, got {v!r}")
-        return tuple(_string(ctx, f"{p}.bounds_axes[{i}]", a, AXES) for i, a in enumerate(v))
-
-    spec: dict[str, _Check] = {
-        "bounds_axes": axes,
-        "min_altitude_m": lambda v: _number(ctx, f"{p}.min_altitude_m", v, -1000.0, 10000.0),
-        "min_airspeed_mps": lambda v: _number(ctx, f"{p}.min_airspeed_mps", v, 0.0, 100.0),
-        "max_airspeed_mps": lambda v: _number(ctx, f"{p}.max_airspeed_mps", v, 0.0, 200.0),
-        "max_abs_rate_radps": lambda v: _number(ctx, f"{p}.max_abs_rate_radps", v, 0.0, 100.0, lo_open=True),
-    }
-    return CriteriaSection(**_fields(ctx, p, t, spec))
+    c = CriteriaSection(**_fields(ctx, p, t, SECTIONS[p]))
+    if c.min_airspeed_mps >= c.max_airspeed_mps:
+        raise ctx.fail(f"{p}.min_airspeed_mps", f"{c.min_airspeed_mps:g} is not below max_airspeed_mps "
+                                                f"{c.max_airspeed_mps:g}")
+    return c
 
 
 # ---------------------------------------------------------------- overrides (--set KEY=VALUE)
 
-def _parse_override_value(text: str) -> Any:
+_INDEXED = re.compile(r"([A-Za-z_][A-Za-z0-9_]*)\[([0-9]{1,9})\]")
+
+
+def _toml(ctx: _Ctx, key: str, text: str) -> dict[str, Any]:
+    """tomllib.loads, with nesting too deep for its recursive parser as bad input too."""
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as err:
+        raise ctx.fail(key, f"TOML syntax error: {err}") from None
+    except RecursionError:
+        raise ctx.fail(key, "arrays or tables nested too deeply") from None
+
+
+def _parse_override_value(ctx: _Ctx, key: str, text: str) -> Any:
     """A TOML value (number, bool, array, quoted string); a bare word is taken as a string."""
     try:
         return tomllib.loads(f"v = {text}")["v"]
     except tomllib.TOMLDecodeError:
         return text
+    except RecursionError:
+        raise ctx.fail(f"--set {clip(key)}", "arrays or tables nested too deeply") from None
+
+
+def _step_into(ctx: _Ctx, key: str, node: dict[str, Any], part: str) -> Any:
+    """One dotted part of an override's key: a table, or entry N of an array of tables."""
+    indexed = _INDEXED.fullmatch(part)
+    if indexed is None:
+        if "[" in part or "]" in part:
+            raise ctx.fail(f"--set {clip(key)}", f"{clip(part)!r}: an entry is written NAME[N], N = 0, 1, ...")
+        return node.setdefault(part, {})
+    name, index = indexed.group(1), int(indexed.group(2))
+    array = node.get(name)
+    if not isinstance(array, list) or index >= len(array):
+        have = len(array) if isinstance(array, list) else 0
+        raise ctx.fail(f"--set {clip(key)}", f"no entry {clip(part)} in the scenario ({name} has {have})")
+    return array[index]
 
 
 def apply_overrides(ctx: _Ctx, raw: dict[str, Any], overrides: tuple[str, ...]) -> None:
@@ -394,47 +569,50 @@ def apply_overrides(ctx: _Ctx, raw: dict[str, Any], overrides: tuple[str, ...]) 
         key, sep, text = item.partition("=")
         key = key.strip()
         if not sep or not key:
-            raise ctx.fail(f"--set {item}", "expected KEY=VALUE")
+            raise ctx.fail(f"--set {clip(item)}", "expected KEY=VALUE")
+        if not key.isprintable():
+            raise ctx.fail(f"--set {clip(key)}", "the key holds a control character")
         parts = key.split(".")
         node: Any = raw
         for depth, part in enumerate(parts[:-1]):
-            name, _, idx = part.partition("[")
-            if idx:
-                arr = node.get(name) if isinstance(node, dict) else None
-                try:
-                    node = arr[int(idx.rstrip("]"))]
-                except (TypeError, ValueError, IndexError):
-                    raise ctx.fail(f"--set {key}", f"no entry {part} in the scenario") from None
-            else:
-                node = node.setdefault(name, {}) if isinstance(node, dict) else None
+            node = _step_into(ctx, key, node, part)
             if not isinstance(node, dict):
-                raise ctx.fail(f"--set {key}", f"{'.'.join(parts[:depth + 1])} is not a table")
-        node[parts[-1]] = _parse_override_value(text.strip())
+                raise ctx.fail(f"--set {clip(key)}", f"{clip('.'.join(parts[:depth + 1]))} is not a table")
+        node[parts[-1]] = _parse_override_value(ctx, key, text.strip())
 
 
 # ---------------------------------------------------------------- entry point
 
-TOP_LEVEL = ("scenario", "initial", "environment", "sensors", "performance", "reference", "fault", "params",
-             "criteria")
+TOP_LEVEL = tuple(s.name for s in SCHEMA[:5]) + ("reference", "fault", PARAMS, "criteria")
+
+
+def _read(ctx: _Ctx, path: Path) -> str:
+    """The file's text; only a regular file of sane size (a FIFO or a device would block or never end)."""
+    try:
+        info = os.stat(path)
+    except FileNotFoundError:
+        raise ctx.fail("(file)", "no such file") from None
+    except (OSError, ValueError) as err:
+        raise ctx.fail("(file)", f"cannot read: {err}") from None
+    if not stat.S_ISREG(info.st_mode):
+        raise ctx.fail("(file)", "not a regular file")
+    if info.st_size > FILE_MAX_BYTES:
+        raise ctx.fail("(file)", f"{info.st_size} bytes: larger than a scenario can be ({FILE_MAX_BYTES} bytes)")
+    try:
+        with open(path, "rb") as f:
+            return f.read(FILE_MAX_BYTES + 1).decode("utf-8")
+    except (OSError, UnicodeDecodeError) as err:
+        raise ctx.fail("(file)", f"cannot read: {err}") from None
 
 
 def load(path: Path | str, overrides: tuple[str, ...] = ()) -> Scenario:
     path = Path(path)
-    ctx = _Ctx(str(path))
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise ctx.fail("(file)", "no such file") from None
-    except (OSError, UnicodeDecodeError) as err:
-        raise ctx.fail("(file)", f"cannot read: {err}") from None
-    try:
-        raw = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as err:
-        raise ctx.fail("(syntax)", f"TOML syntax error: {err}") from None
+    ctx = _Ctx(clip(str(path), 1000))
+    raw = _toml(ctx, "(syntax)", _read(ctx, path))
     apply_overrides(ctx, raw, overrides)
     for k in raw:
         if k not in TOP_LEVEL:
-            raise ctx.fail(k, f"unknown key (known: {', '.join(TOP_LEVEL)})")
+            raise ctx.fail(clip(k), f"unknown key (known: {', '.join(TOP_LEVEL)})")
     if "scenario" not in raw:
         raise ctx.fail("scenario", "missing required table [scenario]")
     run = _run_section(ctx, _table(ctx, "scenario", raw["scenario"]))
@@ -444,14 +622,13 @@ def load(path: Path | str, overrides: tuple[str, ...] = ()) -> Scenario:
         initial=_initial_section(ctx, _table(ctx, "initial", raw.get("initial", {}))),
         environment=_environment_section(ctx, _table(ctx, "environment", raw.get("environment", {}))),
         performance=_performance_section(ctx, _table(ctx, "performance", raw.get("performance", {}))),
-        reference=_reference_points(ctx, raw.get("reference", []), run.duration_s),
-        faults=_faults(ctx, raw.get("fault", []), run.duration_s),
-        params=_params(ctx, raw.get("params", {})),
+        reference=_reference_points(ctx, raw.get("reference", [])),
+        faults=_faults(ctx, raw.get("fault", [])),
+        params=_params(ctx, raw.get(PARAMS, {})),
         criteria=_criteria_section(ctx, _table(ctx, "criteria", raw.get("criteria", {}))),
         sensors=_sensors_section(ctx, _table(ctx, "sensors", raw.get("sensors", {}))),
     )
     return scenario
-
 
 def performance_params(perf: PerformanceSection) -> tuple[tuple[str, float], ...]:
     """The autopilot parameters that carry the scenario's prescribed-performance functions."""
