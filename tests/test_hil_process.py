@@ -9,7 +9,7 @@ from pathlib import Path
 
 from ftc_hil import paths
 from ftc_hil.autopilot.process import free_udp_port
-from test_hil_support import FTC_HIL, alive, build_dir, children, command_line, cpu_ticks, ftc_hil
+from test_hil_support import FTC_HIL, LONG_RUN, alive, build_dir, children, command_line, cpu_ticks, ftc_hil
 
 PAPER = str(paths.SCENARIO_DIR / "paper.toml")
 
@@ -26,8 +26,8 @@ def test_no_autopilot_ever_connects(cpp_build_dir: Path, tmp_path: Path) -> None
 
 
 def _start_long_run(build: Path, out: Path) -> subprocess.Popen:
-    # 20 simulated minutes: far longer than the test waits, so it is surely still running.
-    return subprocess.Popen([str(FTC_HIL), "run", PAPER, "--set", "scenario.duration_s=1200", "--set", "fault=[]",
+    # Far longer than the test waits, so it is surely still running.
+    return subprocess.Popen([str(FTC_HIL), "run", PAPER, *LONG_RUN,
                              "--out", str(out), "--build", str(build), "--no-progress", "--step-timeout-s", "1"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=paths.REPO_ROOT,
                             env={**os.environ, "MAVLINK20": "1"})

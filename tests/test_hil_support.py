@@ -11,6 +11,10 @@ from pathlib import Path
 from ftc_hil import paths
 
 FTC_HIL = Path(sys.executable).with_name("ftc-hil")
+# A run that lasts: paper.toml for 100 s (inside what its reference can fly) at 2 kHz exchanges and a
+# 10 kHz plant, 8 times the work of the default rates per simulated second.
+LONG_RUN = ["--set", "scenario.duration_s=100", "--set", "scenario.controller_rate_hz=2000",
+            "--set", "scenario.plant_rate_hz=10000", "--set", "fault=[]"]
 
 
 def build_dir(cpp_build_dir: Path) -> Path:

@@ -22,7 +22,7 @@ from ftc_hil.cli_checks import OptionError, controller_names  # noqa: E402
 from ftc_hil.run.out_dir import OutDirError, StagedOutDir  # noqa: E402
 from ftc_hil.run.out_dir import check as check_out_dir  # noqa: E402
 from ftc_hil.link.sim_link import BAUD_RATES  # noqa: E402
-from ftc_hil.scenario.spec import AXES, CONTROLLERS, Scenario, ScenarioError, load  # noqa: E402
+from ftc_hil.scenario.spec import AXES, CONTROLLERS, Scenario, ScenarioError, clip, load  # noqa: E402
 
 EXIT_PASSED, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_NOT_RUN = 0, 1, 2, 3
 
@@ -36,7 +36,8 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _one_line(text: str) -> str:
-    return " ".join(text.splitlines())
+    """An error for stderr: one line, of a length a person reads (a huge value is cut)."""
+    return clip(" ".join(text.splitlines()), 400)
 
 
 def _common(p: argparse.ArgumentParser) -> None:

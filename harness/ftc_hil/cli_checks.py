@@ -16,7 +16,7 @@ from typing import Iterable
 
 from ftc_hil.scenario.spec import CONTROLLERS, Scenario, ScenarioError, clip
 
-PORT_RANGE = (1, 65535)
+PORT_RANGE = (0, 65535)         # 0: a free port
 TIMEOUT_MAX_S = 3600.0          # an hour: longer is a typo, and MAVSDK's waits take no more
 # MAVSDK connection URLs (its CliArg): network ones need HOST:PORT, serial ones a device path.
 _NET_URL = re.compile(r"(udp|udpin|udpout|tcp|tcpin|tcpout)://([^\s:/]*):([0-9]{1,5})")

@@ -71,9 +71,10 @@ def check(out_dir: Path) -> Path:
     if "\0" in shown:
         raise OutDirError(shown.replace("\0", "\\0"), "contains a NUL character")
     path = Path(os.path.abspath(out_dir))
+    _check_names(path, shown)
     if path.is_symlink():
         path = path.resolve()
-    _check_names(path, shown)
+        _check_names(path, shown)
     if os.path.lexists(path):
         if not path.is_dir():
             raise OutDirError(shown, "exists and is not a directory")

@@ -22,7 +22,8 @@ from ftc_hil import paths
 from ftc_hil.autopilot.cpu_placement import CpuPlacement
 from ftc_hil.run.lockstep import HoldFeeder, RunNotPossible, Silence, StepFrames, fly
 from ftc_hil.run.run_log import LOG_ORDER, assemble, status_columns
-from ftc_hil.scenario.spec import CONTROLLERS, Scenario, ScenarioError, performance_params, reference_commands
+from ftc_hil.scenario.spec import (CONTROLLERS, Scenario, ScenarioError, check_flyable, performance_params,
+                                   reference_commands)
 
 __all__ = ["RunNotPossible", "RunOptions", "RunResult", "run", "EXIT_PASSED", "EXIT_FAILED"]
 
@@ -223,6 +224,7 @@ def run(scenario: Scenario, options: RunOptions) -> RunResult:
     dialect = mavlink_dialect.load()
     step_frames = StepFrames(dialect, scenario)
     plant, trim = _start_plant(scenario)
+    check_flyable(scenario, trim.alpha_rad)
     commands = reference_commands(scenario, trim.alpha_rad)
     session = _Session(scenario, options, step_frames, plant.state(), commands[0])
     try:

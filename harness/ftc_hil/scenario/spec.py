@@ -16,6 +16,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from ftc_hil.plant.airframe import STANDARD_GRAVITY_MPS2
+
 SURFACES = ("aileron", "elevator", "rudder")
 AXES = ("mu", "alpha", "beta")
 FAULT_TYPES = ("ok", "off", "stuck", "wrong")
@@ -679,3 +681,44 @@ def reference_commands(scenario: Scenario, trim_alpha_rad: float) -> list[tuple[
         w = 1.0 if ramp_s <= 0.0 else _smooth01((t - t0) / ramp_s)
         out.append(tuple(ai + w * (bi - ai) for ai, bi in zip(a, b)))  # type: ignore[arg-type]
     return out
+
+
+# ---------------------------------------------------------------- how long the reference can be flown
+
+# The largest growth of a flight-path disturbance a run may see: a 0.1 deg disturbance (a
+# fault's transient, a gust) becomes 10 deg, beyond which the attitude reference no longer
+# describes the flight the scenario meant.
+FLIGHT_PATH_GROWTH_LIMIT = 100.0
+
+
+def flight_path_growth_per_s(alpha_rad: float, gamma_rad: float, airspeed_mps: float) -> float:
+    """Growth rate of a flight-path-angle disturbance while angle of attack and airspeed are held.
+
+    The reference fixes alpha and the throttle holds airspeed; nothing holds the flight path. A
+    climb dgamma then needs thrust W sin(dgamma) more, and thrust turns with the body, so its part
+    normal to the velocity, T sin(alpha), lifts the path further; gravity's normal part W cos(gamma)
+    falls off on a climbing trim. From m V dgamma/dt = T sin(alpha) + L - W cos(gamma) with
+    T = D + W sin(gamma): dgamma/dt = lambda dgamma, lambda = g (sin(alpha) cos(gamma) + sin(gamma)) / V.
+    """
+    return STANDARD_GRAVITY_MPS2 * (math.sin(alpha_rad) * math.cos(gamma_rad) + math.sin(gamma_rad)) / airspeed_mps
+
+
+def flyable_duration_s(scenario: Scenario, trim_alpha_rad: float) -> tuple[float, float]:
+    """(longest duration, growth rate 1/s) for the reference's worst point: its largest angle of
+    attack and lowest airspeed command, from the initial flight path."""
+    alpha_rad = trim_alpha_rad + math.radians(max([0.0, *(p.alpha_from_trim_deg for p in scenario.reference)]))
+    speeds = [p.airspeed_mps for p in scenario.reference if p.airspeed_mps is not None]
+    airspeed_mps = min([scenario.initial.airspeed_mps, *speeds])
+    rate = flight_path_growth_per_s(alpha_rad, math.radians(scenario.initial.gamma_deg), airspeed_mps)
+    return (math.log(FLIGHT_PATH_GROWTH_LIMIT) / rate if rate > 0.0 else math.inf), rate
+
+
+def check_flyable(scenario: Scenario, trim_alpha_rad: float) -> None:
+    """Bad input: a duration longer than the attitude reference can be flown (see flyable_duration_s)."""
+    limit_s, rate = flyable_duration_s(scenario, trim_alpha_rad)
+    if scenario.run.duration_s > limit_s:
+        raise ScenarioError(str(scenario.path), "scenario.duration_s",
+                            f"{scenario.run.duration_s:g} s is longer than the attitude reference can be flown: "
+                            f"at most {limit_s:.0f} s here (with alpha and airspeed held a flight-path "
+                            f"disturbance grows as exp({rate:.4f}/s t), {FLIGHT_PATH_GROWTH_LIMIT:g}-fold by then; "
+                            "scenarios/README.md, long runs)")
