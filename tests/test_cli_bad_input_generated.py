@@ -21,7 +21,7 @@ import pytest
 from ftc_hil import cli, paths
 from ftc_hil.autopilot.process import parameter_ranges
 from ftc_hil.scenario.spec import (PARAMS, SCHEMA, Flag, Integer, Key, NameList, Number, RunTime, Section, Text,
-                              Triple, load)
+                                   Triple, load)
 from test_hil_support import FTC_HIL, build_dir
 
 PAPER = (paths.SCENARIO_DIR / "paper.toml").read_text()

@@ -57,10 +57,9 @@ def _controller_in_log(out: Path) -> str:
 
 def test_a_second_writer_is_refused_while_the_first_holds_the_lock(tmp_path: Path) -> None:
     out = tmp_path / "out"
-    with StagedOutDir(out):
-        with pytest.raises(OutDirError, match=r"in use by another ftc-hil run \(pid \d+"):
-            with StagedOutDir(out):
-                pass
+    with StagedOutDir(out), pytest.raises(OutDirError, match=r"in use by another ftc-hil run \(pid \d+"):
+        with StagedOutDir(out):
+            pass
     with StagedOutDir(out) as staged:     # released: usable again
         staged.commit()
     assert out.is_dir() and sorted(p.name for p in tmp_path.iterdir()) == ["out"]
@@ -82,10 +81,9 @@ def test_commit_replaces_the_directory_whole(tmp_path: Path) -> None:
 
 def test_without_commit_nothing_changes(tmp_path: Path) -> None:
     out = tmp_path / "a" / "b" / "out"
-    with pytest.raises(KeyboardInterrupt):
-        with StagedOutDir(out) as staged:
-            (staged.path / "log.csv").write_text("partial")
-            raise KeyboardInterrupt
+    with pytest.raises(KeyboardInterrupt), StagedOutDir(out) as staged:
+        (staged.path / "log.csv").write_text("partial")
+        raise KeyboardInterrupt
     assert sorted(p.name for p in tmp_path.iterdir()) == []     # the parents it made are gone too
 
 

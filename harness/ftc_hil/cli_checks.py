@@ -11,8 +11,8 @@ import math
 import os
 import re
 import stat
+from collections.abc import Iterable
 from pathlib import Path
-from typing import Iterable
 
 from ftc_hil.scenario.spec import CONTROLLERS, Scenario, ScenarioError, clip
 

@@ -162,7 +162,7 @@ class StagedOutDir:
         assert self.staging is not None
         return self.staging
 
-    def __enter__(self) -> "StagedOutDir":
+    def __enter__(self) -> StagedOutDir:
         self._make_parents()
         try:
             self._lock()

@@ -278,7 +278,7 @@ FILE_MAX_BYTES = 1 << 20
 
 def step_at(time_s: float, controller_rate_hz: float) -> int:
     """The first controller step at or after time_s (where a fault is injected, a point starts)."""
-    return int(math.ceil(time_s * controller_rate_hz - 1e-9))
+    return math.ceil(time_s * controller_rate_hz - 1e-9)
 
 
 # ---------------------------------------------------------------- checking values against the schema
@@ -444,7 +444,7 @@ def _run_section(ctx: _Ctx, t: dict[str, Any]) -> RunSection:
     if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
         raise ctx.fail(f"{p}.plant_rate_hz",
                        f"{r.plant_rate_hz:g} is not a whole multiple of controller_rate_hz {r.controller_rate_hz:g}")
-    steps = int(round(r.duration_s * r.controller_rate_hz))
+    steps = round(r.duration_s * r.controller_rate_hz)
     if steps < 1:
         raise ctx.fail(f"{p}.duration_s", f"{r.duration_s:g} s is shorter than one controller step "
                                           f"({1.0 / r.controller_rate_hz:g} s at {r.controller_rate_hz:g} Hz)")
