@@ -12,7 +12,7 @@ import pytest
 
 from ftc_hil import paths
 from ftc_hil.plant.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig
-from ftc_hil.scenario import (
+from ftc_hil.scenario.spec import (
     FLIGHT_PATH_GROWTH_LIMIT,
     Scenario,
     ScenarioError,

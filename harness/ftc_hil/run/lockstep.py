@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from typing import Any, Callable
 
 from ftc_hil.run.run_log import plant_row
-from ftc_hil.scenario.spec import Scenario
+from ftc_hil.scenario.spec import Scenario, step_at
 
 MAV_SYS_ID, MAV_COMP_ID = 1, 51           # the simulator's own ids on the sim link (not the autopilot's)
 WINDOW_STEPS = 512                        # steps per speed check (2 s simulated at 250 Hz)
@@ -140,9 +140,9 @@ def fly(scenario: Scenario, plant: Any, link: Any, inject: Callable[[Any, Any, A
     n = scenario.n_steps
     sub = scenario.plant_steps_per_control
     dt_s = 1.0 / scenario.run.controller_rate_hz
-    fault_steps = {}
+    fault_steps: dict[int, list[Any]] = {}
     for f in scenario.faults:
-        fault_steps.setdefault(int(math.ceil(f.time_s / dt_s - 1e-9)), []).append(f)
+        fault_steps.setdefault(step_at(f.time_s, scenario.run.controller_rate_hz), []).append(f)
     act = struct.Struct(step_frames.specs.actuator_controls.payload.format).unpack_from
     raw_plant: list[tuple[float, ...]] = []
     status: list[bytes | None] = []
