@@ -108,11 +108,21 @@ def test_a_killed_holder_releases_the_lock_and_its_staging_is_cleared(tmp_path: 
             holder.wait()
 
 
-def test_a_directory_that_is_not_an_output_is_never_replaced(tmp_path: Path) -> None:
-    (tmp_path / "notes.txt").write_text("mine")
-    with pytest.raises(OutDirError, match="holds no ftc-hil outputs"):
+@pytest.mark.parametrize("foreign", ["notes.txt", "pidftppc/notes.txt", "a/b/c/summary.json"])
+def test_a_directory_that_is_not_an_output_is_never_replaced(tmp_path: Path, foreign: str) -> None:
+    (tmp_path / foreign).parent.mkdir(parents=True, exist_ok=True)
+    (tmp_path / foreign).write_text("mine")
+    with pytest.raises(OutDirError, match="holds files ftc-hil did not write"):
         check(tmp_path)
-    assert (tmp_path / "notes.txt").read_text() == "mine"
+    assert (tmp_path / foreign).read_text() == "mine"
+
+
+def test_an_earlier_output_may_be_replaced(tmp_path: Path) -> None:
+    """A run's own files, and directories of them (a compare's, or a run's default out/NAME/CONTROLLER)."""
+    for name in ("pidftppc/summary.json", "pidftppc/log.csv", "pidftppc/angles.png", "comparison.md", ".x.lock"):
+        (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / name).write_text("")
+    assert check(tmp_path) == tmp_path
 
 
 # ---------------------------------------------------------------- through the command

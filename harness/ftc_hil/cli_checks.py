@@ -1,6 +1,6 @@
 """Every command-line option checked before anything starts: bad input is one line and exit 2.
 
-The scenario files are checked by the loader (ftc_hil.scenario); this module checks the
+The scenario files are checked by the loader (ftc_hil.scenario.spec); this module checks the
 options around them (ports, timeouts, connection URLs, devices, the build) and, once the
 scenarios are loaded, what needs both (the autopilot's parameter ranges, output names).
 """

@@ -17,8 +17,11 @@ import tempfile
 from pathlib import Path
 from types import TracebackType
 
-# Files whose presence marks a directory as an ftc-hil output, which a new run may replace whole.
-OUTPUT_MARKERS = ("summary.json", "comparison.json", "matrix.md")
+# What ftc-hil writes: a directory holding only these (and directories of them, as compare and
+# matrix write) is an earlier output, which a new run may replace whole; anything else is not ours.
+OUTPUT_FILES = ("summary.json", "log.csv", "junit.xml", "comparison.md", "comparison.json", "matrix.md")
+FIGURE_SUFFIX = ".png"
+OUTPUT_DEPTH = 3                        # matrix/<scenario>/<controller>
 _STAGING, _OLD, _LOCK = ".staging-", ".old-", ".lock"
 _LONGEST_SUFFIX = len(_STAGING) + 8     # mkdtemp's random part is 8 characters
 _AT_FDCWD, _RENAME_EXCHANGE = -100, 2
@@ -53,6 +56,21 @@ def _check_names(out_dir: Path, shown: str) -> None:
         raise OutDirError(shown, "the path is longer than this file system allows")
 
 
+def _is_output(path: Path, depth: int = OUTPUT_DEPTH) -> bool:
+    """Only ftc-hil's own files (and the lock or staging entries of its runs), down to depth levels."""
+    for entry in os.scandir(path):
+        if entry.name.startswith(".") and (entry.name.endswith(_LOCK) or _STAGING in entry.name
+                                           or _OLD in entry.name):
+            continue
+        if entry.is_dir(follow_symlinks=False):
+            if depth <= 1 or not _is_output(Path(entry.path), depth - 1):
+                return False
+        elif not (entry.is_file(follow_symlinks=False)
+                  and (entry.name in OUTPUT_FILES or entry.name.endswith(FIGURE_SUFFIX))):
+            return False
+    return True
+
+
 def _check_writable(anchor: Path, shown: str) -> None:
     """A real probe: an empty directory made and removed again (access() says yes to root on a
     read-only mount point's children, and mode bits say nothing of read-only file systems)."""
@@ -78,10 +96,9 @@ def check(out_dir: Path) -> Path:
     if os.path.lexists(path):
         if not path.is_dir():
             raise OutDirError(shown, "exists and is not a directory")
-        entries = os.listdir(path)
-        if entries and not any(m in entries for m in OUTPUT_MARKERS):
-            raise OutDirError(shown, "is a directory that holds no ftc-hil outputs (a run replaces its "
-                                     "output directory whole); name a new or an output directory")
+        if not _is_output(path):
+            raise OutDirError(shown, "holds files ftc-hil did not write (a run replaces its output "
+                                     "directory whole); name a new, an empty or an output directory")
         _check_writable(path.parent, shown)
     else:
         _check_writable(_nearest_existing(path.parent), shown)
