@@ -8,7 +8,7 @@ STAMP   := $(VENV)/.installed
 OUT     := out
 APT_PKGS := cmake ninja-build g++ libgtest-dev valgrind
 
-.PHONY: all deps venv cpp test test-cpp test-py run docs open-loop bench clean
+.PHONY: all deps venv cpp test test-cpp test-py run docs open-loop bench clean fuzz-deps fuzz-build fuzz-ci fuzz fuzz-seeds
 
 all: cpp
 
@@ -46,7 +46,47 @@ test-cpp: cpp
 test-py: cpp
 	$(PY) -m pytest -q tests
 
-test: test-cpp test-py
+test: test-cpp test-py fuzz-ci
+
+# Coverage-guided fuzzing (px4_module/fuzz/README.md): libFuzzer with ASan + UBSan, built by
+# clang in its own build dir. fuzz-ci: a fixed budget (runs, seed) per target, part of
+# `make test`; fuzz: FUZZ_SECONDS per target, FUZZ_MERGE=1 merges new coverage into the
+# repo corpus. Both write their figures to build/bench/fuzz.json.
+FUZZDIR := $(BUILD)/fuzz
+FUZZ_CXX ?= clang++
+FUZZ_CC ?= clang
+FUZZ_SECONDS ?= 600
+FUZZ_PROBE := extern "C" int LLVMFuzzerTestOneInput(const unsigned char *, unsigned long) { return 0; }
+
+# clang and its libFuzzer runtime (Debian: clang, libclang-rt-<major>-dev), when missing.
+fuzz-deps:
+	@SUDO=$$( [ "$$(id -u)" = 0 ] || echo sudo ); \
+	if ! command -v $(FUZZ_CXX) >/dev/null; then \
+	  echo "installing system packages: clang"; \
+	  $$SUDO apt-get update -qq && $$SUDO apt-get install -y -qq clang; \
+	fi; \
+	if ! echo '$(FUZZ_PROBE)' | $(FUZZ_CXX) -x c++ -fsanitize=fuzzer,address,undefined - -o /dev/null 2>/dev/null; then \
+	  rt=libclang-rt-$$($(FUZZ_CXX) -dumpversion | cut -d. -f1)-dev; \
+	  echo "installing system packages: $$rt"; \
+	  $$SUDO apt-get update -qq && $$SUDO apt-get install -y -qq $$rt; \
+	fi
+
+fuzz-build: fuzz-deps $(STAMP)
+	CC=$(FUZZ_CC) CXX=$(FUZZ_CXX) cmake -S px4_module -B $(FUZZDIR) -G Ninja -DCMAKE_BUILD_TYPE=Debug \
+	  -DFTPPC_FUZZ=ON -DPython3_EXECUTABLE=$(abspath $(PY)) >/dev/null
+	cmake --build $(FUZZDIR) --target ftppc_fuzz
+
+fuzz-ci: fuzz-build
+	$(PY) px4_module/fuzz/run.py --build $(FUZZDIR) --budget ci
+
+fuzz: fuzz-build
+	$(PY) px4_module/fuzz/run.py --build $(FUZZDIR) --budget long --seconds $(FUZZ_SECONDS) \
+	  $(if $(FUZZ_MERGE),--merge)
+
+# The seed corpus, captured from a paper.toml run (px4_module/fuzz/capture_seeds.py).
+fuzz-seeds: cpp fuzz-build
+	$(PY) px4_module/fuzz/capture_seeds.py --ftc-hil $(VENV)/bin/ftc-hil --sitl $(CPPDIR)/ftppc_sitl \
+	  --fuzz-build $(FUZZDIR)
 
 # The paper's experiment (paper.toml) with PIDFTPPC and the fairly tuned backstepping baseline:
 # per-controller logs, summaries, JUnit and figures, overlaid figures and a metrics table.
