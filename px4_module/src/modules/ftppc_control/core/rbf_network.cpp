@@ -44,9 +44,10 @@ void RbfNetwork::evaluate(const float z[kRbfInputs], float phi[kRbfMaxNodes]) co
 		return;
 	}
 	// Largest node: the centre nearest sum / n.
+	// Clamped while still a float: a huge or NaN input must not reach the int conversion (UB).
 	const float j_star = (sum / n_in + 1.f) / _dc;
-	int jp = static_cast<int>(j_star + 0.5f);
-	jp = jp < 0 ? 0 : (jp >= _nodes ? _nodes - 1 : jp);
+	const float j_last = static_cast<float>(_nodes - 1);
+	const int jp = static_cast<int>((j_star > 0.f ? (j_star < j_last ? j_star : j_last) : 0.f) + 0.5f);
 	const float e_p = exponent(jp);
 	phi[jp] = expClipped(e_p);
 	// D_j = E_(j+1) - E_j = (2 dc sum - n dc (2 c_j + dc)) / w^2, and D_(j+1) - D_j = ln q.
