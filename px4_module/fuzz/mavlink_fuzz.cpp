@@ -27,6 +27,7 @@
 #include "sitl_mavlink.hpp"
 #include "sitl_params.hpp"
 #include "stack_params.hpp"
+#include "surface_fault_stage.hpp"
 
 extern "C" size_t LLVMFuzzerMutate(uint8_t *data, size_t size, size_t max_size);
 
@@ -85,7 +86,8 @@ void checkReplies(const TxBuffer &tx, float limit_rad)
 // opened (sendto on no socket fails and is ignored, as a GCS that is not listening).
 struct Autopilot {
 	ftppc::StackParams params{};
-	ParamTable table{params};
+	ftppc::FaultParams fault_params{};
+	ParamTable table{params, fault_params};
 	ftppc::ControlStack stack;
 	ftppc::SurfaceFaultStage faults;
 	SimBridge bridge{stack, faults};
