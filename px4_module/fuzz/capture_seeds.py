@@ -31,6 +31,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 REPO = HERE.parents[1]
 SIM, GCS = 0, 1
+SIGNED_LINK = 0x80  # bit 7 of the first tag: the target runs its GCS link signed
 MAX_SEED_BYTES = 4096  # run.py's -max_len
 MSG_HIL_SENSOR = 107
 GCS_COMMANDS = {23: "param_set", 76: "command_long"}
@@ -212,6 +213,9 @@ def mavlink_seeds(frames: list[Frame]) -> dict[str, bytes]:
     ends = _step_ends(frames)
     seeds = {"start": _fit(frames[:ends[START_STEPS - 1]])}
     seeds["gcs_only"] = _fit([f for f in frames if f.link == GCS])
+    gcs_only = bytearray(seeds["gcs_only"])
+    gcs_only[0] |= SIGNED_LINK  # the same traffic to a signed GCS link: its writes are refused
+    seeds["gcs_only_signed_link"] = bytes(gcs_only)
     start_count = ends[START_STEPS - 1]
     commands = [i for i, f in enumerate(frames) if f.link == GCS and f.msgid in GCS_COMMANDS and i >= start_count]
     for n, i in enumerate(commands):

@@ -29,8 +29,8 @@ REPO = Path(__file__).resolve().parents[2]
 CORPUS = Path(__file__).resolve().parent / "corpus"
 BENCH_JSON = REPO / "build" / "bench" / "fuzz.json"
 TARGETS = ("core", "mavlink")
-# ci: runs per target, chosen so both together take about 20 s on one loaded core.
-CI_RUNS = {"core": 10000, "mavlink": 20000}
+# ci: runs per target, chosen so both together take about 20 s of CPU (make test budget).
+CI_RUNS = {"core": 6000, "mavlink": 15000}
 CI_SEED = 1
 # A cap on a ci run's wall time, far above its normal length: a stalled machine ends it.
 CI_CAP_S = 300
