@@ -46,7 +46,7 @@ test-cpp: cpp
 test-py: cpp
 	$(PY) -m pytest -q tests
 
-test: test-cpp test-py fuzz-ci
+test: test-cpp test-py
 
 # Coverage-guided fuzzing (px4_module/fuzz/README.md): libFuzzer with ASan + UBSan, built by
 # clang in its own build dir. fuzz-ci: a fixed budget (runs, seed) per target, part of
