@@ -25,6 +25,16 @@ def test_no_autopilot_ever_connects(cpp_build_dir: Path, tmp_path: Path) -> None
     assert not (tmp_path / "out").exists()
 
 
+def test_unreachable_gcs_url_is_one_line(cpp_build_dir: Path, tmp_path: Path) -> None:
+    """A well-formed --gcs-url nobody answers on: exit 3, one line carrying MAVSDK's reason."""
+    r = ftc_hil(["run", PAPER, "--gcs-url", "tcpout://127.0.0.1:1", "--connect-timeout-s", "1.5"],
+                tmp_path / "out", build_dir(cpp_build_dir), timeout_s=60)
+    lines = r.stderr.strip().splitlines()
+    assert r.code == 3 and len(lines) == 1 and "no autopilot heartbeat" in lines[0], r.stderr
+    assert "(MAVSDK: " in lines[0]
+    assert not (tmp_path / "out").exists()
+
+
 def _start_long_run(build: Path, out: Path) -> subprocess.Popen:
     # Far longer than the test waits, so it is surely still running.
     return subprocess.Popen([str(FTC_HIL), "run", PAPER, *LONG_RUN,

@@ -7,6 +7,7 @@ scenarios are loaded, what needs both (the autopilot's parameter ranges, output 
 from __future__ import annotations
 
 import argparse
+import ipaddress
 import math
 import os
 import re
@@ -22,6 +23,7 @@ TIMEOUT_MAX_S = 3600.0          # an hour: longer is a typo, and MAVSDK's waits 
 _NET_URL = re.compile(r"(udp|udpin|udpout|tcp|tcpin|tcpout)://([^\s:/]*):([0-9]{1,5})")
 _SERIAL_URL = re.compile(r"(serial|serial_flowcontrol)://(/[^\s:]+)(?::([0-9]{1,7}))?")
 _HOST_OPTIONAL = ("udp", "tcp")
+_LISTENING = ("udp", "udpin", "tcp", "tcpin")      # the host is a local address: an IP, not a name
 
 
 class OptionError(Exception):
@@ -48,26 +50,38 @@ def check_gcs_url(url: str) -> None:
         scheme, host, port = net.groups()
         if not host and scheme not in _HOST_OPTIONAL:
             raise OptionError("--gcs-url", url, f"{scheme}:// needs HOST:PORT")
+        if host and scheme in _LISTENING:
+            try:
+                ipaddress.IPv4Address(host)
+            except ValueError:
+                raise OptionError("--gcs-url", url, f"{scheme}:// listens on a local IPv4 address, "
+                                                    f"{clip(host)!r} is none") from None
         _port("--gcs-url", int(port))
         return
     serial = _SERIAL_URL.fullmatch(url)
     if serial is not None:
         if serial.group(3) is not None and int(serial.group(3)) < 1:
             raise OptionError("--gcs-url", url, "the baud rate must be positive")
+        _character_device("--gcs-url", url, serial.group(2))
         return
     raise OptionError("--gcs-url", url, "not a MAVSDK connection URL (udpin://HOST:PORT, udpout://HOST:PORT, "
                                         "tcpout://HOST:PORT, serial:///dev/DEVICE[:BAUD], ...)")
 
 
-def _serial(device: str, spawn: bool) -> None:
-    if spawn:
-        raise OptionError("--serial", device, "a serial (HITL) link needs --no-spawn: the autopilot is the board")
+def _character_device(option: str, value: str, device: str) -> None:
     try:
         mode = os.stat(device).st_mode
     except (OSError, ValueError) as err:
-        raise OptionError("--serial", device, f"cannot use it: {getattr(err, 'strerror', None) or err}") from None
+        raise OptionError(option, value, f"cannot use {clip(device)}: "
+                                         f"{getattr(err, 'strerror', None) or err}") from None
     if not stat.S_ISCHR(mode):
-        raise OptionError("--serial", device, "not a character device (a serial port)")
+        raise OptionError(option, value, f"{clip(device)} is not a character device (a serial port)")
+
+
+def _serial(device: str, spawn: bool) -> None:
+    if spawn:
+        raise OptionError("--serial", device, "a serial (HITL) link needs --no-spawn: the autopilot is the board")
+    _character_device("--serial", device, device)
 
 
 def check_options(args: argparse.Namespace) -> None:

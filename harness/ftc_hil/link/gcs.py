@@ -43,16 +43,35 @@ class GcsConfig:
     connect_timeout_s: float = 10.0
 
 
-def _mavsdk_log(level: LogLevel, message: str, _file: str | None, _line: int) -> bool:
-    """MAVSDK's own log: warnings and errors to stderr, the chatter (debug, info) dropped."""
-    if level >= LogLevel.WARN:
-        print(f"mavsdk: {message}", file=sys.stderr, flush=True)
-    return True  # handled: MAVSDK does not print it itself
+class _MavsdkLog:
+    """MAVSDK's own log: warnings and errors to stderr, the chatter (debug, info) dropped.
+
+    Until the autopilot is found they are held instead: a connection that fails is then one line
+    (the GcsError, naming MAVSDK's last word), and one that succeeds needs no retries reported.
+    """
+
+    def __init__(self) -> None:
+        self.held: list[str] | None = None
+
+    def __call__(self, level: LogLevel, message: str, _file: str | None, _line: int) -> bool:
+        if level >= LogLevel.WARN:
+            if self.held is not None:
+                self.held.append(message)
+            else:
+                print(f"mavsdk: {message}", file=sys.stderr, flush=True)
+        return True  # handled: MAVSDK does not print it itself
+
+    def last(self) -> str:
+        return f" (MAVSDK: {self.held[-1]})" if self.held else ""
+
+
+_MAVSDK_LOG = _MavsdkLog()
 
 
 class Gcs:
     def __init__(self, config: GcsConfig) -> None:
-        log_subscribe(_mavsdk_log)
+        _MAVSDK_LOG.held = []
+        log_subscribe(_MAVSDK_LOG)
         self._mavsdk = Mavsdk(Configuration.create_with_component_type(ComponentType.GROUND_STATION))
         self._param: Param | None = None
         self._failure: Failure | None = None
@@ -61,14 +80,15 @@ class Gcs:
         result = self._mavsdk.add_any_connection(config.listen_url)
         if getattr(result, "name", str(result)) != "SUCCESS":
             self.close()
-            raise GcsError(f"MAVSDK cannot listen on {config.listen_url}: {result}")
+            raise GcsError(f"MAVSDK cannot listen on {config.listen_url}: {result}{_MAVSDK_LOG.last()}")
         self._config = config
 
     def wait_autopilot(self) -> None:
         system = self._mavsdk.first_autopilot(self._config.connect_timeout_s)
         if system is None:
             raise GcsError(f"no autopilot heartbeat on {self._config.listen_url} within "
-                           f"{self._config.connect_timeout_s:g} s")
+                           f"{self._config.connect_timeout_s:g} s{_MAVSDK_LOG.last()}")
+        _MAVSDK_LOG.held = None
         self._param = Param(system)
         self._failure = Failure(system)
         try:

@@ -16,6 +16,7 @@ import shutil
 import tempfile
 from pathlib import Path
 from types import TracebackType
+from typing import Self
 
 # What ftc-hil writes: a directory holding only these (and directories of them, as compare and
 # matrix write) is an earlier output, which a new run may replace whole; anything else is not ours.
