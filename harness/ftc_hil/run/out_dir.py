@@ -180,7 +180,7 @@ class StagedOutDir:
         assert self.staging is not None
         return self.staging
 
-    def __enter__(self) -> StagedOutDir:
+    def __enter__(self) -> Self:
         self._make_parents()
         try:
             self._lock()
