@@ -37,3 +37,10 @@ add_test(NAME core.no_heap_no_exceptions_no_rtti
          COMMAND sh -c "set -e; syms=$(${CMAKE_NM} -C \"$1\"); if echo \"$syms\" | grep -E ' U .*(operator new|operator delete|__cxa_|__gxx_personality|typeinfo|malloc|calloc|realloc|free$)'; then exit 1; fi"
                  sh $<TARGET_FILE:ftppc_core>)
 set_tests_properties(core.no_heap_no_exceptions_no_rtti PROPERTIES LABELS core)
+
+# The longest function in core/ stays under 60 lines, as PX4's RateControl keeps its
+# update small (tools/check_function_length.py prints the longest and fails above the limit).
+add_test(NAME core.function_length
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_LIST_DIR}/../tools/check_function_length.py
+                 --max-lines 59 --exclude "_test\\.cpp$" ${FTPPC_CORE_DIR})
+set_tests_properties(core.function_length PROPERTIES LABELS core)

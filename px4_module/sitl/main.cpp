@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "control_stack.hpp"
+#include "controller_type.hpp"
 #include "sitl_loop.hpp"
 #include "sitl_options.hpp"
 #include "sitl_params.hpp"

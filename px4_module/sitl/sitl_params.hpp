@@ -7,8 +7,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "control_stack.hpp"
 #include "fault_params.hpp"
+#include "param_table.hpp"
 #include "stack_params.hpp"
 
 namespace ftppc_sitl {

@@ -39,6 +39,7 @@
 #include <uORB/topics/wind.h>
 
 #include "core/control_stack.hpp"
+#include "core/param_table.hpp"
 #include "core/stack_params.hpp"
 #include "fault_injection/fault_params.hpp"
 #include "fault_injection/surface_fault_stage.hpp"

@@ -5,7 +5,8 @@
 
 #include <cstdint>
 
-#include "core/control_stack.hpp"
+#include "core/math3.hpp"
+#include "core/stack_io.hpp"
 #include "core/stack_params.hpp"
 
 namespace ftppc_shell {

@@ -22,7 +22,6 @@ struct ControlInput {
 	PpfTransform tr;            // bound check of x1 - x1d (v, ratio, flags; s and xi are the
 	                            // controller's to compute, PrescribedPerformance::transform)
 	const AirframeModel *model{nullptr};
-	const PrescribedPerformance *ppf{nullptr};  // kl, ku, clamp margin (for a controller's own envelope)
 	float limit_rad{0.436f};    // surface saturation
 };
 

@@ -7,8 +7,6 @@
 namespace ftppc {
 namespace {
 
-const char *const kNames[] = {"pidftppc", "pidftppc_literal", "bsc", "bsc_soft", "cascade"};
-
 constexpr float kMaxRateRadps = 20.f;    // beyond any airframe this core is for
 constexpr float kMaxAccelMps2 = 200.f;
 constexpr float kMaxAirspeedMps = 200.f;
@@ -16,24 +14,6 @@ constexpr float kMaxAirspeedMps = 200.f;
 Vec3f degToRad(const Vec3f &d) { return d * kDegToRad; }
 
 }  // namespace
-
-const char *controllerName(ControllerType t)
-{
-	const int i = static_cast<int>(t);
-	return (i >= 0 && i < static_cast<int>(ControllerType::Count)) ? kNames[i] : "unknown";
-}
-
-bool controllerFromName(const char *name, ControllerType &out)
-{
-	if (name == nullptr) { return false; }
-	for (int i = 0; i < static_cast<int>(ControllerType::Count); i++) {
-		if (std::strcmp(name, kNames[i]) == 0) {
-			out = static_cast<ControllerType>(i);
-			return true;
-		}
-	}
-	return false;
-}
 
 ControlStack::ControlStack()
 {
@@ -142,6 +122,30 @@ void ControlStack::update(const Measurement &m, const Setpoint &sp, float dt_s, 
 	_time_s = first ? 0.f : _time_s + dt;
 	_engaged = true;
 
+	const FlightState fs = flightState(m);
+	ControlInput in;
+	controlInput(fs, sp, dt, first, in);
+
+	ControlOutput co;
+	active().update(in, co);
+	// A non-finite command means a poisoned internal state (it cannot come from the inputs,
+	// which are sanitised above): restart the controller rather than fly zeros forever.
+	if (!co.u_unclipped_rad.isFinite()) {  // every internal state feeds u
+		active().reset();
+		_restarts++;
+	}
+
+	bool sat[3];
+	const Vec3f u = saturate(co.u_rad, _limit_rad, sat);  // final guard: finite and within limits
+	out.surfaces_rad = u;
+	out.surfaces_norm = u * (1.f / _limit_rad);
+	for (int i = 0; i < 3; i++) { out.saturated[i] = sat[i] || co.saturated[i]; }
+	out.throttle = _speed.update(sp.airspeed_mps, fs.airspeed_mps, dt);
+	updateStatus(in, co, u);
+}
+
+FlightState ControlStack::flightState(const Measurement &m)
+{
 	// Wind-axes attitude; below the minimum airspeed (or on bad input) windAxesFromState leaves
 	// _wind_axes untouched, so the last valid angles are kept.
 	(void)windAxesFromState(m.q_body_to_ned, m.vel_ned_mps, m.wind_ned_mps, _wind_axes, false);
@@ -163,10 +167,13 @@ void ControlStack::update(const Measurement &m, const Setpoint &sp, float dt_s, 
 	fs.airspeed_mps = fs.airspeed_mps < kMaxAirspeedMps ? fs.airspeed_mps : kMaxAirspeedMps;
 	fs.air_density_kgpm3 = (std::isfinite(m.air_density_kgpm3) && m.air_density_kgpm3 > 0.01f)
 			       ? m.air_density_kgpm3 : kIsaSeaLevelDensityKgpm3;
+	return fs;
+}
 
+void ControlStack::controlInput(const FlightState &fs, const Setpoint &sp, float dt, bool first, ControlInput &in)
+{
 	const Vec3f command{std::isfinite(sp.mu_rad) ? sp.mu_rad : 0.f, std::isfinite(sp.alpha_rad) ? sp.alpha_rad : 0.f,
 			    std::isfinite(sp.beta_rad) ? sp.beta_rad : 0.f};
-	ControlInput in;
 	in.dt_s = dt;
 	in.first = first;
 	in.state = fs;
@@ -180,33 +187,18 @@ void ControlStack::update(const Measurement &m, const Setpoint &sp, float dt_s, 
 		_ppf.advanceDecay(dt);
 	}
 	_ppf.envelopeFromDecay(in.env);  // = envelope(time_s), one exp per loop rate
-	const Vec3f error = fs.x1_rad - in.ref.x1d_rad;
-	_ppf.check(error, in.env, in.tr);  // pidftppc runs the full transform itself
+	_ppf.check(fs.x1_rad - in.ref.x1d_rad, in.env, in.tr);  // pidftppc runs the full transform itself
 	in.model = &_model;
-	in.ppf = &_ppf;
 	in.limit_rad = _limit_rad;
+}
 
-	ControlOutput co;
-	active().update(in, co);
-	// A non-finite command means a poisoned internal state (it cannot come from the inputs,
-	// which are sanitised above): restart the controller rather than fly zeros forever.
-	if (!co.u_unclipped_rad.isFinite()) {  // every internal state feeds u
-		active().reset();
-		_restarts++;
-	}
-
-	bool sat[3];
-	const Vec3f u = saturate(co.u_rad, _limit_rad, sat);  // final guard: finite and within limits
-	out.surfaces_rad = u;
-	out.surfaces_norm = u * (1.f / _limit_rad);
-	for (int i = 0; i < 3; i++) { out.saturated[i] = sat[i] || co.saturated[i]; }
-	out.throttle = _speed.update(sp.airspeed_mps, fs.airspeed_mps, dt);
-
+void ControlStack::updateStatus(const ControlInput &in, const ControlOutput &co, const Vec3f &u)
+{
 	ControllerStatus &st = _status;
 	st.time_s = _time_s;
-	st.x1_rad = fs.x1_rad;
+	st.x1_rad = in.state.x1_rad;
 	st.x1d_rad = in.ref.x1d_rad;
-	st.error_rad = error;
+	st.error_rad = in.state.x1_rad - in.ref.x1d_rad;
 	st.bound_lower_rad = in.env.lower_rad;
 	st.bound_upper_rad = in.env.upper_rad;
 	st.s = co.s;
@@ -216,8 +208,8 @@ void ControlStack::update(const Measurement &m, const Setpoint &sp, float dt_s, 
 	st.w_norm = co.w_norm;
 	st.u_unclipped_rad = co.u_unclipped_rad.isFinite() ? co.u_unclipped_rad : u;
 	for (int i = 0; i < 3; i++) { st.bound_reached[i] = in.tr.bound_reached[i]; }
-	st.chi_dot_radps = fs.chi_dot_radps;
-	st.gamma_dot_radps = fs.gamma_dot_radps;
+	st.chi_dot_radps = in.state.chi_dot_radps;
+	st.gamma_dot_radps = in.state.gamma_dot_radps;
 }
 
 const ControllerStatus &ControlStack::status() const { return _status; }

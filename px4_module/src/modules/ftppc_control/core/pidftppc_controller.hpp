@@ -26,6 +26,10 @@ struct PidftppcConfig {
 
 class PidftppcController final : public AttitudeController {
 public:
+	// ppf: kl, ku and the clamp margin of the transform, which the controller runs itself
+	// (on its own envelope while recovering).
+	explicit PidftppcController(const PrescribedPerformance &ppf) : _ppf(ppf) {}
+
 	void setConfig(const PidftppcConfig &c);
 	void reset() override { _started = false; }
 	void update(const ControlInput &in, ControlOutput &out) override;
@@ -36,6 +40,32 @@ public:
 			      const Vec3f &w);
 
 private:
+	// The law's terms of one step, from command() to learn() and updateIntegral().
+	struct Law {
+		Mat3f b;                    // k2 diag(xi) g1 g2
+		Mat3f b_inv;
+		bool inverse_ok{false};     // false: b singular this step, the last command is kept
+		float phi[kRbfMaxNodes];
+		Vec3f nn;                   // W^T phi
+		Vec3f d_hat;
+		Vec3f known_free;           // known part of e' without the control
+		Vec3f u_unclipped;
+		Vec3f u;
+		bool sat[3];
+		Vec3f u_learn;              // what the learning sees (4.3)
+	};
+
+	// eps(t), or with recovery on the controller's own envelope in `own`.
+	const PpfEnvelope &envelope(const ControlInput &in, const Vec3f &error, PpfEnvelope &own);
+	void widenEnvelope(const ControlInput &in, const Vec3f &need, bool running, PpfEnvelope &own);
+	void initialise(float dt_s, const Vec3f &s, const Vec3f &s_dot, const Vec3f &xi);
+	void learnedTerms(const ControlInput &in, const PpfTransform &tr, const Vec3f &s_dot, const Vec3f &e, Law &law);
+	void command(const ControlInput &in, const PpfEnvelope &env, const PpfTransform &tr, const Vec3f &w,
+		     const Vec3f &s_dot, const Vec3f &e, Law &law);
+	float learn(float dt_s, const Law &law, const Vec3f &e);
+	void updateIntegral(const Vec3f &s, float dt_s, const Law &law);
+
+	const PrescribedPerformance &_ppf;
 	PidftppcConfig _c{};
 	RbfNetwork _net;
 	PidErrorFilter _filter;

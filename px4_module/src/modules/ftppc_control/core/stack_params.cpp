@@ -3,7 +3,7 @@
 // struct stays the single source of the paper's values.
 #include <cstring>
 
-#include "control_stack.hpp"
+#include "param_table.hpp"
 
 namespace ftppc {
 namespace {

@@ -4,7 +4,8 @@
 #include <set>
 #include <string>
 
-#include "control_stack.hpp"
+#include "controller_type.hpp"
+#include "param_table.hpp"
 
 using namespace ftppc;
 
