@@ -8,7 +8,7 @@ STAMP   := $(VENV)/.installed
 OUT     := out
 APT_PKGS := cmake ninja-build g++ libgtest-dev valgrind
 
-.PHONY: all deps venv cpp test test-cpp test-py run docs open-loop bench clean fuzz-deps fuzz-build fuzz-ci fuzz fuzz-seeds
+.PHONY: all deps venv cpp test test-cpp test-py run docs open-loop bench experiments clean fuzz-deps fuzz-build fuzz-ci fuzz fuzz-seeds
 
 all: cpp
 
@@ -102,6 +102,11 @@ docs: run
 # The trimmed airframe flown open loop for 60 s (the plant on its own).
 open-loop: $(STAMP)
 	$(PY) -m ftc_hil.plant.open_loop --out $(OUT)/open_loop
+
+# The open choices of the core (px4_module/src/modules/ftppc_control/core/DESIGN.md section 5)
+# measured on its reduced plant: prints what DESIGN.md quotes, asserts what each choice rests on.
+experiments: cpp
+	$(CPPDIR)/ftppc_experiments
 
 bench: cpp
 	$(PY) -m ftc_hil.bench --build $(CPPDIR)

@@ -2,7 +2,7 @@
 //
 //   ftppc_core_bench CONTROLLER STEPS [--time REPEATS] [--nodes N] [--flight normal|stress]
 //
-// First a 60 s flight is recorded once (the core's reduced model in coordinated turns,
+// First a 60 s flight is recorded once (test_support/reduced_plant.hpp in coordinated turns,
 // 250 Hz, pidftppc flying, 3 m/s wind, estimator-grade noise from a fixed seed): identical
 // in every run. "normal" (default): bank commands 0 / 20 / 0 / -20 deg every 2.5 s for the
 // first 10 s, then the paper's three faults at 15/30/45 s in level flight with alpha
@@ -20,6 +20,7 @@
 #include <cstring>
 
 #include "control_stack.hpp"
+#include "reduced_plant.hpp"
 #include "surface_fault_stage.hpp"
 
 using namespace ftppc;
@@ -49,7 +50,8 @@ enum class Flight { Normal, Stress };
 // Returns the recording's worst |error| / bound (any axis, any step), for DESIGN.md section 6.
 float record(Flight flight)
 {
-	AirframeModel model;
+	test::ReducedPlant plant;
+	plant.turn = true;  // level coordinated turns: chi' = g tan(mu) / V, gamma held
 	ControlStack stack;
 	SurfaceFaultStage faults;
 	const FaultParams fault;
@@ -57,8 +59,9 @@ float record(Flight flight)
 	stack.setParams(p);
 	Noise noise;
 	const float alpha_trim = 5.359f * kDegToRad;
-	Vec3f x1{0.01f, alpha_trim - 0.025f, 0.01f}, x2{};  // the paper's initial errors
-	float chi = 0.f;
+	plant.x1 = Vec3f{0.01f, alpha_trim - 0.025f, 0.01f};  // the paper's initial errors
+	const Vec3f &x1 = plant.x1;
+	const Vec3f &x2 = plant.x2;
 	const Vec3f wind{3.f, -2.f, 0.f};
 	float worst_ratio = 0.f;
 	for (int k = 0; k < kRecordSteps; k++) {
@@ -76,7 +79,7 @@ float record(Flight flight)
 			}
 		}
 		Measurement &m = g_meas[k];
-		stateFromWindAxes(chi, 0.f, x1.x, x1.y, x1.z, 25.f, wind, m.q_body_to_ned, m.vel_ned_mps);
+		stateFromWindAxes(plant.chi, 0.f, x1.x, x1.y, x1.z, 25.f, wind, m.q_body_to_ned, m.vel_ned_mps);
 		// Estimator-grade noise: attitude about 0.03 deg, gyro 0.002 rad/s, velocity-derived
 		// acceleration 0.05 m/s^2 (uniform bounds); larger than the 0.17 deg sideslip bound it is not.
 		const float n_att = 0.00025f;
@@ -86,7 +89,7 @@ float record(Flight flight)
 		m.airspeed_mps = 25.f + 0.2f * noise.next();
 		m.air_density_kgpm3 = 1.2682f;
 		// Coordinated-turn acceleration of the level flight: chi' = g tan(mu) / V.
-		const float chi_dot = 9.81f * std::tan(x1.x) / 25.f;
+		const float chi_dot = plant.state().chi_dot_radps;
 		const Vec3f v_air = m.vel_ned_mps - wind;
 		m.accel_ned_mps2 = Vec3f{-v_air.y, v_air.x, 0.f} * chi_dot + Vec3f{noise.next(), noise.next(), noise.next()} * 0.05f;
 		StackOutput out;
@@ -98,20 +101,7 @@ float record(Flight flight)
 			const float bound = st.error_rad(i) >= 0.f ? st.bound_upper_rad(i) : -st.bound_lower_rad(i);
 			worst_ratio = std::fmax(worst_ratio, std::fabs(st.error_rad(i)) / bound);
 		}
-		// Plant: the reduced model with chi' from the turn (gamma held level), Euler at 1 kHz.
-		for (int j = 0; j < 4; j++) {
-			FlightState s;
-			s.x1_rad = x1;
-			s.x2_radps = x2;
-			s.chi_dot_radps = 9.81f * std::tan(x1.x) / 25.f;
-			s.airspeed_mps = 25.f;
-			s.air_density_kgpm3 = 1.2682f;
-			const Vec3f d1 = model.x1Dot(s);
-			const Vec3f d2 = model.x2Dot(s, applied);
-			x1 += d1 * 0.001f;
-			x2 += d2 * 0.001f;
-			chi += s.chi_dot_radps * 0.001f;
-		}
+		for (int j = 0; j < 4; j++) { plant.step(applied, static_cast<float>(test::kPlantDt)); }
 	}
 	return worst_ratio;
 }

@@ -17,9 +17,17 @@ target_include_directories(ftppc_core PUBLIC ${FTPPC_CORE_DIR})
 target_compile_options(ftppc_core PRIVATE ${FTPPC_CORE_WARNINGS} -fno-exceptions -fno-rtti)
 set_target_properties(ftppc_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# Host-only test support (not part of the core): the reduced plant and the closed-loop run
+# that the core tests, the experiments and the bench fly; the run puts the fault stage
+# between the stack and the plant, as a shell does.
+set(FTPPC_TEST_SUPPORT_DIR ${CMAKE_CURRENT_LIST_DIR}/../test_support)
+add_library(ftppc_test_support STATIC ${FTPPC_TEST_SUPPORT_DIR}/closed_loop_run.cpp)
+target_include_directories(ftppc_test_support PUBLIC ${FTPPC_TEST_SUPPORT_DIR})
+target_link_libraries(ftppc_test_support PUBLIC ftppc_core ftppc_fault_injection)
+target_compile_options(ftppc_test_support PRIVATE -Wall -Wextra -Wshadow -Werror)
+
 add_executable(ftppc_core_tests ${FTPPC_CORE_TESTS})
-# The closed-loop tests put the fault stage between the stack and the plant, as a shell does.
-target_link_libraries(ftppc_core_tests PRIVATE ftppc_core ftppc_fault_injection GTest::gtest GTest::gtest_main)
+target_link_libraries(ftppc_core_tests PRIVATE ftppc_test_support GTest::gtest GTest::gtest_main)
 target_compile_options(ftppc_core_tests PRIVATE -Wall -Wextra -Wshadow -Werror)
 gtest_discover_tests(ftppc_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
@@ -27,7 +35,7 @@ gtest_discover_tests(ftppc_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cor
 set(FTPPC_BENCH_SOURCE ${CMAKE_CURRENT_LIST_DIR}/../bench/core_bench.cpp)
 if(EXISTS ${FTPPC_BENCH_SOURCE})
   add_executable(ftppc_core_bench ${FTPPC_BENCH_SOURCE})
-  target_link_libraries(ftppc_core_bench PRIVATE ftppc_core ftppc_fault_injection)
+  target_link_libraries(ftppc_core_bench PRIVATE ftppc_test_support)
   target_compile_options(ftppc_core_bench PRIVATE ${FTPPC_CORE_WARNINGS} -fno-exceptions -fno-rtti)
 endif()
 
@@ -38,9 +46,18 @@ add_test(NAME core.no_heap_no_exceptions_no_rtti
                  sh $<TARGET_FILE:ftppc_core>)
 set_tests_properties(core.no_heap_no_exceptions_no_rtti PROPERTIES LABELS core)
 
+# Experiments (`make experiments`): the open choices of DESIGN.md section 5, measured on the
+# reduced plant; each asserts what the choice rests on. Built with everything, so they
+# compile with every change, but run only on request (about 2.6 s, longer than every unit
+# test together).
+add_executable(ftppc_experiments ${CMAKE_CURRENT_LIST_DIR}/../experiments/open_choices.cpp)
+target_link_libraries(ftppc_experiments PRIVATE ftppc_test_support GTest::gtest GTest::gtest_main)
+target_compile_options(ftppc_experiments PRIVATE -Wall -Wextra -Wshadow -Werror)
+set_target_properties(ftppc_experiments PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
 # The longest function in core/ stays under 60 lines, as PX4's RateControl keeps its
 # update small (tools/check_function_length.py prints the longest and fails above the limit).
 add_test(NAME core.function_length
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_LIST_DIR}/../tools/check_function_length.py
-                 --max-lines 59 --exclude "_test\\.cpp$" ${FTPPC_CORE_DIR})
+                 --max-lines 59 ${FTPPC_CORE_DIR})
 set_tests_properties(core.function_length PROPERTIES LABELS core)

@@ -148,7 +148,8 @@ TEST(ControlStack, ChiAndGammaRatesFromMeasuredAcceleration)
 	EXPECT_NEAR(stack.status().gamma_dot_radps, 0.5f / 25.f, 1e-5f);
 }
 
-TEST(ControlStack, FixedSizeNoHeap)
+// The heap is checked on the library itself (ctest core.no_heap_no_exceptions_no_rtti).
+TEST(ControlStack, SizeFitsInFourKilobytes)
 {
 	std::printf("[control stack] sizeof(ControlStack) %zu bytes, sizeof(StackParams) %zu bytes, %zu parameters\n",
 		    sizeof(ControlStack), sizeof(StackParams), paramCount());

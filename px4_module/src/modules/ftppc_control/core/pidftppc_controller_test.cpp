@@ -3,53 +3,21 @@
 #include <cmath>
 
 #include "control_stack.hpp"
+#include "reduced_plant.hpp"
 
 using namespace ftppc;
+using ftppc::test::ReducedPlant;
 
 namespace {
 
-struct WindPlant {
-	AirframeModel model;
-	Vec3f x1, x2;
-	float gamma{0.f};
-	float chi_dot{0.05f}, gamma_dot{0.02f};
-
-	FlightState state() const
-	{
-		FlightState s;
-		s.x1_rad = x1;
-		s.x2_radps = x2;
-		s.gamma_rad = gamma;
-		s.chi_dot_radps = chi_dot;
-		s.gamma_dot_radps = gamma_dot;
-		s.airspeed_mps = 25.f;
-		s.air_density_kgpm3 = 1.2682f;
-		return s;
-	}
-	void step(const Vec3f &u, float h)
-	{
-		// RK4 on (x1, x2, gamma) with chi', gamma' held.
-		auto der = [&](const WindPlant &p, Vec3f &d1, Vec3f &d2, float &dg) {
-			const FlightState s = p.state();
-			d1 = p.model.x1Dot(s);
-			d2 = p.model.x2Dot(s, u);
-			dg = p.gamma_dot;
-		};
-		WindPlant k = *this;
-		Vec3f a1, b1, a2, b2, a3, b3, a4, b4;
-		float g1, g2, g3, g4;
-		der(k, a1, b1, g1);
-		k.x1 = x1 + a1 * (0.5f * h); k.x2 = x2 + b1 * (0.5f * h); k.gamma = gamma + g1 * 0.5f * h;
-		der(k, a2, b2, g2);
-		k.x1 = x1 + a2 * (0.5f * h); k.x2 = x2 + b2 * (0.5f * h); k.gamma = gamma + g2 * 0.5f * h;
-		der(k, a3, b3, g3);
-		k.x1 = x1 + a3 * h; k.x2 = x2 + b3 * h; k.gamma = gamma + g3 * h;
-		der(k, a4, b4, g4);
-		x1 += (a1 + a2 * 2.f + a3 * 2.f + a4) * (h / 6.f);
-		x2 += (b1 + b2 * 2.f + b3 * 2.f + b4) * (h / 6.f);
-		gamma += (g1 + 2.f * g2 + 2.f * g3 + g4) * h / 6.f;
-	}
-};
+// The reduced plant with the flight path turning at a held chi', gamma'.
+ReducedPlant windPlant()
+{
+	ReducedPlant p;
+	p.chi_dot_held_radps = 0.05f;
+	p.gamma_dot_held_radps = 0.02f;
+	return p;
+}
 
 Vec3f transformedError(const PrescribedPerformance &ppf, const Vec3f &x1, const Vec3f &x1d, float t, PpfEnvelope &env,
 		       PpfTransform &tr)
@@ -70,13 +38,13 @@ TEST(Pidftppc, NominalFeedForwardEqualsModelPartOfK2SDoubleDot)
 	const Vec3f x1d{0.05f, 0.09f, 0.f};
 	const Vec3f u{0.01f, -0.12f, 0.005f};
 	for (int c = 0; c < 4; c++) {
-		WindPlant p;
+		ReducedPlant p = windPlant();
 		p.x1 = x1d + Vec3f{0.004f, -0.01f, 0.003f} * static_cast<float>(c + 1) * 0.5f;
 		p.x2 = Vec3f{0.05f, -0.02f, 0.03f} * static_cast<float>(c);
 		p.gamma = 0.03f * static_cast<float>(c);
 		const float t = 0.5f + static_cast<float>(c);
 		const float h = 2e-3f;
-		WindPlant pm = p, pp = p;
+		ReducedPlant pm = p, pp = p;
 		// Backwards by integrating with -h (the model is smooth; RK4 error ~h^5).
 		pm.step(u, -h);
 		pp.step(u, h);

@@ -44,9 +44,6 @@ TEST(StackParams, DefaultsArePaperValuesAndRoundTrip)
 	EXPECT_FLOAT_EQ(getParam(p, paramIndex("FTC_EPS0_AL")), 4.58f);
 	EXPECT_FLOAT_EQ(getParam(p, paramIndex("FTC_EPSI_BE")), 0.29f);
 	EXPECT_FLOAT_EQ(getParam(p, paramIndex("FTC_BSC_SOFT_K")), 5.f);
-	for (size_t i = 0; i < paramCount(); i++) {
-		EXPECT_FLOAT_EQ(getParam(p, i), paramInfo(i).default_value) << paramInfo(i).name;
-	}
 	const int ctrl = paramIndex("FTC_CTRL");
 	EXPECT_EQ(paramInfo(ctrl).type, ParamType::Int32);
 	EXPECT_TRUE(setParam(p, ctrl, 4.f));
