@@ -12,8 +12,22 @@ set(FTPPC_CORE_WARNINGS -Wall -Wextra -Wpedantic -Wdouble-promotion -Wshadow -We
     -Wfloat-equal -Wlogical-op -Wcast-align -Wpointer-arith -Winit-self -Wformat-security
     -Wuninitialized -Wunknown-pragmas -Warray-bounds)
 
-add_library(ftppc_core STATIC ${FTPPC_CORE_SOURCES})
-target_include_directories(ftppc_core PUBLIC ${FTPPC_CORE_DIR})
+# The parameter tables and defaults, generated from module.yaml (their one source) into
+# the build tree, as PX4's build generates its parameters: nothing generated is checked in.
+set(FTPPC_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+set(FTPPC_PARAMS_HEADER ${FTPPC_GENERATED_DIR}/ftppc_params.hpp)
+add_custom_command(
+  OUTPUT ${FTPPC_PARAMS_HEADER}
+  COMMAND ${Python3_EXECUTABLE} ${FTPPC_MODULE_DIR}/generate_params.py
+          --module-yaml ${FTPPC_MODULE_DIR}/module.yaml --out ${FTPPC_PARAMS_HEADER}
+  DEPENDS ${FTPPC_MODULE_DIR}/generate_params.py ${FTPPC_MODULE_DIR}/module.yaml
+  COMMENT "generate_params.py: parameter tables from module.yaml"
+  VERBATIM)
+add_custom_target(ftppc_params_generated DEPENDS ${FTPPC_PARAMS_HEADER})
+
+add_library(ftppc_core STATIC ${FTPPC_CORE_SOURCES} ${FTPPC_PARAMS_HEADER})
+add_dependencies(ftppc_core ftppc_params_generated)
+target_include_directories(ftppc_core PUBLIC ${FTPPC_CORE_DIR} ${FTPPC_GENERATED_DIR})
 target_compile_options(ftppc_core PRIVATE ${FTPPC_CORE_WARNINGS} -fno-exceptions -fno-rtti)
 set_target_properties(ftppc_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -2,7 +2,7 @@
 # decoding MAV_CMD_INJECT_FAILURE for the servos, the FTC_FLT_* sizes and the stage that
 # applies a fault between the controller and the actuators. A static library and its
 # GoogleTest suite (one *_test.cpp beside each part). The control-law core does not link
-# it; the core's closed-loop tests and the bench put it between the stack and the plant.
+# it; the closed-loop test support and the bench put it between the stack and the plant.
 include(GoogleTest)
 
 set(FTPPC_FAULT_DIR ${FTPPC_MODULE_DIR}/fault_injection)
@@ -12,6 +12,8 @@ file(GLOB FTPPC_FAULT_TESTS CONFIGURE_DEPENDS ${FTPPC_FAULT_DIR}/*_test.cpp)
 
 add_library(ftppc_fault_injection STATIC ${FTPPC_FAULT_SOURCES})
 target_include_directories(ftppc_fault_injection PUBLIC ${FTPPC_FAULT_DIR})
+# Its parameter rows and the math it uses are the core's headers (never the other way).
+target_link_libraries(ftppc_fault_injection PUBLIC ftppc_core)
 # The same promises as the core: it runs in the control path of both shells.
 target_compile_options(ftppc_fault_injection PRIVATE ${FTPPC_CORE_WARNINGS} -fno-exceptions -fno-rtti)
 set_target_properties(ftppc_fault_injection PROPERTIES POSITION_INDEPENDENT_CODE ON)

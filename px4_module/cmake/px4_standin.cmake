@@ -29,7 +29,8 @@ add_library(ftppc_px4_shell_check OBJECT
   ${FTPPC_STANDIN_GEN}/parameters/px4_parameters.hpp
   ${FTPPC_STANDIN_GEN}/uORB/topics/ftppc_status.h)
 target_include_directories(ftppc_px4_shell_check PRIVATE
-  ${FTPPC_STANDIN_DIR}/include ${FTPPC_STANDIN_GEN} ${FTPPC_MODULE_DIR})
+  ${FTPPC_STANDIN_DIR}/include ${FTPPC_STANDIN_GEN} ${FTPPC_MODULE_DIR} ${FTPPC_CORE_DIR} ${FTPPC_GENERATED_DIR})
+add_dependencies(ftppc_px4_shell_check ftppc_params_generated)
 target_compile_definitions(ftppc_px4_shell_check PRIVATE MODULE_NAME="ftppc_control")
 target_compile_options(ftppc_px4_shell_check PRIVATE ${FTPPC_PX4_FLAGS})
 
@@ -47,7 +48,8 @@ gtest_discover_tests(ftppc_shell_mapping_test DISCOVERY_TIMEOUT 60 PROPERTIES LA
 # The same sources as the core and fault-injection libraries (cmake/core.cmake and
 # cmake/fault_injection.cmake, included before this file).
 add_library(ftppc_core_px4_flags_check OBJECT EXCLUDE_FROM_ALL ${FTPPC_CORE_SOURCES} ${FTPPC_FAULT_SOURCES})
-target_include_directories(ftppc_core_px4_flags_check PRIVATE ${FTPPC_CORE_DIR})
+target_include_directories(ftppc_core_px4_flags_check PRIVATE ${FTPPC_CORE_DIR} ${FTPPC_GENERATED_DIR})
+add_dependencies(ftppc_core_px4_flags_check ftppc_params_generated)
 target_compile_options(ftppc_core_px4_flags_check PRIVATE ${FTPPC_PX4_FLAGS})
 add_test(NAME px4_flags.core_compiles
          COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target ftppc_core_px4_flags_check)

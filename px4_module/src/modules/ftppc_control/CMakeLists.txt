@@ -18,6 +18,26 @@ if(TARGET px4_work_queue)
 	list(APPEND FTPPC_DEPENDS px4_work_queue)
 endif()
 
+# The parameter tables and defaults, generated from module.yaml (their one source, which
+# PX4's own parameter generation reads too) into this module's build directory.
+set(FTPPC_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set(FTPPC_PARAMS_HEADER ${FTPPC_GENERATED_DIR}/ftppc_params.hpp)
+if(PYTHON_EXECUTABLE)
+	set(FTPPC_PYTHON ${PYTHON_EXECUTABLE})
+else()
+	find_package(Python3 REQUIRED COMPONENTS Interpreter)
+	set(FTPPC_PYTHON ${Python3_EXECUTABLE})
+endif()
+add_custom_command(
+	OUTPUT ${FTPPC_PARAMS_HEADER}
+	COMMAND ${FTPPC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/generate_params.py
+		--module-yaml ${CMAKE_CURRENT_SOURCE_DIR}/module.yaml --out ${FTPPC_PARAMS_HEADER}
+	DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/generate_params.py ${CMAKE_CURRENT_SOURCE_DIR}/module.yaml
+	COMMENT "ftppc_control: parameter tables from module.yaml"
+	VERBATIM)
+add_custom_target(ftppc_control_params DEPENDS ${FTPPC_PARAMS_HEADER})
+list(APPEND FTPPC_DEPENDS ftppc_control_params)
+
 px4_add_module(
 	MODULE modules__ftppc_control
 	MAIN ftppc_control
@@ -27,6 +47,10 @@ px4_add_module(
 		ftppc_shell_mapping.cpp
 		ftppc_shell_mapping.hpp
 		${FTPPC_CORE_SRCS}
+		${FTPPC_PARAMS_HEADER}
+	INCLUDES
+		${FTPPC_GENERATED_DIR}
+		${CMAKE_CURRENT_SOURCE_DIR}/core
 	MODULE_CONFIG
 		module.yaml
 	DEPENDS

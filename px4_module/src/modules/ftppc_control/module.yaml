@@ -1,7 +1,9 @@
 # Parameters of ftppc_control, in PX4's module configuration format (validation/module_schema.yaml).
-# One entry per row of the core's parameter table (core/stack_params.cpp, printed by
-# `ftppc_sitl --list-params=json`): same name, type, default, min, max, unit. The FTC_SP_* and
-# FTC_ENG_* entries belong to the PX4 shell only. tests/test_px4_params.py checks all of it.
+# The one source of every parameter: PX4's build generates its parameters from this file, and
+# generate_params.py generates the C++ tables and defaults (StackParams, FaultParams, the rows
+# ftppc_sitl serves) from it at build time. A unit PX4's list lacks stays out of 'unit' and is
+# named by a line "Unit: U (not in PX4's unit list)." of description.long. The FTC_SP_* and
+# FTC_ENG_* entries (group "FTPPC PX4 Shell") belong to the PX4 shell only.
 
 module_name: ftppc_control
 

@@ -1,5 +1,6 @@
 // The sizes of an injected FAILURE_TYPE_WRONG per surface (FTC_FLT_*), and their
-// parameter rows. The shells serve these rows after the core's; the control law never
+// parameter rows (module.yaml's group "FTPPC Fault Injection", generated into
+// kFaultParamInfo). The shells serve these rows after the core's; the control law never
 // reads them.
 #pragma once
 
@@ -7,12 +8,14 @@
 
 #include "../core/math3.hpp"
 #include "../core/param_info.hpp"
+#include "ftppc_params.hpp"
 
 namespace ftppc {
 
 struct FaultParams {
-	Vec3f effectiveness{0.5f, 0.5f, 0.5f};   // aileron, elevator, rudder, 0..1
-	Vec3f bias_deg{2.f, 2.f, 2.f};
+	// aileron, elevator, rudder, 0..1
+	Vec3f effectiveness{param_default::FTC_FLT_A_EFF, param_default::FTC_FLT_E_EFF, param_default::FTC_FLT_R_EFF};
+	Vec3f bias_deg{param_default::FTC_FLT_A_BIAS, param_default::FTC_FLT_E_BIAS, param_default::FTC_FLT_R_BIAS};
 };
 
 size_t faultParamCount();
