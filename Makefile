@@ -6,9 +6,9 @@ BUILD   := build
 CPPDIR  := $(BUILD)/cpp
 STAMP   := $(VENV)/.installed
 OUT     := out
-APT_PKGS := cmake ninja-build g++ libgtest-dev valgrind
+APT_PKGS := cmake ninja-build g++ libgtest-dev valgrind astyle
 
-.PHONY: all deps venv cpp test test-cpp test-py run docs open-loop bench experiments clean fuzz-deps fuzz-build fuzz-ci fuzz fuzz-seeds
+.PHONY: all deps venv cpp test test-cpp test-py run docs open-loop bench experiments format format-check clean fuzz-deps fuzz-build fuzz-ci fuzz fuzz-seeds
 
 all: cpp
 
@@ -19,6 +19,7 @@ deps:
 	command -v ninja >/dev/null || missing="$$missing ninja-build"; \
 	command -v g++ >/dev/null || missing="$$missing g++"; \
 	command -v valgrind >/dev/null || missing="$$missing valgrind"; \
+	command -v astyle >/dev/null || missing="$$missing astyle"; \
 	[ -f /usr/include/gtest/gtest.h ] || missing="$$missing libgtest-dev"; \
 	if [ -n "$$missing" ]; then \
 	  echo "installing system packages:$$missing"; \
@@ -110,6 +111,21 @@ experiments: cpp
 
 bench: cpp
 	$(PY) -m ftc_hil.bench --build $(CPPDIR)
+
+# C++ formatted as PX4 formats it: PX4's astylerc (px4_module/tools/astylerc) with the
+# Artistic Style version PX4 checks with (3.1, Debian's astyle package).
+ASTYLE := astyle --options=px4_module/tools/astylerc
+CXX_SOURCES = $(shell git ls-files --cached --others --exclude-standard -- 'px4_module/*.cpp' 'px4_module/*.hpp' 'px4_module/*.h')
+ASTYLE_VERSION_OK = $(ASTYLE) --version | grep -q 'Version 3\.1$$' || { echo "astyle 3.1 needed (PX4's), found: $$($(ASTYLE) --version)"; exit 2; }
+
+format: deps
+	@$(ASTYLE_VERSION_OK)
+	@$(ASTYLE) --formatted $(CXX_SOURCES)
+
+format-check: deps
+	@$(ASTYLE_VERSION_OK)
+	@out=$$($(ASTYLE) --dry-run --formatted $(CXX_SOURCES)); \
+	if [ -n "$$out" ]; then echo "$$out" | sed 's/^Formatted  */not formatted as PX4 formats it (make format): /'; exit 1; fi
 
 clean:
 	rm -rf $(BUILD) $(OUT)
