@@ -15,10 +15,11 @@ import yaml
 
 GENERATOR = Path("px4_module/src/modules/ftppc_control/generate_params.py")
 MODULE_YAML = Path("px4_module/src/modules/ftppc_control/module.yaml")
+BASELINES_YAML = Path("px4_module/src/modules/ftppc_control/module_baselines.yaml")
 
 
-def _generate(repo_root: Path, module_yaml: Path, out: Path) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([sys.executable, str(repo_root / GENERATOR), "--module-yaml", str(module_yaml),
+def _generate(repo_root: Path, out: Path, *module_yaml: Path) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, str(repo_root / GENERATOR), "--module-yaml", *map(str, module_yaml),
                            "--out", str(out)], capture_output=True, text=True, timeout=60, check=False)
 
 
@@ -34,13 +35,29 @@ def _doctored(repo_root: Path, tmp_path: Path, name: str, **changes: object) -> 
 
 def test_real_yaml_gives_both_tables_and_extra_units(repo_root: Path, tmp_path: Path) -> None:
     out = tmp_path / "ftppc_params.hpp"
-    done = _generate(repo_root, repo_root / MODULE_YAML, out)
+    done = _generate(repo_root, out, repo_root / MODULE_YAML, repo_root / BASELINES_YAML)
     assert done.returncode == 0, done.stderr
     text = out.read_text()
     assert "enum class StackParamId" in text and "enum class FaultParamId" in text
     assert '{"FTC_AF_CLLB", "Rolling moment derivative Cl_beta", ParamType::Float, -0.12f, -10.0f, 10.0f, "1/rad"},' in text
     assert '"FTC_CTRL", "Controller: 0 pidftppc' in text and "0.0f, 0.0f, 4.0f" in text  # enum range
     assert "FTC_ENG_VMIN" not in text  # the PX4 shell's own
+
+
+def test_flight_build_yaml_has_pidftppc_alone(repo_root: Path, tmp_path: Path) -> None:
+    out = tmp_path / "ftppc_params.hpp"
+    done = _generate(repo_root, out, repo_root / MODULE_YAML)
+    assert done.returncode == 0, done.stderr
+    text = out.read_text()
+    assert "FTC_K1," in text and "FTC_CTRL" not in text and "FTC_BSC_" not in text and "FTC_CAS_" not in text
+    assert "FaultParamId" not in text  # no fault injection in a flight build
+
+
+def test_a_name_in_both_files_is_refused(repo_root: Path, tmp_path: Path) -> None:
+    out = tmp_path / "ftppc_params.hpp"
+    done = _generate(repo_root, out, repo_root / MODULE_YAML, repo_root / MODULE_YAML)
+    assert done.returncode == 2
+    assert "FTC_SURF_LIM: defined twice" in done.stderr and not out.exists()
 
 
 @pytest.mark.parametrize(("changes", "message"), [
@@ -52,7 +69,7 @@ def test_real_yaml_gives_both_tables_and_extra_units(repo_root: Path, tmp_path: 
 def test_bad_entry_is_one_line_exit_2_nothing_written(repo_root: Path, tmp_path: Path, changes: dict[str, object],
                                                       message: str) -> None:
     out = tmp_path / "ftppc_params.hpp"
-    done = _generate(repo_root, _doctored(repo_root, tmp_path, "FTC_K1", **changes), out)
+    done = _generate(repo_root, out, _doctored(repo_root, tmp_path, "FTC_K1", **changes))
     assert done.returncode == 2
     assert len(done.stderr.strip().splitlines()) == 1
     assert message in done.stderr

@@ -1,4 +1,8 @@
-"""module.yaml of the PX4 module against PX4's limits and against the core's parameter table.
+"""The PX4 module's yaml files against PX4's limits and against the core's parameter table.
+
+module.yaml and module_baselines.yaml (the research baselines and the fault injection,
+MODULE_CONFIG only with the Kconfig option FTPPC_CONTROL_BASELINES) together define every
+parameter; ftppc_sitl is built with both, so its table must match their union.
 
 PX4's rules, from PX4-Autopilot main (2026-03):
 - validation/module_schema.yaml: name regex [0-9A-Z_]+, description.short required, at most
@@ -21,6 +25,7 @@ import yaml
 from test_sitl_support import sitl_binary
 
 MODULE_DIR = Path("px4_module/src/modules/ftppc_control")
+YAML_FILES = ("module.yaml", "module_baselines.yaml")
 
 NAME_RE = re.compile(r"^[0-9A-Z_]+$")
 MAX_NAME_LEN = 16
@@ -142,13 +147,18 @@ def core_match_problems(defs: dict[str, dict], table: list[dict]) -> list[str]:
 
 
 @pytest.fixture(scope="module")
-def yaml_text(repo_root: Path) -> str:
-    return (repo_root / MODULE_DIR / "module.yaml").read_text()
+def yaml_texts(repo_root: Path) -> list[str]:
+    return [(repo_root / MODULE_DIR / name).read_text() for name in YAML_FILES]
 
 
 @pytest.fixture(scope="module")
-def definitions(yaml_text: str) -> dict[str, dict]:
-    return load_definitions(yaml_text)
+def definitions(yaml_texts: list[str]) -> dict[str, dict]:
+    defs: dict[str, dict] = {}
+    for text in yaml_texts:
+        more = load_definitions(text)
+        assert not set(defs) & set(more), f"defined in both files: {sorted(set(defs) & set(more))}"
+        defs.update(more)
+    return defs
 
 
 @pytest.fixture(scope="module")
@@ -158,8 +168,9 @@ def core_table(cpp_build_dir: Path) -> list[dict]:
     return json.loads(out.stdout)
 
 
-def test_module_yaml_names_module(yaml_text: str) -> None:
-    assert yaml.safe_load(yaml_text)["module_name"] == "ftppc_control"
+def test_module_yaml_names_module(yaml_texts: list[str]) -> None:
+    for text in yaml_texts:
+        assert yaml.safe_load(text)["module_name"] == "ftppc_control"
 
 
 def test_module_yaml_within_px4_limits(definitions: dict[str, dict]) -> None:

@@ -12,24 +12,46 @@ set(FTPPC_CORE_WARNINGS -Wall -Wextra -Wpedantic -Wdouble-promotion -Wshadow -We
     -Wfloat-equal -Wlogical-op -Wcast-align -Wpointer-arith -Winit-self -Wformat-security
     -Wuninitialized -Wunknown-pragmas -Warray-bounds)
 
-# The parameter tables and defaults, generated from module.yaml (their one source) into
-# the build tree, as PX4's build generates its parameters: nothing generated is checked in.
-set(FTPPC_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
-set(FTPPC_PARAMS_HEADER ${FTPPC_GENERATED_DIR}/ftppc_params.hpp)
-add_custom_command(
-  OUTPUT ${FTPPC_PARAMS_HEADER}
-  COMMAND ${Python3_EXECUTABLE} ${FTPPC_MODULE_DIR}/generate_params.py
-          --module-yaml ${FTPPC_MODULE_DIR}/module.yaml --out ${FTPPC_PARAMS_HEADER}
-  DEPENDS ${FTPPC_MODULE_DIR}/generate_params.py ${FTPPC_MODULE_DIR}/module.yaml
-  COMMENT "generate_params.py: parameter tables from module.yaml"
-  VERBATIM)
-add_custom_target(ftppc_params_generated DEPENDS ${FTPPC_PARAMS_HEADER})
+# The research baselines' sources, compiled only with FTPPC_BASELINES=1 (build_options.hpp).
+set(FTPPC_BASELINE_SOURCES ${FTPPC_CORE_DIR}/bsc_controller.cpp ${FTPPC_CORE_DIR}/cascade_controller.cpp)
 
-add_library(ftppc_core STATIC ${FTPPC_CORE_SOURCES} ${FTPPC_PARAMS_HEADER})
-add_dependencies(ftppc_core ftppc_params_generated)
-target_include_directories(ftppc_core PUBLIC ${FTPPC_CORE_DIR} ${FTPPC_GENERATED_DIR})
-target_compile_options(ftppc_core PRIVATE ${FTPPC_CORE_WARNINGS} -fno-exceptions -fno-rtti)
-set_target_properties(ftppc_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# One core library: its parameter header generated from the module's yaml files (module.yaml,
+# and module_baselines.yaml with the baselines; their one source) into the build tree, as
+# PX4's build generates its parameters (nothing generated is checked in).
+function(ftppc_add_core target baselines)
+  set(gen_dir ${CMAKE_BINARY_DIR}/generated/${target})
+  set(header ${gen_dir}/ftppc_params.hpp)
+  set(yamls ${FTPPC_MODULE_DIR}/module.yaml)
+  set(sources ${FTPPC_CORE_SOURCES})
+  if(baselines)
+    list(APPEND yamls ${FTPPC_MODULE_DIR}/module_baselines.yaml)
+    set(define 1)
+  else()
+    list(REMOVE_ITEM sources ${FTPPC_BASELINE_SOURCES})
+    set(define 0)
+  endif()
+  add_custom_command(
+    OUTPUT ${header}
+    COMMAND ${Python3_EXECUTABLE} ${FTPPC_MODULE_DIR}/generate_params.py --module-yaml ${yamls} --out ${header}
+    DEPENDS ${FTPPC_MODULE_DIR}/generate_params.py ${yamls}
+    COMMENT "generate_params.py: the parameter tables of ${target}"
+    VERBATIM)
+  add_custom_target(${target}_params DEPENDS ${header})
+  add_library(${target} STATIC ${sources} ${header})
+  add_dependencies(${target} ${target}_params)
+  target_include_directories(${target} PUBLIC ${FTPPC_CORE_DIR} ${gen_dir})
+  target_compile_definitions(${target} PUBLIC FTPPC_BASELINES=${define})
+  target_compile_options(${target} PRIVATE ${FTPPC_CORE_WARNINGS} -fno-exceptions -fno-rtti)
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
+# ftppc_core: every controller, what ftppc_sitl and the harness fly. ftppc_core_flight:
+# pidftppc alone, as a PX4 build without the Kconfig option FTPPC_CONTROL_BASELINES carries
+# it; built and unit-tested here (label flight) so that the flight build keeps working.
+ftppc_add_core(ftppc_core ON)
+ftppc_add_core(ftppc_core_flight OFF)
+set(FTPPC_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated/ftppc_core)
+set(FTPPC_FLIGHT_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated/ftppc_core_flight)
 
 # Host-only test support (not part of the core): the reduced plant and the closed-loop run
 # that the core tests, the experiments and the bench fly; the run puts the fault stage
@@ -44,6 +66,16 @@ add_executable(ftppc_core_tests ${FTPPC_CORE_TESTS})
 target_link_libraries(ftppc_core_tests PRIVATE ftppc_test_support GTest::gtest GTest::gtest_main)
 target_compile_options(ftppc_core_tests PRIVATE -Wall -Wextra -Wshadow -Werror)
 gtest_discover_tests(ftppc_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
+
+# The core's unit tests against the flight build; closed_loop_test.cpp flies the baselines
+# and the fault stage, which a flight build does not have.
+set(FTPPC_FLIGHT_TESTS ${FTPPC_CORE_TESTS})
+list(REMOVE_ITEM FTPPC_FLIGHT_TESTS ${FTPPC_CORE_DIR}/closed_loop_test.cpp)
+add_executable(ftppc_core_flight_tests ${FTPPC_FLIGHT_TESTS})
+target_include_directories(ftppc_core_flight_tests PRIVATE ${FTPPC_TEST_SUPPORT_DIR})  # reduced_plant.hpp
+target_link_libraries(ftppc_core_flight_tests PRIVATE ftppc_core_flight GTest::gtest GTest::gtest_main)
+target_compile_options(ftppc_core_flight_tests PRIVATE -Wall -Wextra -Wshadow -Werror)
+gtest_discover_tests(ftppc_core_flight_tests TEST_PREFIX flight. DISCOVERY_TIMEOUT 60 PROPERTIES LABELS flight)
 
 # Bench: runs ControlStack::update over a recorded-like sequence (ftc_hil.bench.core).
 set(FTPPC_BENCH_SOURCE ${CMAKE_CURRENT_LIST_DIR}/../bench/core_bench.cpp)

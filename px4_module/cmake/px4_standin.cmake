@@ -24,15 +24,21 @@ set(FTPPC_PX4_FLAGS -Wall -Wextra -Werror -Warray-bounds -Wcast-align -Wdisabled
     -Wshadow -Wuninitialized -Wunknown-pragmas -Wunused-variable -Wno-missing-field-initializers
     -Wno-unused-parameter -Wformat=1 -Wunused-but-set-variable -Wreorder -fno-exceptions -fno-rtti)
 
-add_library(ftppc_px4_shell_check OBJECT
-  ${FTPPC_MODULE_DIR}/FtppcControl.cpp
-  ${FTPPC_STANDIN_GEN}/parameters/px4_parameters.hpp
-  ${FTPPC_STANDIN_GEN}/uORB/topics/ftppc_status.h)
-target_include_directories(ftppc_px4_shell_check PRIVATE
-  ${FTPPC_STANDIN_DIR}/include ${FTPPC_STANDIN_GEN} ${FTPPC_MODULE_DIR} ${FTPPC_CORE_DIR} ${FTPPC_GENERATED_DIR})
-add_dependencies(ftppc_px4_shell_check ftppc_params_generated)
-target_compile_definitions(ftppc_px4_shell_check PRIVATE MODULE_NAME="ftppc_control")
-target_compile_options(ftppc_px4_shell_check PRIVATE ${FTPPC_PX4_FLAGS})
+# The shell as PX4 builds it with the Kconfig option FTPPC_CONTROL_BASELINES (the core's
+# full parameter header) and without it (_flight: pidftppc alone, no fault injection).
+function(ftppc_add_shell_check target core baselines)
+  add_library(${target} OBJECT
+    ${FTPPC_MODULE_DIR}/FtppcControl.cpp
+    ${FTPPC_STANDIN_GEN}/parameters/px4_parameters.hpp
+    ${FTPPC_STANDIN_GEN}/uORB/topics/ftppc_status.h)
+  target_include_directories(${target} PRIVATE ${FTPPC_STANDIN_DIR}/include ${FTPPC_STANDIN_GEN}
+    ${FTPPC_MODULE_DIR} ${FTPPC_CORE_DIR} ${CMAKE_BINARY_DIR}/generated/${core})
+  add_dependencies(${target} ${core}_params)
+  target_compile_definitions(${target} PRIVATE MODULE_NAME="ftppc_control" FTPPC_BASELINES=${baselines})
+  target_compile_options(${target} PRIVATE ${FTPPC_PX4_FLAGS})
+endfunction()
+ftppc_add_shell_check(ftppc_px4_shell_check ftppc_core 1)
+ftppc_add_shell_check(ftppc_px4_shell_check_flight ftppc_core_flight 0)
 
 add_executable(ftppc_shell_mapping_test
   ${FTPPC_MODULE_DIR}/ftppc_shell_mapping.cpp ${FTPPC_MODULE_DIR}/ftppc_shell_mapping_test.cpp)
@@ -49,7 +55,8 @@ gtest_discover_tests(ftppc_shell_mapping_test DISCOVERY_TIMEOUT 60 PROPERTIES LA
 # cmake/fault_injection.cmake, included before this file).
 add_library(ftppc_core_px4_flags_check OBJECT EXCLUDE_FROM_ALL ${FTPPC_CORE_SOURCES} ${FTPPC_FAULT_SOURCES})
 target_include_directories(ftppc_core_px4_flags_check PRIVATE ${FTPPC_CORE_DIR} ${FTPPC_GENERATED_DIR})
-add_dependencies(ftppc_core_px4_flags_check ftppc_params_generated)
+add_dependencies(ftppc_core_px4_flags_check ftppc_core_params)
+target_compile_definitions(ftppc_core_px4_flags_check PRIVATE FTPPC_BASELINES=1)
 target_compile_options(ftppc_core_px4_flags_check PRIVATE ${FTPPC_PX4_FLAGS})
 add_test(NAME px4_flags.core_compiles
          COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target ftppc_core_px4_flags_check)

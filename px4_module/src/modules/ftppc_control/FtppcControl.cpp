@@ -51,6 +51,7 @@ FtppcControl::FtppcControl() :
 		}
 	}
 
+#if FTPPC_BASELINES
 	_fault_param_count = ftppc::faultParamCount();
 
 	if (_fault_param_count > kMaxFaultParams) {
@@ -70,6 +71,7 @@ FtppcControl::FtppcControl() :
 	}
 
 	_sys_failure_en_handle = param_find("SYS_FAILURE_EN");
+#endif
 
 	updateStackParams();
 	_ftppc_status_pub.advertise();
@@ -128,6 +130,7 @@ void FtppcControl::updateStackParams()
 		}
 	}
 
+#if FTPPC_BASELINES
 	// The fault sizes are read at injection, so a change takes effect with the next one.
 	for (size_t i = 0; i < _fault_param_count; i++) {
 		if (_fault_param_handles[i] == PARAM_INVALID) {
@@ -143,11 +146,13 @@ void FtppcControl::updateStackParams()
 				 static_cast<double>(ftppc::getFaultParam(_fault_params, i)));
 		}
 	}
+#endif
 
 	_stack.setParams(p);
 	_axis_signs = ftppc_shell::primaryAxisSigns(p.airframe);
 }
 
+#if FTPPC_BASELINES
 void FtppcControl::answerCommand(const vehicle_command_s &cmd, uint8_t result)
 {
 	vehicle_command_ack_s ack{};
@@ -210,6 +215,7 @@ void FtppcControl::handleVehicleCommands()
 		}
 	}
 }
+#endif
 
 bool FtppcControl::buildMeasurement(ftppc::Measurement &m)
 {
@@ -288,7 +294,9 @@ void FtppcControl::publishStatus(hrt_abstime timestamp_sample)
 		s.surfaces_cmd[i] = _output.surfaces_rad(i);
 		s.surfaces_applied[i] = _surfaces_applied_rad(i);
 		s.saturated[i] = _output.saturated[i];
+#if FTPPC_BASELINES
 		s.fault_type[i] = static_cast<uint8_t>(_fault_stage.state(i).type);
+#endif
 	}
 
 	s.w_norm = st.w_norm;
@@ -313,7 +321,9 @@ void FtppcControl::Run()
 		updateStackParams();
 	}
 
+#if FTPPC_BASELINES
 	handleVehicleCommands();
+#endif
 
 	if (_vehicle_angular_velocity_sub.update(&_vehicle_angular_velocity)) {
 		const hrt_abstime stamp = _vehicle_angular_velocity.timestamp_sample;
@@ -369,7 +379,11 @@ void FtppcControl::Run()
 			perf_end(_update_perf);
 
 			const float limit_rad = _stack.surfaceLimitRad();
+#if FTPPC_BASELINES
 			_fault_stage.apply(_output.surfaces_rad, limit_rad, _surfaces_applied_rad);
+#else
+			_surfaces_applied_rad = _output.surfaces_rad;  // already within the limits (the core's last guard)
+#endif
 
 			// Throttle stays with PX4 (TECS or the pilot), as fw_rate_control passes it on.
 			publishOutputs(ftppc_shell::torqueFromSurfaces(_surfaces_applied_rad, limit_rad, _axis_signs),
@@ -431,7 +445,7 @@ int FtppcControl::print_status()
 {
 	const ftppc::ControllerStatus &st = _stack.status();
 	PX4_INFO("controller: %s (FTC_CTRL %d), %s, engaged %u times", ftppc::controllerName(_stack.controller()),
-		 static_cast<int>(_stack.params().controller), _engaged ? "ENGAGED" : "standby",
+		 static_cast<int>(_stack.controller()), _engaged ? "ENGAGED" : "standby",
 		 static_cast<unsigned>(_engage_count));
 	PX4_INFO("time since engage: %.2f s, ground velocity - wind %s the airspeed sensor",
 		 static_cast<double>(st.time_s), _airspeed_consistent ? "agrees with" : "DISAGREES with");
@@ -450,11 +464,16 @@ int FtppcControl::print_status()
 	const char *surface[3] = {"aileron ", "elevator", "rudder  "};
 
 	for (int i = 0; i < 3; i++) {
+#if FTPPC_BASELINES
 		const ftppc::SurfaceFaultState &f = _fault_stage.state(i);
 		PX4_INFO("%s cmd %7.2f deg applied %7.2f deg%s fault %s (eff %.2f bias %.2f deg)", surface[i],
 			 static_cast<double>(_output.surfaces_rad(i) * ftppc::kRadToDeg),
 			 static_cast<double>(_surfaces_applied_rad(i) * ftppc::kRadToDeg), _output.saturated[i] ? " SAT" : "",
 			 ftppc::surfaceFaultName(f.type), static_cast<double>(f.effectiveness), static_cast<double>(f.bias_rad * ftppc::kRadToDeg));
+#else
+		PX4_INFO("%s cmd %7.2f deg%s", surface[i], static_cast<double>(_output.surfaces_rad(i) * ftppc::kRadToDeg),
+			 _output.saturated[i] ? " SAT" : "");
+#endif
 	}
 
 	perf_print_counter(_loop_perf);
@@ -476,12 +495,14 @@ It tracks bank about the velocity vector, angle of attack and sideslip (mu, alph
 derived from vehicle_attitude_setpoint, keeps the tracking errors inside prescribed
 bounds, and publishes vehicle_torque_setpoint and vehicle_thrust_setpoint in place of
 fw_rate_control (stop fw_rate_control before starting it). The control law is the
-PX4-free core in core/; FTC_CTRL selects PIDFTPPC, backstepping or a cascade.
+PX4-free core in core/.
 
-It also injects control-surface faults after the controller: MAV_CMD_INJECT_FAILURE
+Built with the Kconfig option FTPPC_CONTROL_BASELINES (research builds, SITL), FTC_CTRL
+also selects the paper's baselines (literal PIDFTPPC, backstepping, a cascade) and the
+module injects control-surface faults after the controller: MAV_CMD_INJECT_FAILURE
 with FAILURE_UNIT_SYSTEM_SERVO, instance 1/2/3 = aileron/elevator/rudder (0 = all),
 FAILURE_TYPE_WRONG (effectiveness and bias from FTC_FLT_*), STUCK, OFF, OK, accepted
-only while SYS_FAILURE_EN is 1.
+only while SYS_FAILURE_EN is 1. Without it the module flies PIDFTPPC alone.
 
 ### Examples
 Replace the stock rate controller:

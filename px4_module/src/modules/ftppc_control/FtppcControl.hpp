@@ -41,8 +41,10 @@
 #include "core/control_stack.hpp"
 #include "core/param_table.hpp"
 #include "core/stack_params.hpp"
+#if FTPPC_BASELINES  // the research build: control-surface fault injection (FTC_FLT_*)
 #include "fault_injection/fault_params.hpp"
 #include "fault_injection/surface_fault_stage.hpp"
+#endif
 #include "ftppc_shell_mapping.hpp"
 
 using namespace time_literals;
@@ -71,11 +73,13 @@ private:
 
 	void updateStackParams();
 	float readParam(param_t handle, const ftppc::ParamInfo &info) const;
-	void handleVehicleCommands();
 	bool buildMeasurement(ftppc::Measurement &m);
 	void publishOutputs(const ftppc::Vec3f &torque, float thrust, hrt_abstime timestamp_sample);
 	void publishStatus(hrt_abstime timestamp_sample);
+#if FTPPC_BASELINES
+	void handleVehicleCommands();
 	void answerCommand(const vehicle_command_s &cmd, uint8_t result);
+#endif
 
 	// Every core parameter by its table row (core/stack_params.cpp), and every fault size
 	// (fault_injection/fault_params.cpp); the names exist in PX4 because module.yaml
@@ -83,10 +87,12 @@ private:
 	static constexpr size_t kMaxCoreParams = 160;
 	param_t _core_param_handles[kMaxCoreParams] {};
 	size_t _core_param_count{0};
+#if FTPPC_BASELINES
 	static constexpr size_t kMaxFaultParams = 8;
 	param_t _fault_param_handles[kMaxFaultParams] {};
 	size_t _fault_param_count{0};
 	param_t _sys_failure_en_handle{PARAM_INVALID};
+#endif
 
 	uORB::SubscriptionCallbackWorkItem _vehicle_angular_velocity_sub{this, ORB_ID(vehicle_angular_velocity)};
 
@@ -120,8 +126,10 @@ private:
 	wind_s _wind{};
 
 	ftppc::ControlStack _stack;
+#if FTPPC_BASELINES
 	ftppc::SurfaceFaultStage _fault_stage;
 	ftppc::FaultParams _fault_params{};
+#endif
 	ftppc::Setpoint _setpoint{};
 	ftppc::StackOutput _output{};
 	ftppc::Vec3f _surfaces_applied_rad{};

@@ -1,19 +1,21 @@
 #!/usr/bin/env python3
-"""Generate the C++ parameter tables of ftppc_control from module.yaml, their one source.
+"""Generate the C++ parameter tables of ftppc_control from its module yaml files, their one source.
 
-PX4's convention: module.yaml defines every parameter (name, type, default, range, unit,
-description) and code is generated from it. This writes one header, ftppc_params.hpp, with
+PX4's convention: the module's yaml files (module.yaml, and module_baselines.yaml in a build
+with the baselines) define every parameter (name, type, default, range, unit, description)
+and code is generated from them. This writes one header, ftppc_params.hpp, with
   - ftppc::param_default::NAME: each default, which StackParams and FaultParams initialise
     their fields with;
   - ftppc::StackParamId / kStackParamInfo: the rows of the control stack (every group but
-    the ones below), in module.yaml's order;
+    the ones below), in the files' order;
   - ftppc::FaultParamId / kFaultParamInfo: the rows of the fault-injection part (group
-    "FTPPC Fault Injection"), in module.yaml's order.
+    "FTPPC Fault Injection"), in the files' order; left out when there are none (a flight
+    build has no fault injection).
 The group "FTPPC PX4 Shell" belongs to the PX4 shell alone (DEFINE_PARAMETERS) and is not
 written. A unit that PX4's list lacks is kept out of 'unit' (PX4 refuses it) and named by a
 line "Unit: U (not in PX4's unit list)." of description.long; the tables carry it.
 
-Usage: generate_params.py --module-yaml FILE --out FILE   (exit 2 with one line on bad input)
+Usage: generate_params.py --module-yaml FILE [FILE ...] --out FILE   (exit 2 with one line on bad input)
 """
 from __future__ import annotations
 
@@ -97,15 +99,14 @@ def row(name: str, d: dict[str, object]) -> Row:
     return Row(name, short, ptype == "float", default, lo, hi, _unit(d))
 
 
-def load(module_yaml: Path) -> tuple[list[Row], list[Row]]:
+def load(module_yaml: Path, stack: list[Row], fault: list[Row]) -> None:
+    """Appends the file's rows to the stack's and the fault part's tables."""
     try:
         doc = yaml.safe_load(module_yaml.read_text(encoding="utf-8"))
     except (OSError, yaml.YAMLError) as exc:
         raise ParamError(f"cannot read: {exc}".splitlines()[0]) from exc
     if not isinstance(doc, dict) or not isinstance(doc.get("parameters"), list):
         raise ParamError("no 'parameters' list")
-    stack: list[Row] = []
-    fault: list[Row] = []
     for group in doc["parameters"]:
         name = group.get("group") if isinstance(group, dict) else None
         defs = group.get("definitions") if isinstance(group, dict) else None
@@ -114,8 +115,10 @@ def load(module_yaml: Path) -> tuple[list[Row], list[Row]]:
         if name == SHELL_GROUP:
             continue
         target = fault if name == FAULT_GROUP else stack
-        target.extend(row(str(k), v if isinstance(v, dict) else {}) for k, v in defs.items())
-    return stack, fault
+        for key, value in defs.items():
+            if any(r.name == str(key) for r in stack + fault):
+                raise ParamError(f"{key}: defined twice")
+            target.append(row(str(key), value if isinstance(value, dict) else {}))
 
 
 def _float(v: float) -> str:
@@ -146,23 +149,26 @@ def _table(kind: str, rows: list[Row]) -> str:
 
 
 def header(stack: list[Row], fault: list[Row], source: str) -> str:
-    return (f"// GENERATED from {source} by generate_params.py at build time: edit module.yaml.\n"
+    return (f"// GENERATED from {source} by generate_params.py at build time: edit the yaml.\n"
             "#pragma once\n\n#include <cstddef>\n#include <cstdint>\n\n#include \"param_info.hpp\"\n\n"
             "namespace ftppc {\n\nnamespace param_default {\n" + _defaults(stack + fault) + "\n}  // namespace param_default\n\n"
-            + _table("Stack", stack) + "\n" + _table("Fault", fault) + "\n}  // namespace ftppc\n")
+            + _table("Stack", stack) + ("\n" + _table("Fault", fault) if fault else "") + "\n}  // namespace ftppc\n")
 
 
 def main(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--module-yaml", type=Path, required=True)
+    parser.add_argument("--module-yaml", type=Path, nargs="+", required=True)
     parser.add_argument("--out", type=Path, required=True)
     args = parser.parse_args(argv)
-    try:
-        stack, fault = load(args.module_yaml)
-    except ParamError as exc:
-        print(f"generate_params: {args.module_yaml}: {exc}", file=sys.stderr)
-        return 2
-    text = header(stack, fault, args.module_yaml.name)
+    stack: list[Row] = []
+    fault: list[Row] = []
+    for path in args.module_yaml:
+        try:
+            load(path, stack, fault)
+        except ParamError as exc:
+            print(f"generate_params: {path}: {exc}", file=sys.stderr)
+            return 2
+    text = header(stack, fault, " + ".join(p.name for p in args.module_yaml))
     args.out.parent.mkdir(parents=True, exist_ok=True)
     if not args.out.exists() or args.out.read_text(encoding="utf-8") != text:
         args.out.write_text(text, encoding="utf-8")  # unchanged output keeps dependants built

@@ -30,19 +30,25 @@ void ControlStack::setParams(const StackParams &p)
 {
 	const StackParams old = _params;
 	_params = p;
+#if FTPPC_BASELINES
 	if (p.controller != old.controller) {
 		applyParams();
 		reset();
 		return;
 	}
+#endif
 	// Re-initialise only what a change touches: the airspeed hold and the shaper keep
 	// their state, a controller restarts (its learning, integrators, filters) only when
 	// one of its own inputs changed.
 	const bool shared = !same(p.airframe, old.airframe) || !same(p.ppf, old.ppf)
 			    || !same(p.surface_limit_deg, old.surface_limit_deg);
 	const bool pid_changed = shared || !same(p.pid, old.pid);
+#if FTPPC_BASELINES
 	const bool bsc_changed = shared || !same(p.bsc, old.bsc);
 	const bool cascade_changed = shared || !same(p.cascade, old.cascade);
+#else
+	const bool bsc_changed = false, cascade_changed = false;
+#endif
 	_speed.setParams(p.speed);
 	_shaper.setOmega(p.ref_omega_radps);
 	if (pid_changed || bsc_changed || cascade_changed) {
@@ -55,9 +61,11 @@ const StackParams &ControlStack::params() const { return _params; }
 void ControlStack::applyParams(bool pid, bool bsc, bool cascade)
 {
 	const StackParams &p = _params;
+#if FTPPC_BASELINES
 	const int32_t c = p.controller;
 	_type = (c >= 0 && c < static_cast<int32_t>(ControllerType::Count)) ? static_cast<ControllerType>(c)
 									      : ControllerType::Pidftppc;
+#endif
 	_limit_rad = p.surface_limit_deg * kDegToRad;
 	_model.setParams(p.airframe);
 
@@ -73,11 +81,16 @@ void ControlStack::applyParams(bool pid, bool bsc, bool cascade)
 	_shaper.setOmega(p.ref_omega_radps);
 
 	if (pid) {
+#if FTPPC_BASELINES
 		PidftppcConfig pc = _type == ControllerType::PidftppcLiteral ? PidftppcConfig::literal(p.pid)
 									     : PidftppcConfig::corrected(p.pid);
+#else
+		PidftppcConfig pc = PidftppcConfig::corrected(p.pid);
+#endif
 		pc.u_scale_rad = _limit_rad;
 		_pid.setConfig(pc);
 	}
+#if FTPPC_BASELINES
 	if (bsc) {
 		BscConfig bc;
 		const bool soft = _type == ControllerType::BscSoft;
@@ -87,11 +100,16 @@ void ControlStack::applyParams(bool pid, bool bsc, bool cascade)
 		_bsc.setConfig(bc);
 	}
 	if (cascade) { _cascade.setConfig(p.cascade); }
+#else
+	(void)bsc;
+	(void)cascade;
+#endif
 	_speed.setParams(p.speed);
 }
 
 AttitudeController &ControlStack::active()
 {
+#if FTPPC_BASELINES
 	switch (_type) {
 	case ControllerType::Bsc:
 	case ControllerType::BscSoft: return _bsc;
@@ -100,6 +118,7 @@ AttitudeController &ControlStack::active()
 	case ControllerType::PidftppcLiteral:
 	case ControllerType::Count: break;
 	}
+#endif
 	return _pid;
 }
 
@@ -109,8 +128,10 @@ void ControlStack::reset()
 	_time_s = 0.f;
 	_shaper.reset();
 	_pid.reset();
+#if FTPPC_BASELINES
 	_bsc.reset();
 	_cascade.reset();
+#endif
 	_speed.reset();
 	_status = ControllerStatus{};
 }

@@ -7,8 +7,7 @@
 
 #include "airframe_model.hpp"
 #include "airspeed_hold.hpp"
-#include "bsc_controller.hpp"
-#include "cascade_controller.hpp"
+#include "build_options.hpp"
 #include "controller_type.hpp"
 #include "pidftppc_controller.hpp"
 #include "prescribed_performance.hpp"
@@ -16,6 +15,10 @@
 #include "stack_io.hpp"
 #include "stack_params.hpp"
 #include "wind_axes.hpp"
+#if FTPPC_BASELINES
+#include "bsc_controller.hpp"
+#include "cascade_controller.hpp"
+#endif
 
 namespace ftppc {
 
@@ -52,8 +55,10 @@ private:
 	PrescribedPerformance _ppf;
 	ReferenceShaper _shaper;
 	PidftppcController _pid{_ppf};
+#if FTPPC_BASELINES
 	BscController _bsc;
 	CascadeController _cascade;
+#endif
 	AirspeedHold _speed;
 	ControllerStatus _status{};
 	WindAxesAttitude _wind_axes{};

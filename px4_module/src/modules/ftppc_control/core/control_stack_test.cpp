@@ -31,7 +31,9 @@ TEST(ControlStack, EveryControllerReconstructsTheStateAndStaysFiniteOnBadInput)
 	std::uniform_real_distribution<float> u(-1.f, 1.f);
 	for (int c = 0; c < static_cast<int>(ControllerType::Count); c++) {
 		StackParams p;
+#if FTPPC_BASELINES
 		p.controller = c;
+#endif
 		ControlStack stack;
 		stack.setParams(p);
 		EXPECT_EQ(static_cast<int>(stack.controller()), c);
@@ -80,6 +82,7 @@ TEST(ControlStack, ResetRestartsTheBoundsClockAndSelectionChangeResets)
 	EXPECT_GT(stack.status().bound_upper_rad.x, late_bound);
 	for (int k = 0; k < 10; k++) { stack.update(cruise(), sp, 0.004f, out); }
 	StackParams p = stack.params();
+#if FTPPC_BASELINES
 	p.controller = static_cast<int32_t>(ControllerType::Cascade);
 	stack.setParams(p);
 	stack.update(cruise(), sp, 0.004f, out);
@@ -90,8 +93,9 @@ TEST(ControlStack, ResetRestartsTheBoundsClockAndSelectionChangeResets)
 	stack.setParams(p);
 	stack.update(cruise(), sp, 0.004f, out);
 	EXPECT_NEAR(stack.status().time_s, 0.004f, 1e-6f);
-	// Identical tables leave the running controller alone.
 	p.controller = static_cast<int32_t>(ControllerType::Pidftppc);
+#endif
+	// Identical tables leave the running controller alone.
 	stack.setParams(p);
 	for (int k = 0; k < 100; k++) { stack.update(cruise(), Setpoint{0.05f, 0.0935f, 0.f, 25.f}, 0.004f, out); }
 	const Vec3f e_before = stack.status().e;
@@ -162,7 +166,9 @@ TEST(ControlStack, SurvivesARateGlitch)
 {
 	for (int c = 0; c < static_cast<int>(ControllerType::Count); c++) {
 		StackParams p;
+#if FTPPC_BASELINES
 		p.controller = c;
+#endif
 		ControlStack stack;
 		stack.setParams(p);
 		const Setpoint sp{0.05f, 0.0935f, 0.f, 25.f};

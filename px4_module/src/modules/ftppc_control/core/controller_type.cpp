@@ -5,7 +5,11 @@
 namespace ftppc {
 namespace {
 
+#if FTPPC_BASELINES
 const char *const kNames[] = {"pidftppc", "pidftppc_literal", "bsc", "bsc_soft", "cascade"};
+#else
+const char *const kNames[] = {"pidftppc"};
+#endif
 static_assert(sizeof(kNames) / sizeof(kNames[0]) == static_cast<int>(ControllerType::Count), "one name per type");
 
 }  // namespace

@@ -95,10 +95,12 @@ TEST(Pidftppc, InitialValuesGiveZeroFilteredErrorAndNoLearning)
 		EXPECT_LE(std::fabs(out.surfaces_rad(i)), stack.surfaceLimitRad());
 	}
 	EXPECT_EQ(stack.status().time_s, 0.f);
+#if FTPPC_BASELINES
 	// The literal form starts with Int(s) = 0: a large e(0) and a saturated first command.
 	p.controller = static_cast<int32_t>(ControllerType::PidftppcLiteral);
 	stack.setParams(p);
 	stack.update(m, sp, 0.004f, out);
 	EXPECT_GT(stack.status().e.norm(), 50.f);
 	EXPECT_TRUE(out.saturated[0] || out.saturated[1] || out.saturated[2]);
+#endif
 }

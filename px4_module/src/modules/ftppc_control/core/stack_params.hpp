@@ -6,6 +6,7 @@
 
 #include <cstdint>
 
+#include "build_options.hpp"
 #include "ftppc_params.hpp"
 #include "math3.hpp"
 
@@ -56,6 +57,7 @@ struct PidftppcParams {
 	float recovery_rate_per_s{pd::FTC_RECOV_RATE};
 };
 
+#if FTPPC_BASELINES
 struct BscParams {
 	float k1{pd::FTC_BSC_K1}, k2{pd::FTC_BSC_K2};
 	float soft_k{pd::FTC_BSC_SOFT_K};  // K1 = K2 of the bsc_soft configuration
@@ -75,6 +77,8 @@ struct CascadeParams {
 	Vec3f trim_deg{pd::FTC_TRIM_A, pd::FTC_TRIM_E, pd::FTC_TRIM_R};  // surface trims (aileron, elevator, rudder)
 };
 
+#endif  // FTPPC_BASELINES
+
 struct AirspeedHoldParams {
 	float p_per_mps{pd::FTC_SPD_P};
 	float i_per_mps_s{pd::FTC_SPD_I};
@@ -83,13 +87,17 @@ struct AirspeedHoldParams {
 };
 
 struct StackParams {
-	int32_t controller{pd::FTC_CTRL};            // ControllerType value
+#if FTPPC_BASELINES
+	int32_t controller{pd::FTC_CTRL};            // ControllerType value (a flight build flies pidftppc)
+#endif
 	float surface_limit_deg{pd::FTC_SURF_LIM};
 	float ref_omega_radps{pd::FTC_REF_OMEGA};    // critically damped reference shaper (DESIGN.md 5)
 	PpfParams ppf;
 	PidftppcParams pid;
+#if FTPPC_BASELINES
 	BscParams bsc;
 	CascadeParams cascade;
+#endif
 	AirspeedHoldParams speed;
 	AirframeParams airframe;
 };

@@ -27,9 +27,12 @@ TEST(StackParams, TableNamesAreUniqueShortAndDescribed)
 	}
 	EXPECT_EQ(paramIndex("FTC_NOPE"), -1);
 	EXPECT_EQ(paramIndex(nullptr), -1);
-	for (const char *n : {"FTC_CTRL", "FTC_FF_EN", "FTC_K1", "FTC_K8_BE", "FTC_EPS0_AL", "FTC_SURF_LIM",
-			      "FTC_BSC_K1", "FTC_CAS_P_P", "FTC_SPD_P", "FTC_AF_CLLDR"}) {
+	for (const char *n : {"FTC_FF_EN", "FTC_K1", "FTC_K8_BE", "FTC_EPS0_AL", "FTC_SURF_LIM", "FTC_SPD_P",
+			      "FTC_AF_CLLDR"}) {
 		EXPECT_GE(paramIndex(n), 0) << n;
+	}
+	for (const char *n : {"FTC_CTRL", "FTC_BSC_K1", "FTC_CAS_P_P", "FTC_TRIM_E"}) {
+		EXPECT_EQ(paramIndex(n) >= 0, FTPPC_BASELINES == 1) << n;  // a flight build carries none
 	}
 	EXPECT_EQ(paramIndex("FTC_FLT_A_EFF"), -1);   // the fault-injection part's, added by the shells
 	EXPECT_EQ(paramIndex("SYS_FAILURE_EN"), -1);  // PX4's, added by the shells
@@ -43,6 +46,7 @@ TEST(StackParams, DefaultsArePaperValuesAndRoundTrip)
 	EXPECT_FLOAT_EQ(getParam(p, paramIndex("FTC_K7")), 0.4f);
 	EXPECT_FLOAT_EQ(getParam(p, paramIndex("FTC_EPS0_AL")), 4.58f);
 	EXPECT_FLOAT_EQ(getParam(p, paramIndex("FTC_EPSI_BE")), 0.29f);
+#if FTPPC_BASELINES
 	EXPECT_FLOAT_EQ(getParam(p, paramIndex("FTC_BSC_SOFT_K")), 5.f);
 	const int ctrl = paramIndex("FTC_CTRL");
 	EXPECT_EQ(paramInfo(ctrl).type, ParamType::Int32);
@@ -52,6 +56,12 @@ TEST(StackParams, DefaultsArePaperValuesAndRoundTrip)
 	EXPECT_FALSE(setParam(p, ctrl, 2.5f));
 	EXPECT_FALSE(setParam(p, ctrl, 2.0005f));  // refused, not rounded
 	EXPECT_EQ(p.controller, 4);
+#endif
+	const int nodes = paramIndex("FTC_NN_NODES");
+	EXPECT_EQ(paramInfo(nodes).type, ParamType::Int32);
+	EXPECT_FALSE(setParam(p, nodes, 9.5f));  // whole numbers only, refused rather than rounded
+	EXPECT_TRUE(setParam(p, nodes, 9.f));
+	EXPECT_EQ(p.pid.nn_nodes, 9);
 	const int k8 = paramIndex("FTC_K8_AL");
 	EXPECT_TRUE(setParam(p, k8, 33.f));
 	EXPECT_FLOAT_EQ(p.pid.k8.y, 33.f);
@@ -88,6 +98,11 @@ TEST(StackParams, ControllerNamesRoundTrip)
 	ControllerType t;
 	EXPECT_FALSE(controllerFromName("pid", t));
 	EXPECT_FALSE(controllerFromName(nullptr, t));
+#if FTPPC_BASELINES
 	EXPECT_STREQ(controllerName(ControllerType::BscSoft), "bsc_soft");
 	EXPECT_STREQ(controllerName(ControllerType::PidftppcLiteral), "pidftppc_literal");
+#else
+	EXPECT_FALSE(controllerFromName("bsc", t));  // a flight build carries pidftppc alone
+	EXPECT_STREQ(controllerName(ControllerType::Pidftppc), "pidftppc");
+#endif
 }
