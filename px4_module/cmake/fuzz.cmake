@@ -59,7 +59,9 @@ list(REMOVE_DUPLICATES FTPPC_FUZZ_INCLUDES)
 list(REMOVE_ITEM FTPPC_FUZZ_INCLUDES ${FTPPC_MAVLINK_C_DIR})  # added as SYSTEM below
 
 add_library(ftppc_fuzz_code OBJECT EXCLUDE_FROM_ALL ${FTPPC_FUZZ_SOURCES})
-add_dependencies(ftppc_fuzz_code ftppc_mavlink_c)
+# The core's generated parameter header and its build options (FTPPC_BASELINES) come with it.
+add_dependencies(ftppc_fuzz_code ftppc_mavlink_c ftppc_core_params)
+target_compile_definitions(ftppc_fuzz_code PUBLIC $<TARGET_PROPERTY:ftppc_core,INTERFACE_COMPILE_DEFINITIONS>)
 target_include_directories(ftppc_fuzz_code PUBLIC ${FTPPC_FUZZ_INCLUDES})
 target_include_directories(ftppc_fuzz_code SYSTEM PUBLIC ${FTPPC_MAVLINK_C_DIR})
 target_compile_options(ftppc_fuzz_code PUBLIC ${FTPPC_FUZZ_FLAGS})

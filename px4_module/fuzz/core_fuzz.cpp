@@ -21,6 +21,7 @@
 #include <cstring>
 
 #include "control_stack.hpp"
+#include "param_table.hpp"
 #include "stack_params.hpp"
 
 namespace {
