@@ -67,7 +67,10 @@ def message_spec(dialect: ModuleType, name: str) -> MessageSpec:
 
 
 class Encoder:
-    """Frames payloads as MAVLink 2 messages from one system/component, with its own sequence."""
+    """Frames payloads as MAVLink 2 messages from one system/component, with its own sequence.
+
+    Per message type it keeps the 256 possible headers (one per sequence number) with the CRC
+    of each, so a frame costs one payload pack and one CRC call over the payload."""
 
     _HEADER_AFTER_MAGIC = struct.Struct("<BBBBBBHB")  # len incompat compat seq sys comp msgid(lo16, hi8)
 
@@ -75,13 +78,25 @@ class Encoder:
         self._sys = system_id
         self._comp = component_id
         self._seq = 0
+        self._headers: dict[int, tuple[tuple[bytes, int], ...]] = {}
+
+    def _headers_of(self, spec: MessageSpec) -> tuple[tuple[bytes, int], ...]:
+        """(magic + header, CRC-16 state after the header) by sequence number."""
+        rows = []
+        for seq in range(256):
+            body = self._HEADER_AFTER_MAGIC.pack(spec.payload.size, 0, 0, seq, self._sys, self._comp,
+                                                 spec.msg_id & 0xFFFF, spec.msg_id >> 16)
+            rows.append((b"\xfd" + body, _crc16(body, 0xFFFF)))
+        table = self._headers[spec.msg_id] = tuple(rows)
+        return table
 
     def frame(self, spec: MessageSpec, *values: float | int) -> bytes:
-        body = self._HEADER_AFTER_MAGIC.pack(spec.payload.size, 0, 0, self._seq, self._sys, self._comp,
-                                             spec.msg_id & 0xFFFF, spec.msg_id >> 16) + spec.payload.pack(*values)
-        self._seq = (self._seq + 1) & 0xFF
+        seq = self._seq
+        self._seq = (seq + 1) & 0xFF
+        header, crc = (self._headers.get(spec.msg_id) or self._headers_of(spec))[seq]
+        payload = spec.payload.pack(*values)
         # The CRC covers everything after the magic byte, then the message's CRC extra.
-        return b"\xfd" + body + _crc16(body + spec.crc_extra_byte, 0xFFFF).to_bytes(2, "little")
+        return header + payload + _crc16(payload + spec.crc_extra_byte, crc).to_bytes(2, "little")
 
 
 class Decoder:
@@ -92,15 +107,16 @@ class Decoder:
 
     def __init__(self, specs: list[MessageSpec]) -> None:
         self._known = {s.msg_id: (s.crc_extra_byte, s.payload.size) for s in specs}
-        self._buf = bytearray()
+        self._buf = b""
         self.crc_errors = 0
 
     def feed(self, data: bytes) -> list[tuple[int, bytes]]:
-        buf = self._buf
-        buf += data
+        # Usually the rest of the last chunk is empty and data holds whole frames: no copy then.
+        buf = self._buf + data if self._buf else data
         out: list[tuple[int, bytes]] = []
         i = 0
         n = len(buf)
+        known = self._known
         while i < n:
             magic = buf[i]
             if magic == MAGIC_V2:
@@ -111,15 +127,15 @@ class Decoder:
                 if n - i < total:
                     break
                 msg_id = buf[i + 7] | (buf[i + 8] << 8) | (buf[i + 9] << 16)
-                known = self._known.get(msg_id)
-                if known is not None:
-                    crc_extra, full_len = known
-                    crc = buf[i + 10 + plen] | (buf[i + 11 + plen] << 8)
-                    if _crc16(bytes(buf[i + 1:i + 10 + plen]) + crc_extra, 0xFFFF) != crc:
+                spec = known.get(msg_id)
+                if spec is not None:
+                    crc_extra, full_len = spec
+                    end = i + 10 + plen
+                    if _crc16(buf[i + 1:end] + crc_extra, 0xFFFF) != buf[end] | (buf[end + 1] << 8):
                         self.crc_errors += 1
                         i += 1  # resynchronise on the next magic byte
                         continue
-                    payload = bytes(buf[i + 10:i + 10 + plen])
+                    payload = buf[i + 10:end]
                     if plen < full_len:
                         payload += bytes(full_len - plen)
                     out.append((msg_id, payload))
@@ -133,7 +149,7 @@ class Decoder:
                 i += total  # MAVLink 1 frames are not part of the simulator protocol: skipped
             else:
                 i += 1
-        del buf[:i]
+        self._buf = buf[i:] if i < n else b""
         return out
 
 

@@ -8,6 +8,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from pathlib import Path
+from typing import NamedTuple
 
 import jsbsim
 
@@ -57,17 +58,19 @@ class InitialCondition:
     beta_offset_rad: float = 0.0
 
 
-@dataclass(frozen=True)
-class PlantState:
+class PlantState(NamedTuple):
     """One sample after a step, all of it at time_s: each JSBSim step integrates first and then
     evaluates the models, so forces and accelerations belong to the state they are read with
-    (and already see controls set before the step)."""
+    (and already see controls set before the step).
+
+    A NamedTuple, not a dataclass: the lockstep loop builds one per control step, and a tuple
+    builds about ten times faster than a frozen dataclass (`make bench`: plant_state_read);
+    it is as immutable."""
 
     time_s: float
     q_body_to_ned: tuple[float, float, float, float]  # (w, x, y, z)
     rates_body_radps: tuple[float, float, float]  # (p, q, r), relative to the Earth
     vel_ned_mps: tuple[float, float, float]  # ground velocity
-    accel_ned_mps2: tuple[float, float, float]  # kinematic: d/dt of vel_ned_mps (transport rate ~1e-4 left out)
     specific_force_body_mps2: tuple[float, float, float]  # what an accelerometer at the CG reads
     lat_deg: float
     lon_deg: float
@@ -84,6 +87,27 @@ class PlantState:
     density_kgpm3: float
     qbar_pa: float
     wind_ned_mps: tuple[float, float, float]  # mean wind + turbulence
+    vel_body_mps: tuple[float, float, float]  # ground velocity in body axes (u, v, w)
+    vel_body_dot_mps2: tuple[float, float, float]  # JSBSim's body-frame derivative (u', v', w')
+
+    @property
+    def accel_ned_mps2(self) -> tuple[float, float, float]:
+        """Kinematic acceleration, d/dt of vel_ned_mps (the NED frame's transport rate, ~1e-4, left
+        out): d/dt (R_nb v_b) = R_nb (v_b' + w x v_b), with JSBSim's own body-frame v_b' (it holds
+        gravity, Coriolis and centrifugal terms). Computed on demand: the loop never needs it."""
+        p_, q_, r_ = self.rates_body_radps
+        ub, vb, wb = self.vel_body_mps
+        udot, vdot, wdot = self.vel_body_dot_mps2
+        dx = udot + q_ * wb - r_ * vb
+        dy = vdot + r_ * ub - p_ * wb
+        dz = wdot + p_ * vb - q_ * ub
+        phi, theta, psi = self.euler_rad
+        cph, sph, cth, sth = math.cos(phi), math.sin(phi), math.cos(theta), math.sin(theta)
+        cps, sps = math.cos(psi), math.sin(psi)
+        an = cth * cps * dx + (sph * sth * cps - cph * sps) * dy + (cph * sth * cps + sph * sps) * dz
+        ae = cth * sps * dx + (sph * sth * sps + cph * cps) * dy + (cph * sth * sps - sph * cps) * dz
+        ad = -sth * dx + sph * cth * dy + cph * cth * dz
+        return (an, ae, ad)
 
 
 _STATE_PROPS = (
@@ -221,23 +245,12 @@ class JsbsimPlant:
         # JSBSim's total body force leaves weight out (gravity enters in FGAccelerations): it is
         # exactly what an accelerometer at the CG measures. lbf / slug = ft/s^2.
         k = FT_M / v[13]
-        fx, fy, fz = v[10] * k, v[11] * k, v[12] * k
-        # d/dt (R_nb v_b) = R_nb (v_b' + w x v_b), with JSBSim's own body-frame v_b' (it holds
-        # gravity, Coriolis and centrifugal terms; the NED frame's transport rate is neglected)
-        p_, q_, r_ = v[4], v[5], v[6]
-        ub, vb, wb = v[17], v[18], v[19]
-        dx = (v[14] + q_ * wb - r_ * vb) * FT_M
-        dy = (v[15] + r_ * ub - p_ * wb) * FT_M
-        dz = (v[16] + p_ * vb - q_ * ub) * FT_M
-        cph, sph, cth, sth, cps, sps = math.cos(phi), math.sin(phi), math.cos(theta), math.sin(theta), math.cos(psi), math.sin(psi)
-        an = cth * cps * dx + (sph * sth * cps - cph * sps) * dy + (cph * sth * cps + sph * sps) * dz
-        ae = cth * sps * dx + (sph * sth * sps + cph * cps) * dy + (cph * sth * sps - sph * cps) * dz
-        ad = -sth * dx + sph * cth * dy + cph * cth * dz
-        return PlantState(
-            time_s=v[0], q_body_to_ned=q, rates_body_radps=(v[4], v[5], v[6]),
-            vel_ned_mps=(v[7] * FT_M, v[8] * FT_M, v[9] * FT_M), accel_ned_mps2=(an, ae, ad),
-            specific_force_body_mps2=(fx, fy, fz), lat_deg=v[20], lon_deg=v[21], alt_msl_m=v[22],
-            airspeed_mps=v[23] * FT_M, alpha_rad=v[24], beta_rad=v[25], gamma_rad=v[26], euler_rad=(phi, theta, psi),
-            surfaces_rad=(v[27], v[28], v[29]), throttle=v[30], pressure_pa=v[31] * PSF_PA,
-            temperature_k=v[32] * RANKINE_K, density_kgpm3=v[33] * SLUGFT3_KGPM3, qbar_pa=v[34] * PSF_PA,
-            wind_ned_mps=(v[35] * FT_M, v[36] * FT_M, v[37] * FT_M))
+        # Positional, in field order: no keyword matching per step.
+        return PlantState._make((
+            v[0], q, (v[4], v[5], v[6]), (v[7] * FT_M, v[8] * FT_M, v[9] * FT_M),
+            (v[10] * k, v[11] * k, v[12] * k), v[20], v[21], v[22],
+            v[23] * FT_M, v[24], v[25], v[26], (phi, theta, psi),
+            (v[27], v[28], v[29]), v[30], v[31] * PSF_PA,
+            v[32] * RANKINE_K, v[33] * SLUGFT3_KGPM3, v[34] * PSF_PA,
+            (v[35] * FT_M, v[36] * FT_M, v[37] * FT_M),
+            (v[17] * FT_M, v[18] * FT_M, v[19] * FT_M), (v[14] * FT_M, v[15] * FT_M, v[16] * FT_M)))

@@ -19,16 +19,20 @@ declares a sensor whose readings repeat exactly as failed (DataValidator: baro "
 airspeed_selector: "data stuck" after 2 s of constant airspeed), and a trimmed JSBSim
 flight is exactly steady. Without a generator the fields are the plant's exact values.
 
-Pure Python (math only): it runs 250 times per simulated second.
+Pure Python (math only): it runs 250 times per simulated second, so each function unpacks the
+PlantState (a NamedTuple) once instead of reading its fields one by one.
 """
 from __future__ import annotations
 
 import math
 import random
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING
 
 from ftc_hil.plant.airframe import STANDARD_GRAVITY_MPS2 as G0_MPS2
+
+if TYPE_CHECKING:
+    from ftc_hil.plant.jsbsim_plant import PlantState
 
 # ISA (ICAO Doc 7488) troposphere, the model PX4's baro altitude uses.
 ISA_P0_PA = 101325.0
@@ -47,6 +51,7 @@ FIELDS_DIFF_PRESSURE = 0x0400
 FIELDS_ALL = FIELDS_IMU | FIELDS_MAG | FIELDS_BARO | FIELDS_DIFF_PRESSURE
 
 GPS_FIX_3D = 3
+_MG_PER_MPS2 = 1000.0 / G0_MPS2
 INT16_MAX = 32767
 UINT16_MAX = 65535
 
@@ -110,22 +115,25 @@ def indicated_airspeed_mps(true_airspeed_mps: float, density_kgpm3: float) -> fl
 
 
 def _i16(v: float) -> int:
-    return max(-INT16_MAX, min(INT16_MAX, int(round(v))))
+    """Nearest integer (half to even), clamped to +-INT16_MAX."""
+    r = round(v)
+    return r if -INT16_MAX <= r <= INT16_MAX else (INT16_MAX if r > 0 else -INT16_MAX)
 
 
 def _u16(v: float) -> int:
-    return max(0, min(UINT16_MAX - 1, int(round(v))))
+    """Nearest integer (half to even), clamped to 0..UINT16_MAX - 1 (UINT16_MAX means "unknown")."""
+    r = round(v)
+    return r if 0 <= r < UINT16_MAX else (0 if r < 0 else UINT16_MAX - 1)
 
 
-def hil_sensor_fields(st: Any, cfg: SensorConfig = DEFAULT_CONFIG, rng: random.Random | None = None,
+def hil_sensor_fields(st: PlantState, cfg: SensorConfig = DEFAULT_CONFIG, rng: random.Random | None = None,
                       noise: NoiseConfig = DEFAULT_NOISE) -> tuple:
     """HIL_SENSOR after time_usec: xacc yacc zacc xgyro ygyro zgyro xmag ymag zmag
     abs_pressure diff_pressure pressure_alt temperature fields_updated id.
     With rng, white noise of `noise` is added (pressure altitude follows the noisy pressure)."""
-    f = st.specific_force_body_mps2
-    w = st.rates_body_radps
-    m = ned_to_body(st.q_body_to_ned, cfg.mag_field_ned_gauss)
-    p_pa, qbar_pa, t_k = st.pressure_pa, st.qbar_pa, st.temperature_k
+    (_t, q, w, _v, f, _lat, _lon, _alt, _vt, _a, _b, _g, _e, _s, _thr,
+     p_pa, t_k, _rho, qbar_pa, _wind, _vb, _vbd) = st
+    m = ned_to_body(q, cfg.mag_field_ned_gauss)
     if rng is not None:
         g = rng.gauss
         na, ng, nm = noise.accel_mps2, noise.gyro_radps, noise.mag_gauss
@@ -140,27 +148,26 @@ def hil_sensor_fields(st: Any, cfg: SensorConfig = DEFAULT_CONFIG, rng: random.R
             t_k - 273.15, FIELDS_ALL, cfg.sensor_id)
 
 
-def hil_gps_fields(st: Any, cfg: SensorConfig = DEFAULT_CONFIG) -> tuple:
+def hil_gps_fields(st: PlantState, cfg: SensorConfig = DEFAULT_CONFIG) -> tuple:
     """HIL_GPS after time_usec: lat lon alt eph epv vel vn ve vd cog fix_type
     satellites_visible id yaw (yaw 0: not available)."""
-    vn, ve, vd = st.vel_ned_mps
+    (_t, _q, _w, (vn, ve, vd), _f, lat_deg, lon_deg, alt_m, _vt, _a, _b, _g, _e, _s, _thr,
+     _p, _tk, _rho, _qbar, _wind, _vb, _vbd) = st
     ground_mps = math.hypot(vn, ve)
     cog_cdeg = math.degrees(math.atan2(ve, vn)) % 360.0 * 100.0
-    return (int(round(st.lat_deg * 1e7)), int(round(st.lon_deg * 1e7)), int(round(st.alt_msl_m * 1000.0)),
+    return (round(lat_deg * 1e7), round(lon_deg * 1e7), round(alt_m * 1000.0),
             cfg.eph, cfg.epv, _u16(ground_mps * 100.0), _i16(vn * 100.0), _i16(ve * 100.0), _i16(vd * 100.0),
             _u16(cog_cdeg) % 36000, GPS_FIX_3D, cfg.satellites, cfg.sensor_id, 0)
 
 
-def hil_state_quaternion_fields(st: Any, cfg: SensorConfig = DEFAULT_CONFIG) -> tuple:
+def hil_state_quaternion_fields(st: PlantState, cfg: SensorConfig = DEFAULT_CONFIG) -> tuple:
     """HIL_STATE_QUATERNION after time_usec: q[4] rollspeed pitchspeed yawspeed lat lon alt
     vx vy vz ind_airspeed true_airspeed xacc yacc zacc (acceleration = specific force, mG)."""
-    q = st.q_body_to_ned
-    w = st.rates_body_radps
-    v = st.vel_ned_mps
-    f = st.specific_force_body_mps2
-    to_mg = 1000.0 / G0_MPS2
+    (_t, q, w, v, f, lat_deg, lon_deg, alt_m, vt, _a, _b, _g, _e, _s, _thr,
+     _p, _tk, rho, _qbar, _wind, _vb, _vbd) = st
+    to_mg = _MG_PER_MPS2
     return (q[0], q[1], q[2], q[3], w[0], w[1], w[2],
-            int(round(st.lat_deg * 1e7)), int(round(st.lon_deg * 1e7)), int(round(st.alt_msl_m * 1000.0)),
+            round(lat_deg * 1e7), round(lon_deg * 1e7), round(alt_m * 1000.0),
             _i16(v[0] * 100.0), _i16(v[1] * 100.0), _i16(v[2] * 100.0),
-            _u16(indicated_airspeed_mps(st.airspeed_mps, st.density_kgpm3) * 100.0), _u16(st.airspeed_mps * 100.0),
+            _u16(indicated_airspeed_mps(vt, rho) * 100.0), _u16(vt * 100.0),
             _i16(f[0] * to_mg), _i16(f[1] * to_mg), _i16(f[2] * to_mg))

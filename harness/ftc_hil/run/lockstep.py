@@ -55,25 +55,22 @@ class StepFrames:
 
     def frames(self, k: int, st: Any, cmd: tuple[float, float, float, float]) -> bytes:
         """Step k's frames; time_usec counts every step sent (held steps included, see HoldFeeder)."""
-        sp, enc, sensors = self.specs, self.enc, self.sensors
+        sp, frame, sensors = self.specs, self.enc.frame, self.sensors
         self.sent_steps += 1
-        t_us = self.time_usec
-        parts = [
-            enc.frame(sp.hil_state_quaternion, t_us, *sensors.hil_state_quaternion_fields(st)),
-            enc.frame(sp.reference, t_us, cmd[0], cmd[1], cmd[2], cmd[3]),
-        ]
+        t_us = self.sent_steps * self.dt_us
+        out = (frame(sp.hil_state_quaternion, t_us, *sensors.hil_state_quaternion_fields(st))
+               + frame(sp.reference, t_us, cmd[0], cmd[1], cmd[2], cmd[3]))
         if self.true_wind:
             w = st.wind_ned_mps
-            parts.append(enc.frame(sp.wind_cov, t_us, w[0], w[1], w[2], 0.0, 0.0, st.alt_msl_m, 0.0, 0.0))
+            out += frame(sp.wind_cov, t_us, w[0], w[1], w[2], 0.0, 0.0, st.alt_msl_m, 0.0, 0.0)
         if k % self.gps_every == 0:
             if not self.true_wind:
                 # The steady wind only, as an estimator would know it; constant, so it goes out with
                 # the GPS rather than every step (the autopilot keeps the latest).
-                parts.append(enc.frame(sp.wind_cov, t_us, self.wind[0], self.wind[1], self.wind[2], 0.0, 0.0,
-                                       st.alt_msl_m, 0.0, 0.0))
-            parts.append(enc.frame(sp.hil_gps, t_us, *sensors.hil_gps_fields(st)))
-        parts.append(enc.frame(sp.hil_sensor, t_us, *sensors.hil_sensor_fields(st, rng=self.rng)))
-        return b"".join(parts)
+                out += frame(sp.wind_cov, t_us, self.wind[0], self.wind[1], self.wind[2], 0.0, 0.0,
+                             st.alt_msl_m, 0.0, 0.0)
+            out += frame(sp.hil_gps, t_us, *sensors.hil_gps_fields(st))
+        return out + frame(sp.hil_sensor, t_us, *sensors.hil_sensor_fields(st, sensors.DEFAULT_CONFIG, self.rng))
 
 
 def diverged(st: Any) -> str | None:
@@ -95,6 +92,7 @@ class Flight:
     wall_time_s: float
     end_reason: str
     surfaces_after_rad: tuple[float, float, float]
+    cpu_time_s: float   # this process's CPU time in the loop (all its threads)
 
 
 class Silence:
@@ -153,6 +151,7 @@ def fly(scenario: Scenario, plant: Any, link: Any, inject: Callable[[Any, Any, A
                    desc=f"{scenario.run.name}/{scenario.run.controller}")
     end_reason = "completed"
     t0 = t_window = time.perf_counter()
+    cpu0_s = time.process_time()
     k = 0
     try:
         for k in range(n):
@@ -197,10 +196,11 @@ def fly(scenario: Scenario, plant: Any, link: Any, inject: Callable[[Any, Any, A
         if bar is not None:
             bar.close()
     wall = time.perf_counter() - t0
+    cpu_s = time.process_time() - cpu0_s
     # The surfaces a state shows were applied during the step before it: the state after the last
     # logged step closes the series (see run_log.assemble).
     final = plant.state() if end_reason == "completed" else st
-    return Flight(raw_plant, status, len(raw_plant) * dt_s, wall, end_reason, tuple(final.surfaces_rad))
+    return Flight(raw_plant, status, len(raw_plant) * dt_s, wall, end_reason, tuple(final.surfaces_rad), cpu_s)
 
 
 class HoldFeeder:

@@ -6,11 +6,14 @@ turns them into columns once, after the run.
 from __future__ import annotations
 
 import struct
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from ftc_hil.scenario.spec import AXES
+
+if TYPE_CHECKING:
+    from ftc_hil.plant.jsbsim_plant import PlantState
 
 PLANT_COLUMNS = ("time_s", "qw", "qx", "qy", "qz", "p_radps", "q_radps", "r_radps",
                  "vn_mps", "ve_mps", "vd_mps", "alpha_rad", "beta_rad", "gamma_rad", "airspeed_mps", "alt_m",
@@ -36,11 +39,13 @@ LOG_ORDER = [
 ]
 
 
-def plant_row(st: Any) -> tuple[float, ...]:
-    q, w, v, s, wind = st.q_body_to_ned, st.rates_body_radps, st.vel_ned_mps, st.surfaces_rad, st.wind_ned_mps
-    return (st.time_s, q[0], q[1], q[2], q[3], w[0], w[1], w[2], v[0], v[1], v[2],
-            st.alpha_rad, st.beta_rad, st.gamma_rad, st.airspeed_mps, st.alt_msl_m,
-            s[0], s[1], s[2], st.throttle, wind[0], wind[1], wind[2])
+def plant_row(st: PlantState) -> tuple[float, ...]:
+    """The PLANT_COLUMNS of one state (one unpack of the NamedTuple: this runs every step)."""
+    (time_s, q, w, v, _f, _lat, _lon, alt_m, airspeed_mps, alpha_rad, beta_rad, gamma_rad, _e, s, throttle,
+     _p, _t, _rho, _qbar, wind, _vb, _vbd) = st
+    return (time_s, q[0], q[1], q[2], q[3], w[0], w[1], w[2], v[0], v[1], v[2],
+            alpha_rad, beta_rad, gamma_rad, airspeed_mps, alt_m,
+            s[0], s[1], s[2], throttle, wind[0], wind[1], wind[2])
 
 
 
