@@ -13,6 +13,7 @@ import os
 import time
 
 SLOW_STEP_US = 250.0   # a window slower than this per step changes the placement
+IDLE_WINDOW_S = 0.02   # the shortest span idle ticks are compared over (/proc/stat counts in 10 ms)
 
 
 def _idle_ticks() -> dict[int, int]:
@@ -25,15 +26,24 @@ def _idle_ticks() -> dict[int, int]:
     return ticks
 
 
-def idlest_cpu(allowed: set[int], window_s: float = 0.02) -> int:
-    """The allowed CPU that was idle longest over a short window."""
+def _sample() -> dict[int, int] | None:
     try:
-        before = _idle_ticks()
-        time.sleep(window_s)
-        after = _idle_ticks()
+        return _idle_ticks()
     except (OSError, ValueError, IndexError):
+        return None
+
+
+def _idlest(allowed: set[int], before: dict[int, int] | None, after: dict[int, int] | None) -> int:
+    if before is None or after is None:
         return max(allowed)
     return max(sorted(allowed), key=lambda c: after.get(c, 0) - before.get(c, 0))
+
+
+def idlest_cpu(allowed: set[int], window_s: float = IDLE_WINDOW_S) -> int:
+    """The allowed CPU that was idle longest over a short window."""
+    before = _sample()
+    time.sleep(window_s)
+    return _idlest(allowed, before, _sample())
 
 
 class CpuPlacement:
@@ -47,12 +57,19 @@ class CpuPlacement:
         self._child: int | None = None
         self.pinned = False
         self.changes = 0
+        # Idle ticks are compared from here to the next pin(): the work in between (set-up, a
+        # window of steps) is the waiting time, so a pin waits only if that was under IDLE_WINDOW_S.
+        self._ticks, self._ticks_at_s = _sample(), time.monotonic()
 
     def pin(self) -> None:
-        """This process (and the child, if set) on the idlest allowed CPU."""
+        """This process (and the child, if set) on the allowed CPU idlest since the last sample."""
         if self._allowed is None or len(self._allowed) < 2:
             return
-        self._set({idlest_cpu(self._allowed)})
+        short_s = IDLE_WINDOW_S - (time.monotonic() - self._ticks_at_s)
+        if short_s > 0:
+            time.sleep(short_s)
+        before, self._ticks, self._ticks_at_s = self._ticks, _sample(), time.monotonic()
+        self._set({_idlest(self._allowed, before, self._ticks)})
         self.pinned = True
 
     def attach(self, child_pid: int) -> None:

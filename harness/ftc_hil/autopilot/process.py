@@ -7,6 +7,7 @@ a timeout, then kills.
 from __future__ import annotations
 
 import ctypes
+import functools
 import json
 import signal
 import socket
@@ -33,9 +34,19 @@ def find_binary(build_dir: Path = paths.CPP_BUILD_DIR) -> Path:
 
 def parameter_ranges(binary: Path, timeout_s: float = 10.0) -> dict[str, tuple[float, float]]:
     """name -> (min, max) from the autopilot's own table (`--list-params=json`): a value outside
-    is refused by PARAM_SET, so the harness checks it first and reports it as bad input."""
+    is refused by PARAM_SET, so the harness checks it first and reports it as bad input.
+    Asked once per binary (path, modification time, size) and process: runs in a row reuse it."""
     try:
-        done = subprocess.run([str(binary), "--list-params=json"], capture_output=True, text=True,
+        st = binary.stat()
+    except OSError as err:
+        raise AutopilotError(f"cannot read the parameter table of {binary}: {err}") from None
+    return dict(_parameter_ranges(str(binary), st.st_mtime_ns, st.st_size, timeout_s))
+
+
+@functools.lru_cache(maxsize=8)
+def _parameter_ranges(binary: str, _mtime_ns: int, _size: int, timeout_s: float) -> dict[str, tuple[float, float]]:
+    try:
+        done = subprocess.run([binary, "--list-params=json"], capture_output=True, text=True,
                               timeout=timeout_s, check=True)
         return {row["name"]: (float(row["min"]), float(row["max"])) for row in json.loads(done.stdout)}
     except (OSError, subprocess.SubprocessError, ValueError, KeyError, TypeError) as err:

@@ -7,9 +7,9 @@ injects servo failures with MAV_CMD_INJECT_FAILURE, each call blocking until the
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
-
+import struct
 import sys
+from dataclasses import dataclass
 
 from mavsdk import ComponentType, Configuration, LogLevel, Mavsdk, log_subscribe
 from mavsdk.plugins.failure import Failure, FailureError, FailureType, FailureUnit
@@ -17,6 +17,7 @@ from mavsdk.plugins.param import Param, ParamError
 
 from ftc_hil.scenario.spec import FAULT_PARAM_PREFIX, FAULT_TYPE_MAVLINK, SURFACES, Fault
 
+_FLOAT32 = struct.Struct("<f")
 SERVO_INSTANCE = {s: i + 1 for i, s in enumerate(SURFACES)}  # MAVLink servo instance 1/2/3
 _FAILURE_TYPE = {v: FailureType(v) for v in FAULT_TYPE_MAVLINK.values()}
 
@@ -77,6 +78,7 @@ class Gcs:
         self._failure: Failure | None = None
         self._int_params: set[str] = set()
         self._float_params: set[str] = set()
+        self._values: dict[str, float] = {}   # what the autopilot holds, as it reported or acknowledged
         result = self._mavsdk.add_any_connection(config.listen_url)
         if getattr(result, "name", str(result)) != "SUCCESS":
             self.close()
@@ -97,22 +99,30 @@ class Gcs:
             raise GcsError(f"reading the autopilot's parameter list failed: {err}") from None
         self._int_params = {p.name for p in every.int_params}
         self._float_params = {p.name for p in every.float_params}
+        self._values = {p.name: float(p.value) for p in (*every.int_params, *every.float_params)}
         if not self._int_params and not self._float_params:
             raise GcsError("the autopilot reported no parameters")
 
     def set_param(self, name: str, value: float) -> None:
+        """Set name to value; a value the autopilot already holds (as it goes over the wire:
+        int32 or float32) is not sent again, since setting it changes nothing there."""
         assert self._param is not None
         try:
             if name in self._int_params:
                 if value != int(value):
                     raise ParamValueError(f"{name} is an integer parameter, {value:g} is not an integer")
-                self._param.set_param_int(name, int(value))
+                wire = float(int(value))
+                if self._values.get(name) != wire:
+                    self._param.set_param_int(name, int(value))
             elif name in self._float_params:
-                self._param.set_param_float(name, float(value))
+                wire = _FLOAT32.unpack(_FLOAT32.pack(value))[0]
+                if self._values.get(name) != wire:
+                    self._param.set_param_float(name, float(value))
             else:
                 raise UnknownParamError(name)
         except ParamError as err:
             raise GcsError(f"setting {name} = {value:g} failed: {err}") from None
+        self._values[name] = wire
 
     def get_param(self, name: str) -> float:
         assert self._param is not None

@@ -3,13 +3,16 @@
 `load()` returns the module mavgen generates from ftppc.xml (every common.xml message
 plus FTPPC_REFERENCE and FTPPC_STATUS). It is generated into build/mavlink/python/ when
 missing or older than the XML (by px4_module/mavlink/generate.py, the same script the
-C build uses), imported by path and cached per process.
+C build uses), imported by path and cached per process. Its bytecode is written beside it
+even where Python writes none (PYTHONDONTWRITEBYTECODE): compiling its 1.8 MB of source
+would cost each new process about half a second.
 """
 from __future__ import annotations
 
 import functools
 import importlib.util
 import os
+import py_compile
 import subprocess
 import sys
 from pathlib import Path
@@ -52,6 +55,10 @@ def load() -> ModuleType:
     module_file = generated_path()
     if _is_stale(module_file):
         _generate(module_file)
+    cached = Path(importlib.util.cache_from_source(str(module_file)))
+    if not cached.exists() or cached.stat().st_mtime < module_file.stat().st_mtime:
+        # The import below checks the recorded source time and size, and recompiles if they differ.
+        py_compile.compile(str(module_file), cfile=str(cached), doraise=True)
     spec = importlib.util.spec_from_file_location(MODULE_NAME, module_file)
     if spec is None or spec.loader is None:
         raise ImportError(f"cannot import {module_file}")

@@ -137,13 +137,14 @@ class _Session:
                 check_ranges(scenario, parameter_ranges(binary))
                 self.autopilot = AutopilotProcess(binary, self.transport.port, gcs_port, options.connect_timeout_s,
                                                   max(10.0, options.step_timeout_s))
-                self.placement.pin()          # before start(): the child inherits the CPU
                 self.autopilot.start()
                 if self.autopilot.pid is not None:
                     self.placement.attach(self.autopilot.pid)
                 self.gcs.wait_autopilot()
                 _configure_autopilot(scenario, self.gcs)
                 self.transport.accept(options.connect_timeout_s, self.alive)
+                # Pinned once set-up is done: the CPU idle over set-up wins, with no wait of its own.
+                self.placement.pin()
             else:
                 # An external autopilot (PX4 SITL) connects first and boots on simulated time.
                 if isinstance(self.transport, TcpServerTransport):
