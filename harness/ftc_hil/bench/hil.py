@@ -9,17 +9,20 @@ Run alone: `.venv/bin/python -m ftc_hil.bench --only hil`.
 from __future__ import annotations
 
 import os
+import resource
 import statistics
 import subprocess
 import tempfile
 from pathlib import Path
 
 from ftc_hil import paths
+from ftc_hil.bench.plant import bare_plant_s
 from ftc_hil.run import runner
 from ftc_hil.scenario.spec import CONTROLLERS, load
 
 REPEATS = 3
 TARGET_REAL_TIME_FACTOR = 50.0
+TARGET_HIL_VS_BARE = 0.5   # the lockstep loop at half the speed of the bare airframe or better
 
 
 def run_paper(build_dir: Path, controller: str, out_dir: Path) -> dict:
@@ -28,14 +31,31 @@ def run_paper(build_dir: Path, controller: str, out_dir: Path) -> dict:
     return runner.run(scenario, options).summary
 
 
+def _children_cpu_s() -> float:
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
 def run_bench(build_dir: Path) -> list[tuple[str, float, str]]:
-    factors, walls, setups, steps = [], [], [], []
+    """Each paper run is paired with the bare JSBSim airframe (trimmed, controls held) flying as
+    long at the paper's plant rate, timed right before it: the ratio of the pair compares the two
+    under the same load of the machine. The CPU ratio (the harness's loop CPU time plus the
+    autopilot's, against the bare airframe's) hardly depends on that load."""
+    paper = load(paths.SCENARIO_DIR / "paper.toml")
+    factors, ratios, cpu_ratios, walls, setups, plant_setups, after, steps = [], [], [], [], [], [], [], []
     with tempfile.TemporaryDirectory(prefix="ftc_hil_bench_") as tmp:
         for i in range(REPEATS):
+            bare_wall_s, bare_cpu_s = bare_plant_s(paper.run.plant_rate_hz, paper.run.duration_s)
+            children0_s = _children_cpu_s()
             s = run_paper(build_dir, "pidftppc", Path(tmp) / str(i))
+            autopilot_cpu_s = _children_cpu_s() - children0_s
             factors.append(float(s["real_time_factor"]))
+            ratios.append(bare_wall_s / float(s["wall_time_s"]))
+            cpu_ratios.append(bare_cpu_s / (float(s["loop_cpu_time_s"]) + autopilot_cpu_s))
             walls.append(float(s["wall_time_s"]))
-            setups.append(float(s["setup_and_judge_wall_time_s"]))
+            setups.append(float(s["setup_wall_time_s"]))
+            plant_setups.append(float(s["setup_plant_wall_time_s"]))
+            after.append(float(s["setup_and_judge_wall_time_s"]) - setups[-1])
             steps.append(int(s["steps"]))
     best = max(range(REPEATS), key=lambda i: factors[i])
     return [
@@ -43,8 +63,18 @@ def run_bench(build_dir: Path) -> list[tuple[str, float, str]]:
         ("paper_pidftppc_real_time_factor_median", statistics.median(factors), "x"),
         ("paper_pidftppc_wall_s", walls[best], "s"),
         ("paper_pidftppc_step_us", walls[best] / steps[best] * 1e6, "us"),
-        ("paper_pidftppc_setup_and_judge_wall_s", statistics.median(setups), "s"),
+        ("paper_pidftppc_setup_and_judge_wall_s", statistics.median(su + af for su, af in zip(setups, after)), "s"),
         ("paper_real_time_factor_target", TARGET_REAL_TIME_FACTOR, "x"),
+        ("hil_vs_bare_jsbsim", statistics.median(ratios), "1"),
+        ("hil_vs_bare_jsbsim_best", max(ratios), "1"),
+        ("hil_vs_bare_jsbsim_target", TARGET_HIL_VS_BARE, "1"),
+        ("hil_vs_bare_jsbsim_cpu", statistics.median(cpu_ratios), "1"),
+        # Per-run cost outside the loop, each on its own (medians): set-up (JSBSim and trim; then
+        # spawn ftppc_sitl, connect, MAVSDK discovery, parameters), and judging plus writing outputs.
+        ("run_setup_wall_s", statistics.median(setups), "s"),
+        ("run_setup_plant_wall_s", statistics.median(plant_setups), "s"),
+        ("run_setup_autopilot_wall_s", statistics.median(su - pl for su, pl in zip(setups, plant_setups)), "s"),
+        ("run_judge_and_outputs_wall_s", statistics.median(after), "s"),
     ]
 
 

@@ -109,11 +109,11 @@ def _started_plant(rate_hz: float) -> tuple[JsbsimPlant, tuple[float, float, flo
     return plant, controls
 
 
-def _bare_minute_s() -> tuple[float, float]:
-    """(wall, process CPU) seconds for one simulated minute of the bare plant at 1 kHz."""
-    plant, _ = _started_plant(1000.0)
+def bare_plant_s(rate_hz: float = 1000.0, sim_s: float = SIM_MINUTE_S) -> tuple[float, float]:
+    """(wall, process CPU) seconds for sim_s simulated seconds of the bare plant at rate_hz."""
+    plant, _ = _started_plant(rate_hz)
     t0, c0 = time.perf_counter(), time.process_time()
-    plant.step(int(SIM_MINUTE_S * 1000))
+    plant.step(int(round(sim_s * rate_hz)))
     return time.perf_counter() - t0, time.process_time() - c0
 
 
@@ -150,7 +150,7 @@ def run(build_dir: Path) -> list[tuple[str, float, str]]:
 
     # medians of REPEATS runs; CPU time is reported too because the machine is shared (wall
     # time grows with other jobs' load, process CPU time much less)
-    bare = [_bare_minute_s() for _ in range(REPEATS)]
+    bare = [bare_plant_s() for _ in range(REPEATS)]
     lock = [_lockstep_minute_s() for _ in range(REPEATS)]
     bare_s, bare_cpu_s = statistics.median(b[0] for b in bare), statistics.median(b[1] for b in bare)
     lock_s, lock_cpu_s = statistics.median(b[0] for b in lock), statistics.median(b[1] for b in lock)

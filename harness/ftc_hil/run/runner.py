@@ -225,9 +225,11 @@ def run(scenario: Scenario, options: RunOptions) -> RunResult:
     dialect = mavlink_dialect.load()
     step_frames = StepFrames(dialect, scenario)
     plant, trim = _start_plant(scenario)
+    t_plant = time.perf_counter()
     check_flyable(scenario, trim.alpha_rad)
     commands = reference_commands(scenario, trim.alpha_rad)
     session = _Session(scenario, options, step_frames, plant.state(), commands[0])
+    t_setup = time.perf_counter()
     try:
         held_steps = step_frames.sent_steps
         # Strict lockstep (one answer per step, else the link is lost) with the spawned ftppc_sitl;
@@ -256,5 +258,9 @@ def run(scenario: Scenario, options: RunOptions) -> RunResult:
     summary["reference_source"] = ("autopilot FTPPC_STATUS x1d" if missing == 0
                                    else f"command where FTPPC_STATUS was missing ({missing} steps)")
     summary["setup_and_judge_wall_time_s"] = time.perf_counter() - t_start - flight.wall_time_s
+    # Set-up on its own: the plant (JSBSim, trim) and the autopilot (spawn, connect, discovery, parameters).
+    summary["setup_wall_time_s"] = t_setup - t_start
+    summary["loop_cpu_time_s"] = flight.cpu_time_s   # the harness's share of the loop (the autopilot's is its own)
+    summary["setup_plant_wall_time_s"] = t_plant - t_start
     _write_outputs(options.out_dir, scenario, columns, summary, judgement, options.write_figures)
     return RunResult(EXIT_PASSED if judgement.passed else EXIT_FAILED, summary, columns)
