@@ -1,8 +1,10 @@
 """The airframe's numbers: c1..c9 from J against docs/airframe.md, the JSBSim file's mass,
 inertia, geometry and coefficients against AirframeParams, the sign conventions, and that the
-file loads silently and writes nothing into the working directory."""
+file loads silently and writes nothing into the working directory; the controller's FTC_AF_*
+defaults (ftppc_sitl --list-params=json) against the JSBSim file."""
 from __future__ import annotations
 
+import json
 import math
 import os
 import subprocess
@@ -14,6 +16,7 @@ import pytest
 from ftc_hil.plant.airframe import AEROSONDE
 from ftc_hil.plant.jsbsim_plant import JsbsimPlant, PlantConfig, PlantError
 from ftc_hil.plant.units import FT_M, SLUG_KG
+from test_sitl_support import sitl_binary
 
 # printed in docs/airframe.md (6 decimals)
 DOC_INERTIA_TERMS = {"gamma": 1.435623, "c1": -0.774655, "c2": 0.121472, "c3": 1.225252, "c4": 0.083866,
@@ -53,6 +56,34 @@ def test_jsbsim_coefficients_are_exactly_eq5s(fdm) -> None:
     for name in COEFFICIENTS:
         assert fdm[f"aero/coeff/{name}"] == getattr(AEROSONDE, name), name
     assert {f.name for f in fields(AEROSONDE)} >= set(COEFFICIENTS)
+
+
+# The controller's airframe parameters (ftppc_sitl's table, the C++ core's defaults) and the
+# JSBSim property each one must equal, in SI: (property, factor from JSBSim's unit to SI).
+_SLUGFT2_KGM2 = SLUG_KG * FT_M**2
+CONTROLLER_AIRFRAME = {
+    "FTC_AF_JX": ("inertia/ixx-slugs_ft2", _SLUGFT2_KGM2),
+    "FTC_AF_JY": ("inertia/iyy-slugs_ft2", _SLUGFT2_KGM2),
+    "FTC_AF_JZ": ("inertia/izz-slugs_ft2", _SLUGFT2_KGM2),
+    "FTC_AF_JXZ": ("inertia/ixz-slugs_ft2", -_SLUGFT2_KGM2),  # JSBSim's J13 = -integral(xz dm)
+    "FTC_AF_S": ("metrics/Sw-sqft", FT_M**2),
+    "FTC_AF_B": ("metrics/bw-ft", FT_M),
+    "FTC_AF_C": ("metrics/cbarw-ft", FT_M),
+    **{f"FTC_AF_{name}": (f"aero/coeff/{coeff}", 1.0) for name, coeff in (
+        ("CLL0", "Cl0"), ("CLLB", "Clb"), ("CLLP", "Clp"), ("CLLR", "Clr"), ("CLLDA", "Clda"), ("CLLDR", "Cldr"),
+        ("CM0", "Cm0"), ("CMA", "Cma"), ("CMQ", "Cmq"), ("CMDE", "Cmde"),
+        ("CN0", "Cn0"), ("CNB", "Cnb"), ("CNP", "Cnp"), ("CNR", "Cnr"), ("CNDA", "Cnda"), ("CNDR", "Cndr"))},
+}
+
+
+def test_controller_airframe_defaults_are_the_jsbsim_airframe(fdm, cpp_build_dir) -> None:
+    """Every FTC_AF_* default ftppc_sitl lists equals the JSBSim airframe's number (float32)."""
+    listing = subprocess.run([str(sitl_binary(cpp_build_dir)), "--list-params=json"], capture_output=True,
+                             text=True, timeout=30, check=True)
+    defaults = {r["name"]: r["default"] for r in json.loads(listing.stdout) if r["name"].startswith("FTC_AF_")}
+    assert sorted(defaults) == sorted(CONTROLLER_AIRFRAME)
+    for name, (prop, to_si) in CONTROLLER_AIRFRAME.items():
+        assert defaults[name] == pytest.approx(fdm[prop] * to_si, rel=1e-6, abs=1e-9), (name, prop)
 
 
 def test_sign_conventions(fdm) -> None:
