@@ -57,7 +57,9 @@ def test_run_over_a_serial_port(cpp_build_dir: Path, tmp_path: Path) -> None:
         # count), so its start differs from the spawned lockstep runs.
         assert r.code in (0, 1), (r.stdout, r.stderr)
         s = r.summary()
-        assert s["steps"] == 1000 and s["reference_source"] == "autopilot FTPPC_STATUS x1d"
+        assert s["steps"] == 1000 and s["reference_source"].startswith("scenario")
+        # The board's shaper, started on the held command, tracks what the judge shapes.
+        assert s["autopilot_reference_max_diff_rad"] <= 1e-6
         assert s["unanswered_steps"] == 0 and s["held_steps_before_run"] > 0
     finally:
         stop.set()

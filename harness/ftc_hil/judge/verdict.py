@@ -2,8 +2,8 @@
 
 It never asks the controller whether it did well: the angles are the plant's (mu from the
 logged quaternion and velocity through wind_axes, alpha and beta from JSBSim), the bounds are
-recomputed here from the scenario's prescribed-performance parameters, and only the reference
-x1d is taken from the controller's status (it is what the controller was asked to track).
+recomputed here from the scenario's prescribed-performance parameters, and the reference x1d
+is the harness's own, shaped from the scenario's commands (ftc_hil.scenario.reference).
 """
 from __future__ import annotations
 

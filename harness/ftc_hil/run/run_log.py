@@ -32,7 +32,8 @@ LOG_ORDER = [
     "da_cmd_rad", "de_cmd_rad", "dr_cmd_rad",
     "da_autopilot_rad", "de_autopilot_rad", "dr_autopilot_rad",
     "da_applied_rad", "de_applied_rad", "dr_applied_rad", "throttle",
-    "ctrl_mu_rad", "ctrl_alpha_rad", "ctrl_beta_rad", "ctrl_bound_time_s",
+    "ctrl_mu_rad", "ctrl_alpha_rad", "ctrl_beta_rad", "ctrl_mu_ref_rad", "ctrl_alpha_ref_rad", "ctrl_beta_ref_rad",
+    "ctrl_bound_time_s",
     "s_mu", "s_alpha", "s_beta", "e_mu", "e_alpha", "e_beta",
     "d_hat_mu", "d_hat_alpha", "d_hat_beta", "nn_mu", "nn_alpha", "nn_beta", "w_norm",
     "controller_id", "bound_reached_bits", "saturated_bits", "plant_time_s",
@@ -67,7 +68,9 @@ def status_columns(dialect: Any, payloads: list[bytes | None]) -> dict[str, np.n
 
 def assemble(raw_plant: list[tuple[float, ...]], status: dict[str, np.ndarray],
               commands: list[tuple[float, float, float, float]], dt_s: float,
-              surfaces_after_rad: tuple[float, float, float]) -> dict[str, np.ndarray]:
+              surfaces_after_rad: tuple[float, float, float], reference_rad: np.ndarray) -> dict[str, np.ndarray]:
+    """Named columns. reference_rad (N, 3): the judge's own x1d (ftc_hil.scenario.reference); what the
+    controller reports it tracks goes to ctrl_*_ref_rad beside its other internals, never to *_ref_rad."""
     plant = np.asarray(raw_plant, dtype=float).reshape(-1, len(PLANT_COLUMNS))
     cols = {name: plant[:, i] for i, name in enumerate(PLANT_COLUMNS)}
     n = plant.shape[0]
@@ -80,13 +83,11 @@ def assemble(raw_plant: list[tuple[float, ...]], status: dict[str, np.ndarray],
     cols["plant_time_s"] = cols["time_s"]
     cols["time_s"] = np.arange(n) * dt_s
     cmd = np.asarray(commands[:n], dtype=float).reshape(-1, 4)
-    # An autopilot that does not send FTPPC_STATUS (stock PX4) is judged against the command itself.
-    x1d = status["x1d_rad"]
-    x1d = np.where(np.isfinite(x1d), x1d, cmd[:, :3])
     for i, a in enumerate(AXES):
-        cols[f"{a}_ref_rad"] = x1d[:, i]
+        cols[f"{a}_ref_rad"] = reference_rad[:n, i]
         cols[f"{a}_cmd_rad"] = cmd[:, i]
         cols[f"ctrl_{a}_rad"] = status["x1_rad"][:, i]
+        cols[f"ctrl_{a}_ref_rad"] = status["x1d_rad"][:, i]
         cols[f"s_{a}"] = status["s"][:, i]
         cols[f"e_{a}"] = status["e"][:, i]
         cols[f"d_hat_{a}"] = status["d_hat"][:, i]

@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import shutil
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -22,7 +23,8 @@ from ftc_hil import paths
 from ftc_hil.autopilot.cpu_placement import CpuPlacement
 from ftc_hil.run.lockstep import HoldFeeder, RunNotPossible, Silence, StepFrames, fly
 from ftc_hil.run.run_log import LOG_ORDER, assemble, status_columns
-from ftc_hil.scenario.spec import (CONTROLLERS, Scenario, ScenarioError, check_flyable, performance_params,
+from ftc_hil.scenario import reference
+from ftc_hil.scenario.spec import (AXES, CONTROLLERS, Scenario, ScenarioError, check_flyable, performance_params,
                                    reference_commands)
 
 __all__ = ["RunNotPossible", "RunOptions", "RunResult", "run", "EXIT_PASSED", "EXIT_FAILED"]
@@ -44,6 +46,8 @@ class RunOptions:
     step_timeout_s: float = 2.0
     progress: bool = True
     write_figures: bool = True
+    autopilot: str = "ftppc_sitl"       # or "px4": PX4 SITL from px4_build (ftc_hil.run.px4_runner)
+    px4_build: Path | None = None
 
 
 @dataclass(frozen=True)
@@ -59,6 +63,9 @@ def _autopilot_settings(scenario: Scenario) -> list[tuple[str, float, str]]:
     settings = [("FTC_CTRL", float(CONTROLLERS.index(scenario.run.controller)), "scenario.controller")]
     settings += [(n, v, "performance") for n, v in performance_params(scenario.performance)]
     settings += [(n, v, f"params.{n}") for n, v in scenario.params]
+    if all(n != reference.OMEGA_PARAM for n, _ in scenario.params):
+        # The shaper the judge's reference uses (ftc_hil.scenario.reference), asked of the controller too.
+        settings.append((reference.OMEGA_PARAM, reference.omega_radps(scenario), "reference"))
     if scenario.faults:
         settings.append(("SYS_FAILURE_EN", 1.0, "fault"))
     return settings
@@ -195,6 +202,14 @@ class _Session:
         self.placement.restore()
 
 
+def _reference_diff(columns: dict[str, np.ndarray]) -> float | None:
+    """Largest |x1d the controller reports - the judge's x1d| (a diagnostic, never judged); None
+    when the autopilot reports none."""
+    diff = np.abs(np.column_stack([columns[f"ctrl_{a}_ref_rad"] - columns[f"{a}_ref_rad"] for a in AXES]))
+    finite = diff[np.isfinite(diff)]
+    return float(finite.max()) if finite.size else None
+
+
 def _start_plant(scenario: Scenario) -> tuple[Any, Any]:
     """JSBSim trimmed at the scenario's initial condition, then set off trim by its offsets.
     A condition the airframe cannot be trimmed at is bad input in [initial] (exit 2)."""
@@ -216,11 +231,55 @@ def _start_plant(scenario: Scenario) -> tuple[Any, Any]:
     return plant, trim
 
 
+def _judged(scenario: Scenario, flight: Any, status: dict[str, np.ndarray],
+            commands: list[tuple[float, float, float, float]],
+            dt_us: int, trim: Any) -> tuple[dict[str, np.ndarray], Any, dict[str, Any]]:
+    """The flight judged: columns, judgement and the summary's common part."""
+    from ftc_hil.judge import verdict
+
+    if not flight.raw_plant:
+        raise RunNotPossible(f"no step was flown ({flight.end_reason})")
+    x1d = reference.scenario_reference(scenario, commands[:len(flight.raw_plant)], dt_us)
+    columns = assemble(flight.raw_plant, status, commands, 1.0 / scenario.run.controller_rate_hz,
+                       flight.surfaces_after_rad, x1d)
+    judgement = verdict.evaluate(scenario, columns, flight.sim_time_s)
+    columns.update(judgement.derived)
+    summary = verdict.summary(scenario, judgement, flight.sim_time_s, flight.wall_time_s, flight.end_reason)
+    summary["trim"] = {"alpha_deg": math.degrees(trim.alpha_rad), "elevator_deg": math.degrees(trim.elevator_rad),
+                       "throttle": trim.throttle}
+    summary["steps"] = len(flight.raw_plant)
+    return columns, judgement, summary
+
+
+def angle_errors_deg(columns: dict[str, np.ndarray]) -> dict[str, dict[str, float]] | None:
+    """The angles the controller reports flying on against the plant's truth, per axis: median
+    and 99th percentile of |controller - truth| (a diagnostic of the autopilot's estimator, never
+    judged); None when the controller reports none."""
+    out: dict[str, dict[str, float]] = {}
+    for a in AXES:
+        diff = np.degrees(columns[f"ctrl_{a}_rad"] - columns[f"{a}_rad"])
+        if a == "mu":
+            diff = (diff + 180.0) % 360.0 - 180.0
+        diff = diff[np.isfinite(diff)]
+        if diff.size == 0:
+            return None
+        out[a] = {"median": float(np.median(diff)), "p99_abs": float(np.percentile(np.abs(diff), 99))}
+    return out
+
+
+def _reference_summary(scenario: Scenario, columns: dict[str, np.ndarray], summary: dict[str, Any]) -> None:
+    summary["reference_source"] = (f"scenario, shaped by the harness ({reference.OMEGA_PARAM} "
+                                   f"{reference.omega_radps(scenario):g} rad/s)")
+    summary["autopilot_reference_max_diff_rad"] = _reference_diff(columns)
+    summary["controller_angle_error_deg"] = angle_errors_deg(columns)
+
+
 def run(scenario: Scenario, options: RunOptions) -> RunResult:
     """Fly the scenario; raises ScenarioError (exit 2) or RunNotPossible (exit 3)."""
-    from ftc_hil.judge import verdict
     from ftc_hil.link import mavlink_dialect
 
+    if options.autopilot == "px4":
+        return _run_px4(scenario, options)
     t_start = time.perf_counter()
     dialect = mavlink_dialect.load()
     step_frames = StepFrames(dialect, scenario)
@@ -240,27 +299,66 @@ def run(scenario: Scenario, options: RunOptions) -> RunResult:
     finally:
         session.close()
 
-    if not flight.raw_plant:
-        raise RunNotPossible(f"no step was flown ({flight.end_reason})")
-    columns = assemble(flight.raw_plant, status_columns(dialect, flight.status), commands,
-                        1.0 / scenario.run.controller_rate_hz, flight.surfaces_after_rad)
-    judgement = verdict.evaluate(scenario, columns, flight.sim_time_s)
-    columns.update(judgement.derived)
-    summary = verdict.summary(scenario, judgement, flight.sim_time_s, flight.wall_time_s, flight.end_reason)
-    summary["trim"] = {"alpha_deg": math.degrees(trim.alpha_rad), "elevator_deg": math.degrees(trim.elevator_rad),
-                       "throttle": trim.throttle}
-    summary["steps"] = len(flight.raw_plant)
+    columns, judgement, summary = _judged(scenario, flight, status_columns(dialect, flight.status), commands,
+                                          step_frames.dt_us, trim)
     summary["held_steps_before_run"] = held_steps   # external autopilots only (see HoldFeeder)
     summary["held_steps_total"] = step_frames.sent_steps - len(flight.raw_plant)
     summary["unanswered_steps"] = silence.unanswered   # external autopilots only
     summary["cpu_placement_changes"] = session.placement.changes
-    missing = sum(p is None for p in flight.status)
-    summary["reference_source"] = ("autopilot FTPPC_STATUS x1d" if missing == 0
-                                   else f"command where FTPPC_STATUS was missing ({missing} steps)")
+    _reference_summary(scenario, columns, summary)
     summary["setup_and_judge_wall_time_s"] = time.perf_counter() - t_start - flight.wall_time_s
     # Set-up on its own: the plant (JSBSim, trim) and the autopilot (spawn, connect, discovery, parameters).
     summary["setup_wall_time_s"] = t_setup - t_start
     summary["loop_cpu_time_s"] = flight.cpu_time_s   # the harness's share of the loop (the autopilot's is its own)
     summary["setup_plant_wall_time_s"] = t_plant - t_start
     _write_outputs(options.out_dir, scenario, columns, summary, judgement, options.write_figures)
+    return RunResult(EXIT_PASSED if judgement.passed else EXIT_FAILED, summary, columns)
+
+
+def _run_px4(scenario: Scenario, options: RunOptions) -> RunResult:
+    """The scenario through PX4 SITL (ftc_hil.run.px4_runner); the same outputs plus PX4's ULog and console log."""
+    from ftc_hil.autopilot import px4, px4_ulog
+    from ftc_hil.link import mavlink_dialect
+    from ftc_hil.run import px4_runner as px4_run
+
+    t_start = time.perf_counter()
+    if options.px4_build is None:
+        raise ScenarioError("--px4-build", "(missing)", f"--autopilot px4 needs a PX4 SITL build dir "
+                                                        f"(--px4-build DIR or {px4.BUILD_ENV})")
+    try:
+        px4.px4_binary(options.px4_build)
+    except px4.Px4Error as err:
+        raise ScenarioError("--px4-build", str(options.px4_build), str(err)) from None
+    settings = px4_run.px4_settings(scenario, _autopilot_settings(scenario))
+    dialect = mavlink_dialect.load()
+    plant, trim = _start_plant(scenario)
+    commands = reference_commands(scenario, trim.alpha_rad)
+    result, step_frames = px4_run.fly_px4(scenario, plant, commands, trim.throttle, settings, options.px4_build,
+                                          dialect, options.step_timeout_s, options.progress)
+    n = len(result.flight.raw_plant)
+    try:
+        try:
+            status, info = px4_run.status_from_ulog(result, n, step_frames.dt_us,
+                                                    status_columns(dialect, [None] * n))
+        except px4_ulog.UlogError as err:
+            raise RunNotPossible(str(err)) from None
+        columns, judgement, summary = _judged(scenario, result.flight, status, commands, step_frames.dt_us, trim)
+        summary["autopilot"] = "px4"
+        summary["held_steps_before_run"] = result.held_steps
+        summary["px4_release_time_us"] = result.release_time_us   # PX4's clock (and its ULog's) at t = 0
+        summary["px4_startup"] = [{"t_s": round(t, 3), "phase": name} for t, name in result.startup_log]
+        summary["px4_engaged_at_s"] = info["engaged_at_s"]
+        summary["fault_acks"] = [{"time_s": i.fault.time_s, "surface": i.fault.surface, "type": i.fault.type,
+                                  "results": [px4.MAV_RESULT_NAMES.get(r, str(r)) for r in i.results]}
+                                 for i in result.injections]
+        summary["sensor_noise"] = True
+        _reference_summary(scenario, columns, summary)
+        summary["setup_and_judge_wall_time_s"] = time.perf_counter() - t_start - result.flight.wall_time_s
+        options.out_dir.mkdir(parents=True, exist_ok=True)
+        shutil.copy(result.px4_log, options.out_dir / "px4.log")
+        if info["ulog"] is not None:
+            shutil.copy(info["ulog"], options.out_dir / "px4.ulg")
+        _write_outputs(options.out_dir, scenario, columns, summary, judgement, options.write_figures)
+    finally:
+        shutil.rmtree(result.work_dir, ignore_errors=True)
     return RunResult(EXIT_PASSED if judgement.passed else EXIT_FAILED, summary, columns)

@@ -1,0 +1,82 @@
+"""The judge's own reference: the scenario's commands through the reference-shaper law.
+
+The judge never takes the tracked reference x1d from the controller under test. It shapes the
+scenario's commanded (mu, alpha, beta) itself, by the same law the core's ReferenceShaper
+applies (px4_module/src/modules/ftppc_control/core/reference_shaper.cpp): per axis a critically
+damped second-order filter x'' = w^2 (r - x) - 2 w x', started at the first command with zero
+rate and integrated by semi-implicit Euler, x1d at a step being the state before that step's
+update. The arithmetic is single precision in the core's order, so for an autopilot that runs
+the core on the same commands (ftppc_sitl) the two agree to float precision
+(tests/test_reference.py checks it against a real ftppc_sitl).
+
+The natural frequency w is the scenario's `params.FTC_REF_OMEGA` when it sets one, else the
+default of the module's parameter file, which the PX4 module is built from and which
+tests/test_px4_params.py keeps equal to the core's table. The runner sends w to every
+autopilot, so the controller under test is asked to shape the same way.
+"""
+from __future__ import annotations
+
+from functools import cache
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from ftc_hil import paths
+from ftc_hil.scenario.spec import Scenario
+
+OMEGA_PARAM = "FTC_REF_OMEGA"
+MODULE_YAML = paths.REPO_ROOT / "px4_module" / "src" / "modules" / "ftppc_control" / "module.yaml"
+# The core limits its step to this range (ControlStack::update) before the shaper sees it.
+DT_MIN_S, DT_MAX_S = 1e-4, 0.1
+
+
+@cache
+def module_default(name: str, module_yaml: Path = MODULE_YAML) -> float:
+    """A parameter's default as the module's parameter file gives it."""
+    doc = yaml.safe_load(module_yaml.read_text(encoding="utf-8"))
+    for group in doc.get("parameters", []):
+        definitions = group.get("definitions", {})
+        if name in definitions:
+            return float(definitions[name]["default"])
+    raise KeyError(f"{module_yaml}: no parameter {name}")
+
+
+def omega_radps(scenario: Scenario) -> float:
+    """The shaper's natural frequency for this scenario."""
+    for name, value in scenario.params:
+        if name == OMEGA_PARAM:
+            return value
+    return module_default(OMEGA_PARAM)
+
+
+def step_dt_s(dt_us: int) -> np.float32:
+    """The controller step as the core computes it from two sensor timestamps (float, clamped)."""
+    dt = np.float32(dt_us) * np.float32(1e-6)
+    return np.float32(min(max(dt, np.float32(DT_MIN_S)), np.float32(DT_MAX_S)))
+
+
+def shape(commands_rad: np.ndarray, omega: float, dt_us: int) -> np.ndarray:
+    """x1d (N, 3) rad for commands (N, 3) rad given at every step, in the core's float arithmetic."""
+    cmd = np.asarray(commands_rad, dtype=np.float32).reshape(-1, 3)
+    out = np.empty(cmd.shape, dtype=np.float64)
+    if cmd.shape[0] == 0:
+        return out
+    w = np.float32(omega)
+    w_sq, two_w = w * w, np.float32(2.0) * w
+    dt = step_dt_s(dt_us)
+    x = cmd[0].copy()
+    v = np.zeros(3, dtype=np.float32)
+    for k in range(cmd.shape[0]):
+        acc = (cmd[k] - x) * w_sq - v * two_w
+        out[k] = x
+        v = v + acc * dt
+        x = x + v * dt
+    return out
+
+
+def scenario_reference(scenario: Scenario, commands: list[tuple[float, float, float, float]],
+                       dt_us: int) -> np.ndarray:
+    """The reference the judge holds the run to: (N, 3) rad, from the scenario alone."""
+    cmd = np.asarray(commands, dtype=float).reshape(-1, 4)[:, :3]
+    return shape(cmd, omega_radps(scenario), dt_us)
