@@ -27,6 +27,14 @@ from ftc_hil.scenario.spec import AXES, CONTROLLERS, Scenario, ScenarioError, cl
 EXIT_PASSED, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_NOT_RUN = 0, 1, 2, 3
 
 
+AUTOPILOTS = ("ftppc_sitl", "px4")
+
+
+def _px4_build_default() -> Path | None:
+    value = os.environ.get("FTPPC_PX4_BUILD")
+    return Path(value) if value else None
+
+
 class _Parser(argparse.ArgumentParser):
     """argparse, but a usage error is one line and exit 2 (bad input)."""
 
@@ -45,6 +53,11 @@ def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                    help="override a scenario key, e.g. scenario.duration_s=10, params.FTC_K1=15, fault[0].time_s=20")
     p.add_argument("--build", type=Path, default=paths.CPP_BUILD_DIR, help="C++ build dir holding ftppc_sitl")
+    p.add_argument("--autopilot", choices=AUTOPILOTS, default=AUTOPILOTS[0],
+                   help="ftppc_sitl (the host build, default) or px4 (PX4 SITL from --px4-build, "
+                        "px4_module/README.md)")
+    p.add_argument("--px4-build", type=Path, default=_px4_build_default(), metavar="DIR",
+                   help="PX4 SITL build dir holding bin/px4 with ftppc_control (default: $FTPPC_PX4_BUILD)")
     p.add_argument("--no-spawn", action="store_true",
                    help="do not start ftppc_sitl: wait for an autopilot (e.g. PX4 SITL) to connect")
     p.add_argument("--sim-port", type=int, default=None,
@@ -98,7 +111,8 @@ def _options(args: argparse.Namespace, out_dir: Path, progress: bool) -> "object
                       gcs_port=args.gcs_port if args.gcs_port is not None else (0 if spawn else 14540),
                       serial_device=args.serial, serial_baud=args.baud, gcs_url=args.gcs_url,
                       connect_timeout_s=args.connect_timeout_s, step_timeout_s=args.step_timeout_s,
-                      progress=progress and not args.no_progress, write_figures=not args.no_figures)
+                      progress=progress and not args.no_progress, write_figures=not args.no_figures,
+                      autopilot=args.autopilot, px4_build=args.px4_build)
 
 
 def _preflight(args: argparse.Namespace, scenarios: list[Scenario]) -> None:

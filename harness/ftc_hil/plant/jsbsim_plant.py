@@ -6,7 +6,7 @@ Every property the loop touches is resolved once to a node (`make bench`: plant_
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import NamedTuple
 
@@ -177,12 +177,13 @@ class JsbsimPlant:
             self.set_surface_off(s, False)
         result = trim_jsbsim(fdm, ap, ic.airspeed_mps, ic.altitude_m, ic.gamma_rad, ic.lat_deg, ic.lon_deg,
                              ic.heading_rad, self._config.wind_ned_mps)
+        self._start_condition = FlightCondition(
+            airspeed_mps=ic.airspeed_mps, altitude_m=ic.altitude_m, lat_deg=ic.lat_deg, lon_deg=ic.lon_deg,
+            heading_rad=ic.heading_rad, gamma_rad=ic.gamma_rad, mu_rad=ic.mu_offset_rad,
+            alpha_rad=result.alpha_rad + ic.alpha_offset_rad, beta_rad=ic.beta_offset_rad,
+            wind_ned_mps=self._config.wind_ned_mps)
         if ic.mu_offset_rad or ic.alpha_offset_rad or ic.beta_offset_rad:
-            set_flight_condition(fdm, FlightCondition(
-                airspeed_mps=ic.airspeed_mps, altitude_m=ic.altitude_m, lat_deg=ic.lat_deg, lon_deg=ic.lon_deg,
-                heading_rad=ic.heading_rad, gamma_rad=ic.gamma_rad, mu_rad=ic.mu_offset_rad,
-                alpha_rad=result.alpha_rad + ic.alpha_offset_rad, beta_rad=ic.beta_offset_rad,
-                wind_ned_mps=self._config.wind_ned_mps))
+            set_flight_condition(fdm, self._start_condition)
         if self._config.turbulence_severity:
             fdm["atmosphere/turb-type"] = TURBULENCE_TUSTIN
             fdm["atmosphere/turbulence/milspec/severity"] = self._config.turbulence_severity
@@ -191,6 +192,15 @@ class JsbsimPlant:
             fdm["atmosphere/turbulence/milspec/windspeed_at_20ft_AGL-fps"] = w20_mps / FT_M
         self._started = True
         return result
+
+    def relocate(self, lat_deg: float, lon_deg: float, altitude_m: float) -> None:
+        """The start condition again (attitude, air velocity, offsets), at another place: an
+        autopilot that needs time to boot sees the plant held there, moving, while it waits
+        (ftc_hil.run.px4_runner), and the flight starts where that hold has brought it."""
+        if not self._started:
+            raise PlantError("JsbsimPlant.relocate before start(): trim first")
+        set_flight_condition(self._fdm, replace(self._start_condition, lat_deg=lat_deg, lon_deg=lon_deg,
+                                                altitude_m=altitude_m))
 
     def set_controls(self, aileron_norm: float, elevator_norm: float, rudder_norm: float, throttle: float) -> None:
         """Commands u0: surfaces in [-1, 1] (1 = 25 deg, clipped there), throttle in [0, 1]."""

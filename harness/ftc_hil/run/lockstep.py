@@ -126,10 +126,12 @@ def lenient_exchange(link: Any, outgoing: bytes, time_usec: int,
 def fly(scenario: Scenario, plant: Any, link: Any, inject: Callable[[Any, Any, Any], None],
         step_frames: StepFrames, commands: list[tuple[float, float, float, float]],
         lost_reason: Callable[[], str], progress: bool, strict: bool, silence: Silence,
-        on_window: Callable[[float], None] = lambda us_per_step: None) -> Flight:
+        on_window: Callable[[float], None] = lambda us_per_step: None,
+        on_step: Callable[[int, Any], None] | None = None) -> Flight:
     """Fly every step; inject faults at their step; stop early if the plant crashed or diverged.
 
-    on_window(us_per_step) is called after every WINDOW_STEPS steps (wall time per step).
+    on_window(us_per_step) is called after every WINDOW_STEPS steps (wall time per step);
+    on_step(k, state), if given, after each step's exchange (a ground station on simulated time).
     """
     from ftc_hil.link.gcs import GcsError
     from ftc_hil.plant.jsbsim_plant import PlantError
@@ -172,6 +174,8 @@ def fly(scenario: Scenario, plant: Any, link: Any, inject: Callable[[Any, Any, A
                 status_payload, actuators = lenient_exchange(link, frames, step_frames.time_usec, silence)
             raw_plant.append(plant_row(st))
             status.append(status_payload)
+            if on_step is not None:
+                on_step(k, st)
             if actuators is not None:
                 c = act(actuators)  # time_usec, flags, controls[16], mode
                 plant.set_controls(c[2], c[3], c[4], c[5])

@@ -1,0 +1,349 @@
+"""One scenario through PX4 SITL: boot on the held plant, hand over, fly, judge like any run.
+
+Before the release the plant is held at the scenario's initial condition (trimmed, with its
+initial offsets): JSBSim is not stepped, the harness sends that state moving on at its constant
+velocity (position advancing, no rotation, the specific force of unaccelerated flight), so
+PX4's estimator converges on exactly the state the scenario starts from. Meanwhile the start-up
+(ftc_hil.autopilot.px4.Startup) sets the parameters, waits for the estimator, selects OFFBOARD with the
+scenario's first attitude set-point streaming and arms. At the release JSBSim restarts from the
+held state where the hold has brought it, and the scenario's t = 0 is that step: from there on
+the plant flies PX4's outputs, the ground station streams SET_ATTITUDE_TARGET from the
+scenario's commands in step with simulated time, and faults go in as MAV_CMD_INJECT_FAILURE at
+their times. The judge is the same as for ftppc_sitl: truth from the plant, bounds and
+reference from the scenario.
+"""
+from __future__ import annotations
+
+import math
+import shutil
+import tempfile
+import time
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ftc_hil.autopilot import px4, px4_ulog
+from ftc_hil.plant.airframe import STANDARD_GRAVITY_MPS2
+from ftc_hil.plant.sensors import ned_to_body
+from ftc_hil.run.lockstep import Flight, RunNotPossible, Silence, StepFrames, fly, lenient_exchange
+from ftc_hil.scenario import reference
+from ftc_hil.scenario.spec import (
+    FAULT_PARAM_PREFIX,
+    FAULT_TYPE_MAVLINK,
+    SURFACES,
+    Fault,
+    Scenario,
+    ScenarioError,
+    SensorsSection,
+)
+
+EARTH_RADIUS_M = 6378137.0
+SETPOINT_PERIOD_S = 0.02            # SET_ATTITUDE_TARGET at 50 Hz simulated
+HEARTBEAT_PERIOD_S = 1.0
+FAULT_PARAMS_LEAD_S = 1.0           # a fault's size parameters go out this long before it
+ACK_TIMEOUT_S = 2.0                 # simulated
+BOOT_SILENCE_S = 30.0               # wall: PX4 sends no outputs during the first moments of its boot
+DISARM_S = 3.0                      # after the flight: disarm, so PX4's logger closes the ULog
+SERVO_INSTANCE = {s: i + 1 for i, s in enumerate(SURFACES)}
+FAILURE_UNIT_SYSTEM_SERVO = 102
+
+
+# ---------------------------------------------------------------- the held plant
+
+@dataclass(frozen=True)
+class HeldPlant:
+    """The start state moving on at its velocity: what PX4 sees until the release."""
+    start: Any
+    dt_s: float
+
+    def state(self, k: int) -> Any:
+        st, t = self.start, k * self.dt_s
+        vn, ve, vd = st.vel_ned_mps
+        lat = st.lat_deg + math.degrees(vn * t / EARTH_RADIUS_M)
+        lon = st.lon_deg + math.degrees(ve * t / (EARTH_RADIUS_M * math.cos(math.radians(st.lat_deg))))
+        f_body = ned_to_body(st.q_body_to_ned, (0.0, 0.0, -STANDARD_GRAVITY_MPS2))
+        return replace(st, time_s=st.time_s + t, lat_deg=lat, lon_deg=lon, alt_msl_m=st.alt_msl_m - vd * t,
+                       rates_body_radps=(0.0, 0.0, 0.0), accel_ned_mps2=(0.0, 0.0, 0.0),
+                       specific_force_body_mps2=f_body)
+
+
+# ---------------------------------------------------------------- set-points
+
+def _quat_from_euler(phi: float, theta: float, psi: float) -> tuple[float, float, float, float]:
+    cp, sp = math.cos(phi / 2), math.sin(phi / 2)
+    ct, st = math.cos(theta / 2), math.sin(theta / 2)
+    cs, ss = math.cos(psi / 2), math.sin(psi / 2)
+    return (cp * ct * cs + sp * st * ss, sp * ct * cs - cp * st * ss,
+            cp * st * cs + sp * ct * ss, cp * ct * ss - sp * st * cs)
+
+
+def attitude_setpoint(command: tuple[float, float, float, float], st: Any) -> tuple[float, float, float, float]:
+    """The body attitude that has the commanded (mu, alpha, beta) about the present air velocity."""
+    from ftc_hil.plant.wind_axes import body_euler_from_wind_axes
+
+    vn, ve, vd = (v - w for v, w in zip(st.vel_ned_mps, st.wind_ned_mps))
+    chi, gamma = math.atan2(ve, vn), math.atan2(-vd, math.hypot(vn, ve))
+    phi, theta, psi = body_euler_from_wind_axes(command[0], command[1], command[2], chi, gamma)
+    return _quat_from_euler(float(phi), float(theta), float(psi))
+
+
+# ---------------------------------------------------------------- the pilot in flight
+
+@dataclass
+class Injection:
+    fault: Fault
+    sent_s: float
+    results: list[int] = field(default_factory=list)
+
+
+@dataclass
+class Pilot:
+    """The ground station during the flight, one call per step on simulated time."""
+    gcs: px4.Px4Gcs
+    scenario: Scenario
+    commands: list[tuple[float, float, float, float]]
+    throttle: float
+    t0_us: int                                  # time_usec of the release step
+    dt_us: int
+    injections: list[Injection] = field(default_factory=list)
+    _next_setpoint_s: float = 0.0
+    _next_heartbeat_s: float = 0.0
+    _param_times: list[tuple[float, Fault]] = field(default_factory=list)
+    _acks_seen: int = 0
+
+    def __post_init__(self) -> None:
+        self._param_times = sorted(((max(0.0, f.time_s - FAULT_PARAMS_LEAD_S), f) for f in self.scenario.faults
+                                    if f.type == "wrong"), key=lambda p: p[0])
+        self._acks_seen = len(self.gcs.view.acks.get(px4.MAV_CMD_INJECT_FAILURE, []))
+
+    def time_boot_ms(self, k: int) -> int:
+        return (self.t0_us + k * self.dt_us) // 1000
+
+    def setpoints(self, t_s: float, k: int, st: Any, command: tuple[float, float, float, float]) -> None:
+        if t_s + 1e-9 >= self._next_heartbeat_s:
+            self.gcs.heartbeat()
+            self._next_heartbeat_s += HEARTBEAT_PERIOD_S
+        if t_s + 1e-9 >= self._next_setpoint_s:
+            self.gcs.attitude_target(self.time_boot_ms(k), attitude_setpoint(command, st), self.throttle)
+            self._next_setpoint_s += SETPOINT_PERIOD_S
+
+    def step(self, k: int, st: Any) -> None:
+        t_s = k * self.dt_us * 1e-6
+        self.gcs.poll()
+        self.setpoints(t_s, k, st, self.commands[min(k, len(self.commands) - 1)])
+        while self._param_times and t_s >= self._param_times[0][0]:
+            _, f = self._param_times.pop(0)
+            prefix = FAULT_PARAM_PREFIX[f.surface]
+            self.gcs.set_param(f"{prefix}_EFF", f.effectiveness, px4.MAV_PARAM_TYPE_REAL32)
+            self.gcs.set_param(f"{prefix}_BIAS", f.bias_deg, px4.MAV_PARAM_TYPE_REAL32)
+        self._collect_acks(t_s)
+
+    def _collect_acks(self, t_s: float) -> None:
+        from ftc_hil.link.gcs import GcsError
+
+        acks = self.gcs.view.acks.get(px4.MAV_CMD_INJECT_FAILURE, [])
+        for result in acks[self._acks_seen:]:
+            if self.injections:
+                self.injections[-1].results.append(result)
+        self._acks_seen = len(acks)
+        for inj in self.injections:
+            if not inj.results and t_s - inj.sent_s > ACK_TIMEOUT_S:
+                raise GcsError(f"PX4 did not acknowledge {inj.fault.type} on the {inj.fault.surface} "
+                               f"(MAV_CMD_INJECT_FAILURE at {inj.sent_s:.2f} s) within {ACK_TIMEOUT_S:g} s simulated")
+            if inj.results and inj.results[0] != px4.MAV_RESULT_ACCEPTED:
+                raise GcsError(f"PX4 refused {inj.fault.type} on the {inj.fault.surface} at {inj.sent_s:.2f} s: "
+                               f"{px4.MAV_RESULT_NAMES.get(inj.results[0], inj.results[0])}")
+
+    def inject(self, fault: Fault, st: Any, command: tuple[float, float, float, float]) -> None:
+        from ftc_hil.link.gcs import GcsError
+
+        if fault.type == "wrong":
+            prefix = FAULT_PARAM_PREFIX[fault.surface]
+            for name, value in ((f"{prefix}_EFF", fault.effectiveness), (f"{prefix}_BIAS", fault.bias_deg)):
+                got = self.gcs.view.params.get(name)
+                if got is None or not math.isclose(got[0], value, rel_tol=1e-6, abs_tol=1e-6):
+                    raise GcsError(f"PX4 did not confirm {name} = {value:g} before the fault at {fault.time_s:g} s")
+        self.gcs.command(px4.MAV_CMD_INJECT_FAILURE, FAILURE_UNIT_SYSTEM_SERVO, FAULT_TYPE_MAVLINK[fault.type],
+                         SERVO_INSTANCE[fault.surface])
+        self.injections.append(Injection(fault, fault.time_s))
+
+
+# ---------------------------------------------------------------- settings
+
+def px4_settings(scenario: Scenario, base: list[tuple[str, float, str]]) -> list[tuple[str, float, int | None]]:
+    """(name, value, MAVLink type or None = ask PX4): module parameters checked against module.yaml
+    first (bad input, exit 2, before PX4 starts), then SYS_FAILURE_EN and other PX4 parameters."""
+    import yaml
+
+    doc = yaml.safe_load(reference.MODULE_YAML.read_text(encoding="utf-8"))
+    defs: dict[str, dict[str, Any]] = {}
+    for group in doc.get("parameters", []):
+        defs.update(group.get("definitions", {}))
+    out: list[tuple[str, float, int | None]] = []
+    for name, value, key in base:
+        d = defs.get(name)
+        if d is None:
+            if name.startswith("FTC_"):
+                raise ScenarioError(str(scenario.path), key, f"ftppc_control has no parameter {name}")
+            out.append((name, value, None))
+            continue
+        lo, hi = float(d.get("min", -math.inf)), float(d.get("max", math.inf))
+        if not lo <= value <= hi:
+            raise ScenarioError(str(scenario.path), key, f"{name} = {value:g} is outside the module's range "
+                                                         f"{lo:g}..{hi:g}")
+        is_int = d.get("type") in ("int32", "enum", "boolean")
+        if is_int and value != int(value):
+            raise ScenarioError(str(scenario.path), key, f"{name} is an integer parameter, {value:g} is not")
+        out.append((name, value, px4.MAV_PARAM_TYPE_INT32 if is_int else px4.MAV_PARAM_TYPE_REAL32))
+    return out
+
+
+# ---------------------------------------------------------------- the run
+
+@dataclass
+class Px4Flight:
+    flight: Flight
+    release_time_us: int
+    held_steps: int
+    startup_log: list[tuple[float, str]]
+    injections: list[Injection]
+    work_dir: Path
+    ulog: Path | None
+    px4_log: Path
+
+
+def _noisy(scenario: Scenario) -> Scenario:
+    """PX4 takes a barometer or pitot whose readings repeat exactly for a failed sensor: the
+    sensors get their seeded noise on every PX4 run."""
+    return replace(scenario, sensors=SensorsSection(noise=True, seed=scenario.sensors.seed))
+
+
+class _Px4Session:
+    def __init__(self, build_dir: Path, dialect: Any, step_frames: StepFrames, step_timeout_s: float) -> None:
+        from ftc_hil.link.sim_link import SimLink, TcpServerTransport
+
+        self.work_dir = Path(tempfile.mkdtemp(prefix="ftc_hil_px4_"))
+        self.process = px4.Px4Process(build_dir, self.work_dir, px4.free_instance())
+        self.transport: Any = None
+        self.gcs: px4.Px4Gcs | None = None
+        try:
+            self.transport = TcpServerTransport("127.0.0.1", self.process.sim_port)
+            self.link = SimLink(self.transport, step_frames.specs, step_timeout_s)
+            self.gcs = px4.Px4Gcs(dialect, self.process.gcs_port, self.process.px4_gcs_port,
+                                  self.process.system_id)
+        except BaseException:
+            self.close(keep=False)
+            raise
+
+    def lost_reason(self) -> str:
+        return "" if self.process.alive() else f" ({self.process.exit_description()})"
+
+    def close(self, keep: bool = True) -> None:
+        if self.gcs is not None:
+            self.gcs.close()
+            self.gcs = None
+        self.process.stop()
+        if self.transport is not None:
+            self.transport.close()
+            self.transport = None
+        if not keep:
+            shutil.rmtree(self.work_dir, ignore_errors=True)
+
+
+def _hold(session: _Px4Session, step_frames: StepFrames, held: HeldPlant, startup: px4.Startup,
+          command: tuple[float, float, float, float], throttle: float, silence: Silence) -> int:
+    """Steps of the held plant until the release; returns how many were sent."""
+    gcs = session.gcs
+    assert gcs is not None
+    next_hb = next_sp = 0.0
+    k = 0
+    while True:
+        st = held.state(k)
+        frames = step_frames.frames(k, st, command)
+        lenient_exchange(session.link, frames, step_frames.time_usec, silence)
+        t_s = step_frames.time_usec * 1e-6
+        gcs.poll()
+        if t_s >= next_hb:
+            gcs.heartbeat()
+            next_hb += HEARTBEAT_PERIOD_S
+        if startup.phase is not px4.Phase.CONNECT and t_s >= next_sp:
+            gcs.attitude_target(step_frames.time_usec // 1000, attitude_setpoint(command, st), throttle)
+            next_sp += SETPOINT_PERIOD_S
+        k += 1
+        if startup.advance(t_s, st.vel_ned_mps):
+            return k
+
+
+def _disarm(session: _Px4Session, step_frames: StepFrames, plant: Any, silence: Silence,
+            command: tuple[float, float, float, float]) -> None:
+    """Disarm (forced) so that the logger closes the ULog; the plant keeps flying meanwhile."""
+    gcs = session.gcs
+    assert gcs is not None
+    n = int(DISARM_S / (step_frames.dt_us * 1e-6))
+    for k in range(n):
+        if k % 50 == 0 and gcs.view.armed:
+            gcs.command(px4.MAV_CMD_COMPONENT_ARM_DISARM, 0.0, px4.ARM_FORCE_MAGIC)
+        st = plant.state()
+        lenient_exchange(session.link, step_frames.frames(k, st, command), step_frames.time_usec, silence)
+        gcs.poll()
+        plant.step(1)
+
+
+def fly_px4(scenario: Scenario, plant: Any, commands: list[tuple[float, float, float, float]], throttle: float,
+            settings: list[tuple[str, float, int | None]], build_dir: Path, dialect: Any,
+            step_timeout_s: float, progress: bool) -> tuple[Px4Flight, StepFrames]:
+    from ftc_hil.link.gcs import GcsError
+    from ftc_hil.link.sim_link import LinkError
+
+    step_frames = StepFrames(dialect, _noisy(scenario))
+    session = _Px4Session(build_dir, dialect, step_frames, step_timeout_s)
+    silence = Silence(step_timeout_s)
+    boot_silence = Silence(BOOT_SILENCE_S)
+    try:
+        session.process.start()
+        session.transport.accept(60.0, session.process.alive)
+        assert session.gcs is not None
+        startup = px4.Startup(session.gcs, list(settings))
+        held = HeldPlant(plant.state(), step_frames.dt_us * 1e-6)
+        held_steps = _hold(session, step_frames, held, startup, commands[0], throttle, boot_silence)
+        at = held.state(held_steps)
+        plant.relocate(at.lat_deg, at.lon_deg, at.alt_msl_m)
+        release_us = step_frames.time_usec + step_frames.dt_us
+        pilot = Pilot(session.gcs, scenario, commands, throttle, release_us, step_frames.dt_us)
+        flight = fly(scenario, plant, session.link, pilot.inject, step_frames, commands, session.lost_reason,
+                     progress, strict=False, silence=silence, on_step=pilot.step)
+        _disarm(session, step_frames, plant, silence, commands[-1])
+        time.sleep(0.5)    # the logger writes on wall time
+    except px4.StartupFailed as err:
+        session.close()
+        raise RunNotPossible(f"{err}{session.lost_reason()}") from None
+    except (LinkError, GcsError, px4.Px4Error) as err:
+        session.close()
+        raise RunNotPossible(f"{err}{session.lost_reason()}") from None
+    except BaseException:
+        session.close()
+        raise
+    session.close()
+    ulogs = session.process.ulog_files()
+    return Px4Flight(flight, release_us, held_steps, startup.log, pilot.injections, session.work_dir,
+                     ulogs[-1] if ulogs else None, session.process.log_path), step_frames
+
+
+def status_from_ulog(result: Px4Flight, n_steps: int, dt_us: int,
+                     empty: dict[str, np.ndarray]) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
+    """The module's status per step from PX4's ULog (empty's NaN columns without one), and what
+    it says about the run."""
+    info: dict[str, Any] = {"ulog": None, "engaged_at_s": None}
+    if result.ulog is None:
+        return empty, info
+    samples = px4_ulog.read_status(result.ulog)
+    steps_us = result.release_time_us + np.arange(n_steps, dtype=np.int64) * dt_us
+    engaged_us = px4_ulog.engaged_from_us(samples)
+    if engaged_us is not None:
+        info["engaged_at_s"] = (engaged_us - result.release_time_us) * 1e-6
+    info["ulog"] = result.ulog
+    status = dict(empty)
+    status.update(px4_ulog.at_steps(samples, steps_us))
+    return status, info
