@@ -16,7 +16,10 @@ float32[3] bound_lower          # [rad] -kl eps(t)
 float32[3] bound_upper          # [rad] ku eps(t)
 bool[3] bound_reached           # transform clamp active this step (the error met its bound)
 
+float32[3] s                    # transformed error (pidftppc; 0 for controllers without it)
+float32[3] e                    # PID-type filtered error
 float32[3] d_hat                # disturbance-observer output
+float32[3] nn_out               # RBF network output
 float32 w_norm                  # Frobenius norm of the RBF weights
 
 float32[3] surfaces_cmd         # [rad] aileron, elevator, rudder commanded (after saturation)

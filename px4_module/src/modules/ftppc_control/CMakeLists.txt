@@ -79,3 +79,9 @@ px4_add_module(
 	DEPENDS
 		${FTPPC_DEPENDS}
 	)
+
+# PX4 with failure_injection_manager (v1.18 on): the module applies its failure_injection
+# topic through PX4's helper library instead of answering MAV_CMD_INJECT_FAILURE itself.
+if(CONFIG_MODULES_FAILURE_INJECTION_MANAGER)
+	target_link_libraries(modules__ftppc_control PRIVATE failure_injection)
+endif()

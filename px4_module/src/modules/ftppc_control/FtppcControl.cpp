@@ -217,6 +217,25 @@ void FtppcControl::handleVehicleCommands()
 }
 #endif
 
+#if FTPPC_BASELINES && defined(CONFIG_MODULES_FAILURE_INJECTION_MANAGER)
+void FtppcControl::applyInjectedFailures()
+{
+	for (int i = 0; i < ftppc::kSurfaceCount; i++) {
+		const failure_injection::Mode mode =
+			_failure_config.mode(failure_injection_s::FAILURE_UNIT_SYSTEM_SERVO, static_cast<uint8_t>(i + 1));
+		ftppc::SurfaceFault type = ftppc::SurfaceFault::Ok;
+
+		// The manager's catalogue (px4_module/patches/) admits only the four surface types.
+		(void)ftppc::surfaceFaultFromFailureType(static_cast<uint8_t>(mode), type);
+
+		if (type != _fault_stage.state(i).type) {
+			_fault_stage.setFromParams(i, type, _fault_params);
+			PX4_INFO("failure_injection: servo %d %s", i + 1, ftppc::surfaceFaultName(type));
+		}
+	}
+}
+#endif
+
 bool FtppcControl::buildMeasurement(ftppc::Measurement &m)
 {
 	const hrt_abstime now = hrt_absolute_time();
@@ -290,7 +309,10 @@ void FtppcControl::publishStatus(hrt_abstime timestamp_sample)
 		s.bound_lower[i] = st.bound_lower_rad(i);
 		s.bound_upper[i] = st.bound_upper_rad(i);
 		s.bound_reached[i] = st.bound_reached[i];
+		s.s[i] = st.s(i);
+		s.e[i] = st.e(i);
 		s.d_hat[i] = st.d_hat(i);
+		s.nn_out[i] = st.nn_out(i);
 		s.surfaces_cmd[i] = _output.surfaces_rad(i);
 		s.surfaces_applied[i] = _surfaces_applied_rad(i);
 		s.saturated[i] = _output.saturated[i];
@@ -322,7 +344,16 @@ void FtppcControl::Run()
 	}
 
 #if FTPPC_BASELINES
+#if defined(CONFIG_MODULES_FAILURE_INJECTION_MANAGER)
+	// PX4's failure_injection_manager answers every MAV_CMD_INJECT_FAILURE (one ACK): this
+	// module is one of its apply-sites and answers none itself.
+	if (_failure_config.update()) {
+		applyInjectedFailures();
+	}
+
+#else
 	handleVehicleCommands();
+#endif
 #endif
 
 	if (_vehicle_angular_velocity_sub.update(&_vehicle_angular_velocity)) {

@@ -44,6 +44,10 @@
 #if FTPPC_BASELINES  // the research build: control-surface fault injection (FTC_FLT_*)
 #include "fault_injection/fault_params.hpp"
 #include "fault_injection/surface_fault_stage.hpp"
+
+#if defined(CONFIG_MODULES_FAILURE_INJECTION_MANAGER)
+#include <lib/failure_injection/FailureInjection.hpp>
+#endif
 #endif
 #include "ftppc_shell_mapping.hpp"
 
@@ -79,6 +83,10 @@ private:
 #if FTPPC_BASELINES
 	void handleVehicleCommands();
 	void answerCommand(const vehicle_command_s &cmd, uint8_t result);
+#if defined(CONFIG_MODULES_FAILURE_INJECTION_MANAGER)
+	void applyInjectedFailures();
+	failure_injection::Config _failure_config;
+#endif
 #endif
 
 	// Every core parameter by its table row (core/stack_params.cpp), and every fault size

@@ -13,4 +13,8 @@ constexpr int kSurfaceCount = 3;
 
 const char *surfaceFaultName(SurfaceFault type);  // "ok", "off", "stuck", "wrong"
 
+// A FAILURE_TYPE (MAVLink, PX4's failure_injection topic) as a surface fault; false for a
+// type the surfaces do not implement (GARBAGE, SLOW, DELAYED, INTERMITTENT, unknown).
+bool surfaceFaultFromFailureType(uint8_t failure_type, SurfaceFault &out);
+
 }  // namespace ftppc

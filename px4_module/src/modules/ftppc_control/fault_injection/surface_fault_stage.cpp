@@ -15,6 +15,17 @@ const char *surfaceFaultName(SurfaceFault type)
 	return "?";
 }
 
+bool surfaceFaultFromFailureType(uint8_t failure_type, SurfaceFault &out)
+{
+	switch (failure_type) {
+	case static_cast<uint8_t>(SurfaceFault::Ok): out = SurfaceFault::Ok; return true;
+	case static_cast<uint8_t>(SurfaceFault::Off): out = SurfaceFault::Off; return true;
+	case static_cast<uint8_t>(SurfaceFault::Stuck): out = SurfaceFault::Stuck; return true;
+	case static_cast<uint8_t>(SurfaceFault::Wrong): out = SurfaceFault::Wrong; return true;
+	default: return false;
+	}
+}
+
 void SurfaceFaultStage::set(int surface, SurfaceFault type, float effectiveness, float bias_rad)
 {
 	if (surface < 0 || surface >= kSurfaceCount) { return; }

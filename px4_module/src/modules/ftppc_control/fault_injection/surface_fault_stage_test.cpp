@@ -52,3 +52,21 @@ TEST(SurfaceFaultStage, InjectAppliesTheRequestToItsMask)
 	EXPECT_STREQ(surfaceFaultName(st.state(0).type), "off");
 	EXPECT_STREQ(surfaceFaultName(SurfaceFault::Wrong), "wrong");
 }
+
+TEST(SurfaceFault, FromFailureTypeTakesTheFourSurfaceTypesOnly)
+{
+	SurfaceFault f = SurfaceFault::Ok;
+	const SurfaceFault types[] = {SurfaceFault::Ok, SurfaceFault::Off, SurfaceFault::Stuck, SurfaceFault::Wrong};
+
+	for (SurfaceFault t : types) {
+		EXPECT_TRUE(surfaceFaultFromFailureType(static_cast<uint8_t>(t), f));
+		EXPECT_EQ(f, t);
+	}
+
+	f = SurfaceFault::Stuck;
+
+	for (uint8_t other : {3, 5, 6, 7, 255}) {  // GARBAGE, SLOW, DELAYED, INTERMITTENT, unknown
+		EXPECT_FALSE(surfaceFaultFromFailureType(other, f));
+		EXPECT_EQ(f, SurfaceFault::Stuck);  // untouched
+	}
+}
