@@ -393,8 +393,11 @@ class Startup:
         results = self.gcs.view.acks.get(command, [])
         return results[-1] if len(results) > self._acks_before else None
 
-    def advance(self, t_s: float, truth_velocity_ned_mps: tuple[float, float, float]) -> bool:
-        """One step at simulated time t_s; True once released. Raises StartupFailed."""
+    def advance(self, t_s: float, truth_velocity_ned_mps: tuple[float, float, float],
+                outputs_armed: bool = False) -> bool:
+        """One step at simulated time t_s; True once released. outputs_armed: this step's
+        HIL_ACTUATOR_CONTROLS say armed (the heartbeat says so only once a second, and the module
+        flies from that step on). Raises StartupFailed."""
         v = self.gcs.view
         if self.phase is not Phase.RELEASED and t_s - self.phase_since_s > self._limit():
             raise self._fail(t_s, f"nothing after {self._limit():g} s simulated")
@@ -423,7 +426,7 @@ class Startup:
             result = self._ack(MAV_CMD_COMPONENT_ARM_DISARM)
             if result is not None and result != MAV_RESULT_ACCEPTED:
                 raise self._fail(t_s, f"arming refused ({MAV_RESULT_NAMES.get(result, result)})")
-            if v.armed:
+            if outputs_armed or v.armed:
                 self._enter(Phase.RELEASED, t_s)
         return self.phase is Phase.RELEASED
 

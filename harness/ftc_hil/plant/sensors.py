@@ -58,9 +58,11 @@ UINT16_MAX = 65535
 
 @dataclass(frozen=True)
 class SensorConfig:
-    # Earth field at PX4's SITL home (47.3977 N, 8.5456 E), WMM: about 0.48 G total,
-    # inclination 63.5 deg, declination 3 deg, as NED components.
-    mag_field_ned_gauss: tuple[float, float, float] = (0.2139, 0.0112, 0.4296)
+    # Earth field at PX4's SITL home (47.3977 N, 8.5456 E) as PX4's own world magnetic model
+    # gives it (src/lib/world_magnetic_model: 0.4824 G, inclination 63.157 deg, declination
+    # 3.406 deg), as NED components. EKF2 takes the declination from that model: a field
+    # declined otherwise is a yaw error of the difference.
+    mag_field_ned_gauss: tuple[float, float, float] = (0.2174, 0.0129, 0.4304)
     satellites: int = 10
     eph: int = 100  # HDOP x 100 (1.0)
     epv: int = 100  # VDOP x 100

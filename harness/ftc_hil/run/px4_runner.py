@@ -257,12 +257,15 @@ def _hold(session: _Px4Session, step_frames: StepFrames, held: HeldPlant, startu
     """Steps of the held plant until the release; returns how many were sent."""
     gcs = session.gcs
     assert gcs is not None
+    unpack = step_frames.specs.actuator_controls.payload.unpack_from
     next_hb = next_sp = 0.0
     k = 0
     while True:
         st = held.state(k)
         frames = step_frames.frames(k, st, command)
-        lenient_exchange(session.link, frames, step_frames.time_usec, silence)
+        _, actuators = lenient_exchange(session.link, frames, step_frames.time_usec, silence)
+        # HIL_ACTUATOR_CONTROLS: time_usec, flags, controls[16], mode
+        armed = actuators is not None and bool(unpack(actuators)[-1] & px4.MAV_MODE_FLAG_SAFETY_ARMED)
         t_s = step_frames.time_usec * 1e-6
         gcs.poll()
         if t_s >= next_hb:
@@ -272,7 +275,7 @@ def _hold(session: _Px4Session, step_frames: StepFrames, held: HeldPlant, startu
             gcs.attitude_target(step_frames.time_usec // 1000, attitude_setpoint(command, st), throttle)
             next_sp += SETPOINT_PERIOD_S
         k += 1
-        if startup.advance(t_s, st.vel_ned_mps):
+        if startup.advance(t_s, st.vel_ned_mps, armed):
             return k
 
 

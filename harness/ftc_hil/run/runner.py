@@ -322,6 +322,9 @@ def _run_px4(scenario: Scenario, options: RunOptions) -> RunResult:
     from ftc_hil.run import px4_runner as px4_run
 
     t_start = time.perf_counter()
+    if options.serial_device is not None or not options.spawn:
+        raise ScenarioError("--autopilot px4", "--serial/--no-spawn", "--autopilot px4 starts PX4 SITL itself; a Pixhawk "
+                            "in HITL runs with --no-spawn --serial (px4_module/README.md)")
     if options.px4_build is None:
         raise ScenarioError("--px4-build", "(missing)", f"--autopilot px4 needs a PX4 SITL build dir "
                                                         f"(--px4-build DIR or {px4.BUILD_ENV})")
