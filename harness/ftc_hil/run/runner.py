@@ -335,6 +335,7 @@ def _run_px4(scenario: Scenario, options: RunOptions) -> RunResult:
     settings = px4_run.px4_settings(scenario, _autopilot_settings(scenario))
     dialect = mavlink_dialect.load()
     plant, trim = _start_plant(scenario)
+    check_flyable(scenario, trim.alpha_rad)
     commands = reference_commands(scenario, trim.alpha_rad)
     result, step_frames = px4_run.fly_px4(scenario, plant, commands, trim.throttle, settings, options.px4_build,
                                           dialect, options.step_timeout_s, options.progress)
