@@ -40,6 +40,7 @@ def main() -> int:
         os.execv(real, [real, *args])
     i = _arg(args, "--sim-port")
     harness_port = int(args[i])
+    dialect = mavlink_dialect.load()   # before the autopilot starts: no delay on its first steps
     listener = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
     listener.bind(("127.0.0.1", 0))
     listener.listen(1)
@@ -52,7 +53,6 @@ def main() -> int:
     for s in (autopilot, harness):
         s.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
         s.settimeout(None)
-    dialect = mavlink_dialect.load()
     parser = dialect.MAVLink(None)
     parser.robust_parsing = True
     packer = dialect.MAVLink(None)

@@ -24,7 +24,8 @@ from test_sitl_support import sitl_binary
 
 BANKS = str(paths.SCENARIO_DIR / "bank_manoeuvres_faults.toml")
 # The first bank (3 s ramp from 5 s), a step to the other side at 13 s, the aileron fault at 12 s.
-SHORT = ["--set", "scenario.duration_s=16",
+# A generous step timeout: the proxy is a Python process between the two on a loaded machine.
+SHORT = ["--step-timeout-s", "10", "--set", "scenario.duration_s=16",
          "--set", ("reference=[{time_s = 5.0, mu_deg = 20.0, alpha_from_trim_deg = 0.7, ramp_s = 3.0}, "
                    "{time_s = 13.0, mu_deg = -10.0}]"),
          "--set", 'fault=[{time_s = 12.0, surface = "aileron", type = "wrong", effectiveness = 0.5, bias_deg = 2.0}]']

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import ctypes
 import enum
+import fcntl
 import math
 import os
 import shutil
@@ -90,10 +91,27 @@ def instance_ports(instance: int) -> dict[str, tuple[int, int]]:
             "payload_local": (14280 + instance, udp), "gimbal_local": (13030 + instance, udp)}
 
 
+def _instance_held(n: int) -> bool:
+    """A running PX4 instance n holds an flock on /tmp/px4_lock-n (PX4's posix main.cpp); a file
+    a killed PX4 left behind is not locked."""
+    try:
+        fd = os.open(f"/tmp/px4_lock-{n}", os.O_RDWR)
+    except OSError:
+        return False
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        fcntl.flock(fd, fcntl.LOCK_UN)
+        return False
+    except OSError:
+        return True
+    finally:
+        os.close(fd)
+
+
 def free_instance() -> int:
-    """An instance whose every port is free and that no running PX4 holds (its lock file)."""
+    """An instance whose every port is free and that no running PX4 holds."""
     for n in INSTANCES:
-        if Path(f"/tmp/px4_lock-{n}").exists() or Path(f"/tmp/px4-sock-{n}").exists():
+        if _instance_held(n):
             continue
         if all(_port_free(port, kind) for port, kind in instance_ports(n).values()):
             return n

@@ -301,7 +301,10 @@ def fly_px4(scenario: Scenario, plant: Any, commands: list[tuple[float, float, f
     from ftc_hil.link.sim_link import LinkError
 
     step_frames = StepFrames(dialect, _noisy(scenario))
-    session = _Px4Session(build_dir, dialect, step_frames, step_timeout_s)
+    try:
+        session = _Px4Session(build_dir, dialect, step_frames, step_timeout_s)
+    except (px4.Px4Error, OSError) as err:
+        raise RunNotPossible(f"PX4 SITL cannot be set up: {err}") from None
     silence = Silence(step_timeout_s)
     boot_silence = Silence(BOOT_SILENCE_S)
     try:
