@@ -177,10 +177,12 @@ def px4_settings(scenario: Scenario, base: list[tuple[str, float, str]]) -> list
     first (bad input, exit 2, before PX4 starts), then SYS_FAILURE_EN and other PX4 parameters."""
     import yaml
 
-    doc = yaml.safe_load(reference.MODULE_YAML.read_text(encoding="utf-8"))
     defs: dict[str, dict[str, Any]] = {}
-    for group in doc.get("parameters", []):
-        defs.update(group.get("definitions", {}))
+    # module.yaml and, for the research build (baselines, FTC_CTRL, fault sizes), module_baselines.yaml
+    for path in sorted(reference.MODULE_YAML.parent.glob("module*.yaml")):
+        doc = yaml.safe_load(path.read_text(encoding="utf-8"))
+        for group in doc.get("parameters", []):
+            defs.update(group.get("definitions", {}))
     out: list[tuple[str, float, int | None]] = []
     for name, value, key in base:
         d = defs.get(name)
