@@ -64,9 +64,9 @@ class HeldPlant:
         lat = st.lat_deg + math.degrees(vn * t / EARTH_RADIUS_M)
         lon = st.lon_deg + math.degrees(ve * t / (EARTH_RADIUS_M * math.cos(math.radians(st.lat_deg))))
         f_body = ned_to_body(st.q_body_to_ned, (0.0, 0.0, -STANDARD_GRAVITY_MPS2))
-        return replace(st, time_s=st.time_s + t, lat_deg=lat, lon_deg=lon, alt_msl_m=st.alt_msl_m - vd * t,
-                       rates_body_radps=(0.0, 0.0, 0.0), accel_ned_mps2=(0.0, 0.0, 0.0),
-                       specific_force_body_mps2=f_body)
+        return st._replace(time_s=st.time_s + t, lat_deg=lat, lon_deg=lon, alt_msl_m=st.alt_msl_m - vd * t,
+                           rates_body_radps=(0.0, 0.0, 0.0),
+                           specific_force_body_mps2=f_body)
 
 
 # ---------------------------------------------------------------- set-points
@@ -324,14 +324,13 @@ def fly_px4(scenario: Scenario, plant: Any, commands: list[tuple[float, float, f
                      progress, strict=False, silence=silence, on_step=pilot.step)
         _disarm(session, step_frames, plant, silence, commands[-1])
         time.sleep(0.5)    # the logger writes on wall time
-    except px4.StartupFailed as err:
+    except (px4.StartupFailed, LinkError, GcsError, px4.Px4Error) as err:
         session.close()
-        raise RunNotPossible(f"{err}{session.lost_reason()}") from None
-    except (LinkError, GcsError, px4.Px4Error) as err:
-        session.close()
-        raise RunNotPossible(f"{err}{session.lost_reason()}") from None
+        why = f"{err}{session.lost_reason()}"
+        shutil.rmtree(session.work_dir, ignore_errors=True)   # nothing is written for a run not carried out
+        raise RunNotPossible(why) from None
     except BaseException:
-        session.close()
+        session.close(keep=False)
         raise
     session.close()
     ulogs = session.process.ulog_files()
