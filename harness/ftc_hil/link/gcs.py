@@ -15,11 +15,11 @@ from mavsdk import ComponentType, Configuration, LogLevel, Mavsdk, log_subscribe
 from mavsdk.plugins.failure import Failure, FailureError, FailureType, FailureUnit
 from mavsdk.plugins.param import Param, ParamError
 
-from ftc_hil.scenario.spec import FAULT_PARAM_PREFIX, FAULT_TYPE_MAVLINK, SURFACES, Fault
+from ftc_hil.scenario.spec import FAULT_PARAM_PREFIX, FAULT_TYPES, SURFACES, Fault
 
 _FLOAT32 = struct.Struct("<f")
 SERVO_INSTANCE = {s: i + 1 for i, s in enumerate(SURFACES)}  # MAVLink servo instance 1/2/3
-_FAILURE_TYPE = {v: FailureType(v) for v in FAULT_TYPE_MAVLINK.values()}
+_FAILURE_TYPE = {name: FailureType[name.upper()] for name in FAULT_TYPES}  # MAVLink FAILURE_TYPE by name
 
 
 class GcsError(Exception):
@@ -141,7 +141,7 @@ class Gcs:
             self.set_param(f"{prefix}_EFF", fault.effectiveness)
             self.set_param(f"{prefix}_BIAS", fault.bias_deg)
         try:
-            self._failure.inject(FailureUnit.SYSTEM_SERVO, _FAILURE_TYPE[FAULT_TYPE_MAVLINK[fault.type]],
+            self._failure.inject(FailureUnit.SYSTEM_SERVO, _FAILURE_TYPE[fault.type],
                                  SERVO_INSTANCE[fault.surface])
         except FailureError as err:
             raise GcsError(f"injecting {fault.type} on the {fault.surface} at t = {fault.time_s:g} s "

@@ -20,10 +20,9 @@ from ftc_hil.plant.airframe import STANDARD_GRAVITY_MPS2
 
 SURFACES = ("aileron", "elevator", "rudder")
 AXES = ("mu", "alpha", "beta")
+# MAVLink FAILURE_TYPE names (common.xml), lower case; their codes come from MAVLink itself (gcs.py).
 FAULT_TYPES = ("ok", "off", "stuck", "wrong")
 WIND_ESTIMATES = ("true", "mean")
-# MAVLink FAILURE_TYPE values (common.xml): OK 0, OFF 1, STUCK 2, WRONG 4.
-FAULT_TYPE_MAVLINK = {"ok": 0, "off": 1, "stuck": 2, "wrong": 4}
 # Output-stage fault-size parameters of the autopilot, per surface (core table).
 FAULT_PARAM_PREFIX = {"aileron": "FTC_FLT_A", "elevator": "FTC_FLT_E", "rudder": "FTC_FLT_R"}
 # Prescribed-performance parameters of the autopilot, per axis: they come from [performance]
