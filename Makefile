@@ -6,9 +6,9 @@ BUILD   := build
 CPPDIR  := $(BUILD)/cpp
 STAMP   := $(VENV)/.installed
 OUT     := out
-APT_PKGS := cmake ninja-build g++ libgtest-dev valgrind astyle
+APT_PKGS := cmake ninja-build g++ libgtest-dev valgrind astyle chromium
 
-.PHONY: all deps venv cpp test test-cpp test-py run docs open-loop bench experiments format format-check clean fuzz-deps fuzz-build fuzz-ci fuzz fuzz-seeds
+.PHONY: all deps venv cpp test test-cpp test-py run docs open-loop bench campaigns envelope experiments format format-check clean fuzz-deps fuzz-build fuzz-ci fuzz fuzz-seeds
 
 all: cpp
 
@@ -21,6 +21,7 @@ deps:
 	command -v valgrind >/dev/null || missing="$$missing valgrind"; \
 	command -v astyle >/dev/null || missing="$$missing astyle"; \
 	[ -f /usr/include/gtest/gtest.h ] || missing="$$missing libgtest-dev"; \
+	command -v chromium >/dev/null || missing="$$missing chromium"; \
 	if [ -n "$$missing" ]; then \
 	  echo "installing system packages:$$missing"; \
 	  SUDO=$$( [ "$$(id -u)" = 0 ] || echo sudo ); \
@@ -126,6 +127,21 @@ format-check: deps
 	@$(ASTYLE_VERSION_OK)
 	@out=$$($(ASTYLE) --dry-run --formatted $(CXX_SOURCES)); \
 	if [ -n "$$out" ]; then echo "$$out" | sed 's/^Formatted  */not formatted as PX4 formats it (make format): /'; exit 1; fi
+
+# The shipped campaigns (scenarios/campaigns/): long, so not part of `make test`. --resume: a
+# rerun flies only what the store lacks (a new build or changed campaign flies again).
+CAMPAIGN_OUT := $(OUT)/campaigns
+envelope: cpp
+	$(VENV)/bin/ftc-hil campaign scenarios/campaigns/envelope_paper.toml --out $(CAMPAIGN_OUT)/envelope_paper --resume
+	mkdir -p docs/campaigns
+	cp $(CAMPAIGN_OUT)/envelope_paper/envelope.png docs/campaigns/envelope_paper.png
+	cp $(CAMPAIGN_OUT)/envelope_paper/envelope.md docs/campaigns/envelope_paper.md
+	$(PY) -m ftc_hil.campaign.readme envelope docs/campaigns/envelope_paper.md
+
+campaigns: envelope
+	$(VENV)/bin/ftc-hil campaign scenarios/campaigns/monte_carlo_paper.toml --out $(CAMPAIGN_OUT)/monte_carlo_paper --resume
+	cp $(CAMPAIGN_OUT)/monte_carlo_paper/verdicts.md docs/campaigns/monte_carlo_paper.md
+	$(PY) -m ftc_hil.campaign.readme monte-carlo docs/campaigns/monte_carlo_paper.md
 
 clean:
 	rm -rf $(BUILD) $(OUT)

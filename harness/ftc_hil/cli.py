@@ -91,7 +91,30 @@ def _parser() -> argparse.ArgumentParser:
     mat.add_argument("more_scenarios", type=Path, nargs="*", help="further scenario files")
     mat.add_argument("--controllers", required=True, help="comma-separated, e.g. pidftppc,bsc,bsc_soft,cascade")
     mat.add_argument("--out", type=Path, default=Path("out") / "matrix", help="output dir (default out/matrix)")
+    camp = sub.add_parser("campaign", help="many runs from a campaign file into one store and report.html "
+                                           "(see scenarios/campaigns/README.md)")
+    camp.add_argument("campaign", type=Path, help="campaign file (TOML)")
+    where = camp.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=_positive_int, default=None,
+                       help="local worker processes (default: one per core)")
+    where.add_argument("--scheduler", default=None, metavar="tcp://HOST:8786",
+                       help="run on a Dask cluster through this scheduler")
+    camp.add_argument("--out", type=Path, default=None, help="output dir (default out/campaigns/<name>)")
+    camp.add_argument("--resume", action="store_true", help="continue the store in --out, skipping finished runs")
+    camp.add_argument("--build", type=Path, default=None,
+                      help="C++ build dir holding ftppc_sitl (default build/cpp; with --scheduler each worker's own)")
+    camp.add_argument("--no-progress", action="store_true")
     return parser
+
+
+def _positive_int(text: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"expected at least 1, got {n}")
+    return n
 
 
 def _load(args: argparse.Namespace, controller: str | None, path: Path | None = None) -> Scenario:
@@ -200,14 +223,25 @@ def _cmd_matrix(args: argparse.Namespace) -> int:
     return EXIT_PASSED
 
 
+def _cmd_campaign(args: argparse.Namespace) -> int:
+    from ftc_hil.campaign.driver import CampaignOptions, run_campaign
+
+    if args.scheduler is not None and not args.scheduler.startswith(("tcp://", "tls://", "inproc://", "ucx://")):
+        raise ScenarioError("--scheduler", args.scheduler, "expected an address like tcp://HOST:8786")
+    return run_campaign(CampaignOptions(campaign=args.campaign, out_dir=args.out, workers=args.workers,
+                                        scheduler=args.scheduler, resume=args.resume, build_dir=args.build,
+                                        progress=not args.no_progress))
+
+
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     signal.signal(signal.SIGTERM, _terminate)
     try:
         from ftc_hil.run.runner import RunNotPossible
         try:
-            cli_checks.check_options(args)
-            commands = {"run": _cmd_run, "compare": _cmd_compare, "matrix": _cmd_matrix}
+            if args.command != "campaign":      # the run options; a campaign has its own (driver)
+                cli_checks.check_options(args)
+            commands = {"run": _cmd_run, "compare": _cmd_compare, "matrix": _cmd_matrix, "campaign": _cmd_campaign}
             return commands[args.command](args)
         except RunNotPossible as err:
             print(f"ftc-hil: run not possible: {err}", file=sys.stderr)

@@ -41,6 +41,7 @@ class PlantConfig:
     aircraft: str = "ftc_aerosonde"
     rate_hz: float = 1000.0
     turbulence_severity: int = 0  # JSBSim Milspec/Tustin severity 0..7 (0 = off)
+    turbulence_seed: int = 0      # JSBSim's random seed (simulation/randomseed); 0 is JSBSim's own default
     wind_ned_mps: tuple[float, float, float] = (0.0, 0.0, 0.0)
     airframe: AirframeParams = AEROSONDE  # the numbers the XML carries (for trim and limits)
 
@@ -149,6 +150,7 @@ class JsbsimPlant:
         if not self._fdm.load_model(config.aircraft):
             raise PlantError(f"JSBSim could not load {model}")
         self._fdm.set_dt(1.0 / config.rate_hz)
+        self._fdm["simulation/randomseed"] = config.turbulence_seed   # the gusts' sequence
         # JSBSim integrates rotation with rectangular Euler by default: the attitude then lags
         # the rates by half a step (eq. 1 then off by more than 1e-3 rad/s in a doublet, see the tests in
         # tests/test_plant_conformance.py). Adams-Bashforth 2, its default for the translational

@@ -218,6 +218,7 @@ def _start_plant(scenario: Scenario) -> tuple[Any, Any]:
 
     plant = JsbsimPlant(PlantConfig(rate_hz=scenario.run.plant_rate_hz,
                                     turbulence_severity=scenario.environment.turbulence_severity,
+                                    turbulence_seed=scenario.environment.turbulence_seed,
                                     wind_ned_mps=scenario.environment.wind_ned_mps))
     ini = scenario.initial
     try:

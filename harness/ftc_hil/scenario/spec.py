@@ -71,6 +71,7 @@ class InitialSection:
 class EnvironmentSection:
     wind_ned_mps: tuple[float, float, float] = (0.0, 0.0, 0.0)
     turbulence_severity: int = 0
+    turbulence_seed: int = 0          # JSBSim's random seed (simulation/randomseed): 0 is its own default
     # What the autopilot is told the wind is (WIND_COV): "true" = the plant's total wind, gusts
     # included (as if it had air-data vanes); "mean" = the steady wind only (an estimator's view).
     wind_estimate: str = "true"
@@ -234,6 +235,7 @@ SCHEMA: tuple[Section, ...] = (
         Key("wind_ned_mps", Triple(Number(-20.0, 20.0))),
         # JSBSim's Milspec/Tustin severity table has 7 levels above "off".
         Key("turbulence_severity", Integer(0, 7)),
+        Key("turbulence_seed", Integer(0, 2**31 - 1)),
         Key("wind_estimate", Text(WIND_ESTIMATES)),
     )),
     Section("sensors", (

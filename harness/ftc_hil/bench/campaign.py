@@ -1,0 +1,69 @@
+"""Campaign benchmark (part of `make bench`): runs per minute of paper-length runs, and scaling.
+
+campaign_runs_per_min: a 40-run campaign of 60 s paper runs (the paper's faults, fault[0]'s
+effectiveness swept so every run is its own) with 2 local workers, from the command's start to
+its end (worker start-up, runs, store, report). The scaling figures fly one smaller campaign
+three ways in the same bench run and give ratios of runs per minute: 2 local workers over 1,
+and Dask (a real scheduler and 2 worker processes on this machine) over 1 local worker.
+Run alone: `.venv/bin/python -m ftc_hil.bench --only campaign`.
+"""
+from __future__ import annotations
+
+import json
+import tempfile
+import time
+from pathlib import Path
+
+from ftc_hil import paths
+from ftc_hil.campaign.cluster import dask_processes
+from ftc_hil.campaign.driver import CampaignOptions, run_campaign
+
+RUNS = 40
+SCALING_RUNS = 12
+TARGET_RUNS_PER_MIN = 100.0
+
+
+def _campaign_file(folder: Path, name: str, runs: int) -> Path:
+    path = folder / f"{name}.toml"
+    path.write_text(f"""[campaign]
+name = "{name}"
+description = "bench: {runs} paper runs"
+scenario = {json.dumps(str(paths.SCENARIO_DIR / 'paper.toml'))}
+controllers = ["pidftppc"]
+worst_runs = 0
+
+[[axis]]
+key = "fault[0].effectiveness"
+linspace = [0.3, 0.7, {runs}]
+""")
+    return path
+
+
+def _runs_per_min(path: Path, out: Path, build_dir: Path, workers: int | None = None,
+                  scheduler: str | None = None) -> float:
+    t0 = time.perf_counter()
+    code = run_campaign(CampaignOptions(campaign=path, out_dir=out, workers=workers, scheduler=scheduler,
+                                        build_dir=build_dir if scheduler is None else None, progress=False))
+    wall_s = time.perf_counter() - t0
+    if code != 0:
+        raise RuntimeError(f"bench campaign {path.name} exited {code}")
+    n = len(list((out / "results").glob("*.parquet")))
+    return n / wall_s * 60.0
+
+
+def run(build_dir: Path) -> list[tuple[str, float, str]]:
+    with tempfile.TemporaryDirectory(prefix="ftc_hil_bench_campaign_") as tmp:
+        folder = Path(tmp)
+        rate = _runs_per_min(_campaign_file(folder, "bench40", RUNS), folder / "c40", build_dir, workers=2)
+        small = _campaign_file(folder, "bench_scaling", SCALING_RUNS)
+        one = _runs_per_min(small, folder / "local1", build_dir, workers=1)
+        two = _runs_per_min(small, folder / "local2", build_dir, workers=2)
+        with dask_processes(2) as address:
+            dask2 = _runs_per_min(small, folder / "dask2", build_dir, scheduler=address)
+    return [
+        ("campaign_runs_per_min", rate, "runs/min"),
+        ("campaign_runs_per_min_target", TARGET_RUNS_PER_MIN, "runs/min"),
+        ("campaign_local_1_worker_runs_per_min", one, "runs/min"),
+        ("campaign_scaling_local_2_vs_1", two / one, "x"),
+        ("campaign_scaling_dask_2_vs_local_1", dask2 / one, "x"),
+    ]

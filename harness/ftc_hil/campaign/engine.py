@@ -1,0 +1,238 @@
+"""Where a campaign's runs are flown: warm local worker processes, or a Dask cluster.
+
+Both take RunTasks (submit) and hand back RunOutcomes as runs finish (next_done). A worker that
+dies loses only the run it held: its outcome says so (retryable), the engine starts another
+worker, and the driver decides on the retry. Local workers keep their Python process (imports,
+JSBSim, the MAVLink dialect) from run to run; each run still spawns its own autopilot, so its
+log is the one the same run alone gives.
+"""
+from __future__ import annotations
+
+import multiprocessing
+import multiprocessing.connection
+import os
+import signal
+from collections import deque
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Protocol
+
+from ftc_hil.campaign.task import RunOutcome, RunTask, build_hash, execute, worker_name
+
+CONNECT_TIMEOUT_S = 30.0
+
+
+class EngineError(Exception):
+    """The engine cannot run anything (no scheduler, workers disagree on the build): exit 3."""
+
+
+class Engine(Protocol):
+    def submit(self, task: RunTask) -> None: ...
+
+    def next_done(self) -> RunOutcome: ...
+
+    @property
+    def pending(self) -> int: ...
+
+    def build_hash(self, build_dir: Path | None) -> str: ...
+
+    def describe(self) -> str: ...
+
+    def close(self) -> None: ...
+
+
+def default_workers() -> int:
+    return max(1, len(os.sched_getaffinity(0)))
+
+
+def _error_outcome(task: RunTask, why: str) -> RunOutcome:
+    return RunOutcome(key=task.key, summary=None, reason=why, retryable=True, worker=worker_name(),
+                      attempt=task.attempt)
+
+
+def _worker_main(conn: multiprocessing.connection.Connection) -> None:
+    """A local worker: runs tasks until told to stop (None) or its parent goes away."""
+    from ftc_hil.autopilot.process import _die_with_parent
+
+    _die_with_parent()                                # never outlive the campaign
+    signal.signal(signal.SIGINT, signal.SIG_IGN)      # Ctrl-C is the campaign's to handle
+    os.environ.setdefault("MAVLINK20", "1")
+    import ftc_hil.run.runner  # noqa: F401  (warm: the imports are paid once per worker)
+
+    while True:
+        try:
+            task = conn.recv()
+        except EOFError:
+            return
+        if task is None:
+            return
+        try:
+            outcome = execute(task)
+        except Exception as err:  # a harness bug must not take the worker's later runs along
+            outcome = _error_outcome(task, f"worker error: {type(err).__name__}: {err}")
+        conn.send(outcome)
+
+
+@dataclass
+class _Slot:
+    process: Any
+    conn: multiprocessing.connection.Connection
+    task: RunTask | None = None
+
+
+class LocalEngine:
+    """A pool of warm worker processes (default one per core) fed one task at a time."""
+
+    def __init__(self, workers: int) -> None:
+        self._ctx = multiprocessing.get_context("spawn")
+        self._n = workers
+        self._slots: list[_Slot] = []
+        self._queue: deque[RunTask] = deque()
+        self._done: deque[RunOutcome] = deque()
+
+    def _start(self) -> _Slot:
+        parent, child = self._ctx.Pipe()
+        proc = self._ctx.Process(target=_worker_main, args=(child,), daemon=True, name="ftc-campaign-worker")
+        proc.start()
+        child.close()
+        return _Slot(proc, parent)
+
+    @property
+    def worker_pids(self) -> list[int]:
+        return [s.process.pid for s in self._slots]
+
+    def submit(self, task: RunTask) -> None:
+        self._queue.append(task)
+        self._dispatch()
+
+    @property
+    def pending(self) -> int:
+        return len(self._queue) + len(self._done) + sum(s.task is not None for s in self._slots)
+
+    def _dispatch(self) -> None:
+        while len(self._slots) < self._n and self._queue:
+            self._slots.append(self._start())
+        for slot in self._slots:
+            if slot.task is None and self._queue:
+                slot.task = self._queue.popleft()
+                slot.conn.send(slot.task)
+
+    def _replace(self, slot: _Slot) -> None:
+        slot.process.join(5.0)
+        code = slot.process.exitcode
+        task = slot.task
+        assert task is not None
+        how = f"signal {-code}" if code is not None and code < 0 else f"status {code}"
+        self._done.append(_error_outcome(task, f"worker {slot.process.pid} died ({how})"))
+        self._slots[self._slots.index(slot)] = self._start()
+
+    def next_done(self) -> RunOutcome:
+        while not self._done:
+            self._dispatch()
+            busy = [s for s in self._slots if s.task is not None]
+            if not busy:
+                raise EngineError("next_done() with nothing submitted")
+            ready = multiprocessing.connection.wait([s.conn for s in busy] + [s.process.sentinel for s in busy])
+            for slot in busy:
+                if slot.conn in ready or slot.process.sentinel in ready:
+                    self._collect(slot)
+        return self._done.popleft()
+
+    def _collect(self, slot: _Slot) -> None:
+        try:
+            if slot.conn.poll():
+                self._done.append(slot.conn.recv())
+                slot.task = None
+                return
+        except (EOFError, OSError):
+            pass
+        if not slot.process.is_alive():
+            self._replace(slot)
+
+    def build_hash(self, build_dir: Path | None) -> str:
+        return build_hash(build_dir)
+
+    def describe(self) -> str:
+        return f"{self._n} local worker{'s' if self._n != 1 else ''}"
+
+    def close(self) -> None:
+        for slot in self._slots:
+            if slot.task is None and slot.process.is_alive():
+                try:
+                    slot.conn.send(None)
+                except OSError:
+                    pass
+        for slot in self._slots:
+            if slot.task is not None:
+                slot.process.terminate()            # interrupted: its run is lost, nothing else
+            slot.process.join(5.0)
+            if slot.process.is_alive():
+                slot.process.kill()
+                slot.process.join(5.0)
+            slot.conn.close()
+        self._slots = []
+
+
+def _worker_build_hash(build_dir: str | None) -> str:
+    return build_hash(Path(build_dir) if build_dir else None)
+
+
+class DaskEngine:
+    """Runs on a Dask cluster (`dask scheduler` plus `dask worker` on each machine)."""
+
+    def __init__(self, address: str) -> None:
+        import distributed
+
+        dist: Any = distributed          # untyped: every call goes through Any
+        try:
+            self._client: Any = dist.Client(address, timeout=f"{CONNECT_TIMEOUT_S:g}s", set_as_default=False)
+        except (OSError, TimeoutError) as err:
+            raise EngineError(f"cannot reach the Dask scheduler at {address}: {err}") from None
+        self._address = address
+        self._completed: Any = dist.as_completed(loop=self._client.loop)
+        self._tasks: dict[str, tuple[RunTask, Any]] = {}
+        self._count = 0
+
+    def submit(self, task: RunTask) -> None:
+        self._count += 1
+        key = f"ftc-run-{task.key[:16]}-{self._count}"
+        fut = self._client.submit(execute, task, pure=False, key=key)
+        self._tasks[key] = (task, fut)
+        self._completed.add(fut)
+
+    @property
+    def pending(self) -> int:
+        return len(self._tasks)
+
+    def next_done(self) -> RunOutcome:
+        if not self._tasks:
+            raise EngineError("next_done() with nothing submitted")
+        fut = next(self._completed)
+        task, _ = self._tasks.pop(fut.key)
+        try:
+            outcome: RunOutcome = fut.result()
+        except Exception as err:  # KilledWorker, a lost connection, a worker without the project
+            outcome = _error_outcome(task, f"dask: {type(err).__name__}: {err}".splitlines()[0])
+        fut.release()
+        return outcome
+
+    def build_hash(self, build_dir: Path | None) -> str:
+        """The workers' ftppc_sitl hash; they must all have the same build."""
+        try:
+            hashes = self._client.run(_worker_build_hash, str(build_dir) if build_dir else None)
+        except Exception as err:
+            raise EngineError(f"dask workers cannot hash their ftppc_sitl: {type(err).__name__}: {err}") from None
+        if not hashes:
+            raise EngineError(f"the Dask scheduler at {self._address} has no workers")
+        if len(set(hashes.values())) != 1:
+            raise EngineError(f"dask workers have different ftppc_sitl builds: {sorted(hashes)}")
+        return str(next(iter(hashes.values())))
+
+    def describe(self) -> str:
+        n = len(self._client.scheduler_info().get("workers", {}))
+        return f"dask at {self._address} ({n} workers)"
+
+    def close(self) -> None:
+        if self._tasks:   # interrupted: the runs in flight are dropped, the cluster goes on serving others
+            self._client.cancel([fut for _, fut in self._tasks.values()])
+        self._client.close()
