@@ -140,8 +140,6 @@ envelope: cpp
 
 campaigns: envelope
 	$(VENV)/bin/ftc-hil campaign scenarios/campaigns/monte_carlo_paper.toml --out $(CAMPAIGN_OUT)/monte_carlo_paper --resume
-	cp $(CAMPAIGN_OUT)/monte_carlo_paper/verdicts.md docs/campaigns/monte_carlo_paper.md
-	$(PY) -m ftc_hil.campaign.readme monte-carlo docs/campaigns/monte_carlo_paper.md
 
 clean:
 	rm -rf $(BUILD) $(OUT)

@@ -152,3 +152,4 @@ def test_bisection_finds_both_boundaries_of_a_known_region() -> None:
         assert r.non_monotone(False) == 0 and r.non_monotone(True) == 0
     assert runs <= len(rs) * (2 + 2 * 5)
     assert 0.33 < envelope.area_share(rs, False) < 0.6 ** 2    # the fan of 5 rays inside the 0.6 square
+

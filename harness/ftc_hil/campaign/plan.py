@@ -6,9 +6,6 @@ the scenario key), and their autopilot settings are inside the autopilot's own t
 """
 from __future__ import annotations
 
-import dataclasses
-import hashlib
-import json
 import shlex
 import tomllib
 from dataclasses import dataclass
@@ -19,7 +16,7 @@ from ftc_hil.campaign import axes
 from ftc_hil.campaign.envelope import RaySearch
 from ftc_hil.campaign.spec import Campaign
 from ftc_hil.campaign.store import RunLabel
-from ftc_hil.campaign.task import RunTask, file_sha256, scenario_ref
+from ftc_hil.campaign.task import RunTask, run_key, scenario_ref
 from ftc_hil.scenario.spec import Scenario, ScenarioError, _Ctx, apply_overrides, load
 
 ParamTable = dict[str, dict[str, Any]]
@@ -34,14 +31,6 @@ class PlannedRun:
 
 def controller_line(controller: str) -> str:
     return f'scenario.controller="{controller}"'
-
-
-def run_key(scenario: Scenario, build_hash: str) -> str:
-    """Hash of the resolved scenario (controller included) and the build: equal keys fly equal runs."""
-    content = dataclasses.asdict(scenario)
-    content.pop("path")
-    text = json.dumps({"scenario": content, "build": build_hash}, sort_keys=True, default=str)
-    return hashlib.sha256(text.encode()).hexdigest()[:32]
 
 
 def reproduce_command(scenario_file: Path, controller: str, overrides: tuple[str, ...]) -> str:
@@ -60,7 +49,6 @@ class Planner:
         self.params = params
         self.build_dir = build_dir
         self.scenario_ref = scenario_ref(campaign.scenario)
-        self.scenario_sha = file_sha256(campaign.scenario)
         self._raw = self._raw_base()
         self.files: tuple[str, ...] = ("log.csv", "summary.json", "junit.xml") if campaign.keep_logs else ()
 
@@ -112,7 +100,7 @@ class Planner:
         sets = self.campaign.overrides + axes.set_lines(point)
         scenario = self._resolve(sets + (controller_line(controller),), where)
         key = run_key(scenario, self.build_hash)
-        task = RunTask(key=key, scenario=self.scenario_ref, scenario_sha256=self.scenario_sha,
+        task = RunTask(key=key, scenario=self.scenario_ref,
                        overrides=sets + (controller_line(controller),),
                        build_dir=str(self.build_dir) if self.build_dir else None, files=self.files)
         values = {k: v for k, v in point}

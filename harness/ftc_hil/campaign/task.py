@@ -6,7 +6,9 @@ travel back with the outcome. It runs in a warm local worker or in a Dask worker
 """
 from __future__ import annotations
 
+import dataclasses
 import hashlib
+import json
 import os
 import socket
 import tempfile
@@ -17,13 +19,13 @@ from pathlib import Path
 from typing import Any
 
 from ftc_hil import paths
+from ftc_hil.scenario.spec import Scenario
 
 
 @dataclass(frozen=True)
 class RunTask:
     key: str                        # the resume key: hash of resolved scenario, controller and build
     scenario: str                   # base scenario file, relative to the repository when inside it
-    scenario_sha256: str            # its text's hash: a worker with another file refuses the run
     overrides: tuple[str, ...]      # every --set KEY=VALUE of the run, the controller's last
     build_dir: str | None = None    # None: the worker's own build (build/cpp of its checkout)
     files: tuple[str, ...] = ()     # output files to send back (log.csv, figures, ...)
@@ -80,25 +82,33 @@ def build_hash(build_dir: Path | None) -> str:
     return _cached_hash(str(binary), st.st_mtime_ns, st.st_size)
 
 
+def run_key(scenario: Scenario, build: str) -> str:
+    """Hash of the resolved scenario (controller included) and the build: equal keys fly equal runs."""
+    content = dataclasses.asdict(scenario)
+    content.pop("path")
+    text = json.dumps({"scenario": content, "build": build}, sort_keys=True, default=str)
+    return hashlib.sha256(text.encode()).hexdigest()[:32]
+
+
 def worker_name() -> str:
     return f"{socket.gethostname()}:{os.getpid()}"
 
 
 def execute(task: RunTask) -> RunOutcome:
     """Fly one run; never raises for a run that could not be carried out (the outcome says why)."""
-    from ftc_hil.run import runner
     from ftc_hil.autopilot.process import AutopilotError
+    from ftc_hil.run import runner
     from ftc_hil.scenario.spec import ScenarioError, load
 
     t0 = time.perf_counter()
     base: dict[str, Any] = {"key": task.key, "worker": worker_name(), "attempt": task.attempt}
     build = Path(task.build_dir) if task.build_dir else None
     try:
-        path = resolve_scenario(task.scenario)
-        if not path.is_file() or file_sha256(path) != task.scenario_sha256:
-            return RunOutcome(**base, summary=None, reason=f"{path}: missing or not the campaign's scenario file")
-        scenario = load(path, task.overrides)
+        scenario = load(resolve_scenario(task.scenario), task.overrides)
         bhash = build_hash(build)
+        if run_key(scenario, bhash) != task.key:   # another scenario file or another ftppc_sitl on this worker
+            return RunOutcome(**base, summary=None, reason="the worker's scenario or ftppc_sitl build differs from "
+                                                          "the campaign's (another resume key)")
         with tempfile.TemporaryDirectory(prefix="ftc_campaign_") as tmp:
             out = Path(tmp) / "run"
             options = runner.RunOptions(out_dir=out, build_dir=build or paths.CPP_BUILD_DIR, progress=False,
