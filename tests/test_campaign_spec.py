@@ -153,3 +153,11 @@ def test_bisection_finds_both_boundaries_of_a_known_region() -> None:
     assert runs <= len(rs) * (2 + 2 * 5)
     assert 0.33 < envelope.area_share(rs, False) < 0.6 ** 2    # the fan of 5 rays inside the 0.6 square
 
+
+
+def test_readme_envelope_table_is_the_one_make_envelope_made() -> None:
+    from ftc_hil.campaign import readme
+
+    made = paths.REPO_ROOT / "docs" / "campaigns" / "envelope_paper.md"
+    assert (paths.REPO_ROOT / "docs" / "campaigns" / "envelope_paper.png").is_file()
+    assert readme.block((paths.REPO_ROOT / "README.md").read_text(), "envelope") == made.read_text()

@@ -9,6 +9,8 @@ Run alone: `.venv/bin/python -m ftc_hil.bench --only campaign`.
 """
 from __future__ import annotations
 
+import contextlib
+import io
 import json
 import tempfile
 import time
@@ -42,11 +44,13 @@ linspace = [0.3, 0.7, {runs}]
 def _runs_per_min(path: Path, out: Path, build_dir: Path, workers: int | None = None,
                   scheduler: str | None = None) -> float:
     t0 = time.perf_counter()
-    code = run_campaign(CampaignOptions(campaign=path, out_dir=out, workers=workers, scheduler=scheduler,
-                                        build_dir=build_dir if scheduler is None else None, progress=False))
+    said = io.StringIO()      # the campaign's own lines stay out of the bench's NAME VALUE UNIT output
+    with contextlib.redirect_stdout(said), contextlib.redirect_stderr(said):
+        code = run_campaign(CampaignOptions(campaign=path, out_dir=out, workers=workers, scheduler=scheduler,
+                                            build_dir=build_dir if scheduler is None else None, progress=False))
     wall_s = time.perf_counter() - t0
     if code != 0:
-        raise RuntimeError(f"bench campaign {path.name} exited {code}")
+        raise RuntimeError(f"bench campaign {path.name} exited {code}: {said.getvalue().strip()}")
     n = len(list((out / "results").glob("*.parquet")))
     return n / wall_s * 60.0
 

@@ -112,10 +112,16 @@ class LocalEngine:
     def _dispatch(self) -> None:
         while len(self._slots) < self._n and self._queue:
             self._slots.append(self._start())
-        for slot in self._slots:
+        for i, slot in enumerate(self._slots):
             if slot.task is None and self._queue:
+                if not slot.process.is_alive():      # died while idle: nothing was lost, start another
+                    slot.conn.close()
+                    slot = self._slots[i] = self._start()
                 slot.task = self._queue.popleft()
-                slot.conn.send(slot.task)
+                try:
+                    slot.conn.send(slot.task)
+                except OSError:                       # it died just now: next_done() sees the sentinel
+                    pass
 
     def _replace(self, slot: _Slot) -> None:
         slot.process.join(5.0)

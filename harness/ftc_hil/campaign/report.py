@@ -144,17 +144,20 @@ def _groups(searches: list[env.RaySearch]) -> dict[tuple[int, str, str, str], li
 def _envelope_axes(ax: Any, rays: list[env.RaySearch]) -> None:
     spec = rays[0].spec
     sx, sy = spec.max_loss, spec.bias_sign * spec.max_bias_deg
-    for survive, colour, alpha in ((True, "tab:orange", 0.25), (False, "tab:green", 0.45)):
+    for survive, colour, alpha, lw in ((True, "tab:orange", 0.25, 3.0), (False, "tab:green", 0.45, 2.0)):
         pts = env.polygon(rays, survive)
-        ax.fill([x * sx for x, _ in pts], [y * sy for _, y in pts], color=colour, alpha=alpha, lw=0)
+        xs, ys = [x * sx for x, _ in pts], [y * sy for _, y in pts]
+        ax.fill(xs, ys, color=colour, alpha=alpha, lw=0)
+        # The outline too: a region that is only a line along an axis still shows.
+        ax.plot(xs + xs[:1], ys + ys[:1], color=colour, lw=lw, alpha=min(1.0, 2 * alpha), solid_capstyle="round")
     marks = {(True, True): ("o", "tab:green"), (False, True): ("^", "tab:orange"), (False, False): ("x", "tab:red")}
     for r in rays:
         for s, res in r.results.items():
             x, y = r.unit_point(s)
             m, c = marks.get(res, ("s", "0.5")) if res is not None else ("s", "0.5")
             ax.plot(x * sx, y * sy, m, color=c, ms=3.5)
-    ax.set_xlim(0, sx * 1.02)
-    ax.set_ylim(*sorted((0.0, sy * 1.02)))
+    ax.set_xlim(-0.04 * sx, sx * 1.04)
+    ax.set_ylim(*sorted((-0.04 * sy, sy * 1.04)))
     ax.grid(True, lw=0.3)
 
 
@@ -198,8 +201,16 @@ def _edge(b: env.Boundary, scale: float, unit: str) -> str:
     return f">= {text}" if b.value >= 1.0 else text
 
 
+def _together(r: env.RaySearch, b: env.Boundary) -> str:
+    """The boundary on a ray between the axes, as its (loss, bias) point."""
+    loss_u, bias_u = r.unit_point(b.value)
+    text = f"{loss_u * r.spec.max_loss:.2g} and {bias_u * r.spec.max_bias_deg:.2g} deg"
+    return f">= {text}" if b.value >= 1.0 else text
+
+
 def envelope_rows(searches: list[env.RaySearch]) -> list[list[str]]:
-    """One row per envelope, fault type, surface and controller."""
+    """One row per envelope, fault type, surface and controller: for the bounds holding and for
+    surviving, the boundary along loss alone, along the ray nearest 45 deg, and along bias alone."""
     rows = []
     for (_, ftype, surf, ctrl), rays in _groups(searches).items():
         rays = sorted(rays, key=lambda r: r.sid.ray)
@@ -211,12 +222,13 @@ def envelope_rows(searches: list[env.RaySearch]) -> list[list[str]]:
             continue
         spec = rays[0].spec
         first, last = rays[0], rays[-1]
-        bias = spec.max_bias_deg
+        middle = min(rays, key=lambda r: abs(r.angle_rad - math.pi / 4))
         row = [surf, ftype, ctrl]
         for survive in (False, True):
-            row += [_edge(first.survive if survive else first.hold, spec.max_loss, ""),
-                    _edge(last.survive if survive else last.hold, bias, " deg"),
-                    f"{100 * env.area_share(rays, survive):.0f} %"]
+            def pick(r: env.RaySearch, survive: bool = survive) -> env.Boundary:
+                return r.survive if survive else r.hold
+            row += [_edge(pick(first), spec.max_loss, ""), _together(middle, pick(middle)),
+                    _edge(pick(last), spec.max_bias_deg, " deg")]
         odd = sum(r.non_monotone(False) + r.non_monotone(True) for r in rays)
         if odd:
             row[-1] += f" ({odd} runs off the monotone picture)"
@@ -224,8 +236,8 @@ def envelope_rows(searches: list[env.RaySearch]) -> list[list[str]]:
     return rows
 
 
-ENVELOPE_HEADER = ["surface", "fault", "controller", "holds: loss alone", "holds: bias alone", "holds: share",
-                   "survives: loss alone", "survives: bias alone", "survives: share"]
+ENVELOPE_HEADER = ["surface", "fault", "controller", "holds: loss alone", "holds: loss and bias",
+                   "holds: bias alone", "survives: loss alone", "survives: loss and bias", "survives: bias alone"]
 
 
 def envelope_markdown(searches: list[env.RaySearch]) -> str:
