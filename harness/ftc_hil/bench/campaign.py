@@ -47,7 +47,7 @@ def _runs_per_min(path: Path, out: Path, build_dir: Path, workers: int | None = 
     said = io.StringIO()      # the campaign's own lines stay out of the bench's NAME VALUE UNIT output
     with contextlib.redirect_stdout(said), contextlib.redirect_stderr(said):
         code = run_campaign(CampaignOptions(campaign=path, out_dir=out, workers=workers, scheduler=scheduler,
-                                            build_dir=build_dir if scheduler is None else None, progress=False))
+                                            build_dir=build_dir, progress=False))
     wall_s = time.perf_counter() - t0
     if code != 0:
         raise RuntimeError(f"bench campaign {path.name} exited {code}: {said.getvalue().strip()}")
