@@ -161,3 +161,26 @@ def test_readme_envelope_table_is_the_one_make_envelope_made() -> None:
     made = paths.REPO_ROOT / "docs" / "campaigns" / "envelope_paper.md"
     assert (paths.REPO_ROOT / "docs" / "campaigns" / "envelope_paper.png").is_file()
     assert readme.block((paths.REPO_ROOT / "README.md").read_text(), "envelope") == made.read_text()
+
+
+@pytest.mark.parametrize("name", ["envelope_paper", "monte_carlo_paper"])
+def test_shipped_campaigns_plan_every_run(cpp_build_dir: Path, name: str) -> None:
+    """Every run of a shipped campaign resolves to a valid scenario inside the autopilot's table."""
+    from ftc_hil.campaign import envelope as env
+    from ftc_hil.campaign.driver import _param_table
+    from ftc_hil.campaign.plan import Planner
+
+    c = spec.load(paths.SCENARIO_DIR / "campaigns" / f"{name}.toml")
+    params = _param_table(build_dir(cpp_build_dir))
+    assert params is not None
+    planner = Planner(c, "test-build", params, None)
+    grid = planner.grid()
+    searches = env.searches(c)
+    planner.check_envelopes(searches)
+    assert len(grid) + len(searches) > 0
+    assert len({r.label.key for r in grid}) == len(grid)      # every grid run is its own
+    if name == "monte_carlo_paper":
+        assert len(grid) == 100 * 3
+        mismatch = [k for k in grid[0].label.values if k.startswith("params.FTC_AF_")]
+        assert mismatch and all(0.8 <= r.label.values[k] / params[k.split(".")[1]]["default"] <= 1.2
+                                for r in grid for k in mismatch if params[k.split(".")[1]]["default"])
