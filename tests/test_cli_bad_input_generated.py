@@ -157,6 +157,8 @@ OPTION_CASES: dict[str, list[tuple[str, str]]] = {
     "--out": [("{file}/out", "--out"), ("{tmp}/" + "o" * 300, "--out"), ("{read_only}/out", "--out"),
               ("/", "--out"), ("{tmp}/busy", "--out")],
     "--build": [("{tmp}/no-build", "--build"), ("{file}", "--build")],
+    "--workers": [("0", "--workers"), ("x", "--workers"), ("-1", "--workers"), (HUGE_INT + "x", "--workers")],
+    "--scheduler": [("127.0.0.1:8786", "--scheduler"), ("nan", "--scheduler")],
     "--serial": [("{tmp}/no-device", "--serial"), ("{file}", "--serial"), ("nan", "--serial")],
     "--gcs-url": [("bogus://x", "--gcs-url"), ("udpin://127.0.0.1:70000", "--gcs-url"), ("nan", "--gcs-url"),
                   ("udpin://:14540", "--gcs-url"), ("udpin://h:" + "9" * 400, "--gcs-url"),
@@ -201,9 +203,16 @@ def _option_cases() -> Iterator[object]:
                 yield pytest.param(command, name, value, needle, id=f"{command}-{name}-{value[:16]}")
 
 
+def _campaign_file(scenario: Path) -> Path:
+    path = scenario.with_name("campaign.toml")
+    path.write_text(f'[campaign]\nname = "c"\ndescription = "d"\nscenario = "{scenario.name}"\n'
+                    'controllers = ["pidftppc"]\n')
+    return path
+
+
 def _argv(command: str, scenario: Path, tmp_path: Path, build: Path, option: str, value: str) -> list[str]:
-    argv = [command, str(scenario)]
-    if command != "run":
+    argv = [command, str(scenario if command != "campaign" else _campaign_file(scenario))]
+    if command not in ("run", "campaign"):
         argv += ["--controllers", "pidftppc,bsc"] if option != "--controllers" else []
     argv += [option, value]
     if option != "--out":

@@ -87,12 +87,30 @@ def _engine(options: CampaignOptions) -> Engine:
     return LocalEngine(options.workers or default_workers())
 
 
-def _check_out_dir(out_dir: Path, resume: bool) -> None:
-    if out_dir.exists() and not out_dir.is_dir():
-        raise ScenarioError(str(out_dir), "--out", "exists and is not a directory")
-    if not resume and Store(out_dir).exists():
-        raise ScenarioError(str(out_dir), "--out", "holds a campaign's results: --resume continues it, "
-                                                    "or choose another --out")
+def _check_out_dir(out_dir: Path, resume: bool) -> Path:
+    """A new, empty or ftc-hil output directory (run.out_dir's rules), or with --resume a store."""
+    from ftc_hil.run.out_dir import OutDirError
+    from ftc_hil.run.out_dir import check as check_out_dir
+
+    try:
+        is_store = Store(out_dir).exists()
+    except OSError:                  # a name the file system refuses: check() says why
+        is_store = False
+    if is_store:
+        if not resume:
+            raise OutDirError(out_dir, "holds a campaign's results: --resume continues it, or choose another --out")
+        return out_dir
+    return check_out_dir(out_dir)
+
+
+def _check_build(build_dir: Path | None) -> None:
+    from ftc_hil.autopilot.process import AutopilotError, find_binary
+    from ftc_hil.cli_checks import OptionError
+
+    try:
+        find_binary(build_dir or paths.CPP_BUILD_DIR)
+    except AutopilotError as err:
+        raise OptionError("--build", build_dir or paths.CPP_BUILD_DIR, str(err)) from None
 
 
 def _write_dir_atomically(target: Path, files: dict[str, bytes]) -> None:
@@ -269,7 +287,9 @@ def run_campaign(options: CampaignOptions) -> int:
 
     campaign = spec.load(options.campaign)
     out_dir = options.out_dir or Path("out") / "campaigns" / campaign.name
-    _check_out_dir(out_dir, options.resume)
+    out_dir = _check_out_dir(out_dir, options.resume)
+    if not options.scheduler:
+        _check_build(options.build_dir)
     params = _param_table(options.build_dir) if not options.scheduler else None
     t0 = time.perf_counter()
     try:
