@@ -10,12 +10,12 @@
   <dialect>52</dialect>
   <messages>
     <message id="52500" name="FTPPC_REFERENCE">
-      <description>Harness to autopilot, once per simulation step, sent before that step's HIL_SENSOR: the attitude reference in wind axes and the airspeed the throttle holds. The autopilot uses the latest one it has received.</description>
+      <description>Harness to autopilot, once per simulation step, sent before that step's HIL_SENSOR: the attitude reference in wind axes and the airspeed the throttle holds. The autopilot uses the latest one it has received, each value clamped to the set-point range of the core (control_stack.hpp, Setpoint; a NaN counts as 0).</description>
       <field type="uint64_t" name="time_usec" units="us">Simulation time of the step this reference belongs to.</field>
       <field type="float" name="mu_rad" units="rad">Bank angle about the velocity vector.</field>
       <field type="float" name="alpha_rad" units="rad">Angle of attack.</field>
       <field type="float" name="beta_rad" units="rad">Sideslip angle.</field>
-      <field type="float" name="airspeed_mps" units="m/s">True airspeed for the throttle's airspeed hold.</field>
+      <field type="float" name="airspeed_mps" units="m/s">True airspeed for the throttle's airspeed hold; 0: no airspeed hold.</field>
     </message>
     <message id="52501" name="FTPPC_STATUS">
       <description>Autopilot to harness, once per control step, sent just before that step's HIL_ACTUATOR_CONTROLS: the controller's internal state for logs and the judge. Angles in the order (mu, alpha, beta); surfaces in the order (aileron, elevator, rudder).</description>

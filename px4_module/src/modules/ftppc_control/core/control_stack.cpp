@@ -12,6 +12,8 @@ constexpr float kMaxAccelMps2 = 200.f;
 constexpr float kMaxAirspeedMps = 200.f;
 
 Vec3f degToRad(const Vec3f &d) { return d * kDegToRad; }
+Vec3f finiteOrZero(const Vec3f &v) { return v.isFinite() ? v : Vec3f{}; }
+float clampedOrZero(float v, float lo, float hi) { return std::isfinite(v) ? clampf(v, lo, hi) : 0.f; }
 
 }  // namespace
 
@@ -26,8 +28,12 @@ template <typename T>
 bool same(const T &a, const T &b) { return std::memcmp(&a, &b, sizeof(T)) == 0; }  // plain 4-byte fields
 }  // namespace
 
-void ControlStack::setParams(const StackParams &p)
+void ControlStack::setParams(const StackParams &requested)
 {
+	// Each value outside its row's range (or not finite) keeps the one in force: the shells
+	// check every write against the table, and no other caller can hand the law a NaN gain.
+	StackParams p = _params;
+	for (size_t i = 0; i < paramCount(); i++) { (void)setParam(p, i, getParam(requested, i)); }
 	const StackParams old = _params;
 	_params = p;
 #if FTPPC_BASELINES
@@ -149,11 +155,19 @@ void ControlStack::update(const Measurement &m, const Setpoint &sp, float dt_s, 
 
 	ControlOutput co;
 	active().update(in, co);
-	// A non-finite command means a poisoned internal state (it cannot come from the inputs,
-	// which are sanitised above): restart the controller rather than fly zeros forever.
-	if (!co.u_unclipped_rad.isFinite()) {  // every internal state feeds u
+	// A non-finite output means a poisoned internal state (it cannot come from the inputs,
+	// which are sanitised above): restart the law, and the shaper with it, rather than fly
+	// zeros forever. This step flies 0 (saturate) and reports zeros for the law's internals.
+	if (!(co.u_unclipped_rad.isFinite() && co.s.isFinite() && co.e.isFinite() && co.d_hat.isFinite()
+	      && co.nn_out.isFinite() && std::isfinite(co.w_norm))) {
 		active().reset();
+		_shaper.reset();
 		_restarts++;
+		co.s = finiteOrZero(co.s);
+		co.e = finiteOrZero(co.e);
+		co.d_hat = finiteOrZero(co.d_hat);
+		co.nn_out = finiteOrZero(co.nn_out);
+		co.w_norm = std::isfinite(co.w_norm) ? co.w_norm : 0.f;
 	}
 
 	bool sat[3];
@@ -161,7 +175,7 @@ void ControlStack::update(const Measurement &m, const Setpoint &sp, float dt_s, 
 	out.surfaces_rad = u;
 	out.surfaces_norm = u * (1.f / _limit_rad);
 	for (int i = 0; i < 3; i++) { out.saturated[i] = sat[i] || co.saturated[i]; }
-	out.throttle = _speed.update(sp.airspeed_mps, fs.airspeed_mps, dt);
+	out.throttle = _speed.update(clampedOrZero(sp.airspeed_mps, 0.f, kSetpointMaxAirspeedMps), fs.airspeed_mps, dt);
 	updateStatus(in, co, u);
 }
 
@@ -193,8 +207,9 @@ FlightState ControlStack::flightState(const Measurement &m)
 
 void ControlStack::controlInput(const FlightState &fs, const Setpoint &sp, float dt, bool first, ControlInput &in)
 {
-	const Vec3f command{std::isfinite(sp.mu_rad) ? sp.mu_rad : 0.f, std::isfinite(sp.alpha_rad) ? sp.alpha_rad : 0.f,
-			    std::isfinite(sp.beta_rad) ? sp.beta_rad : 0.f};
+	const Vec3f command{clampedOrZero(sp.mu_rad, -kSetpointMaxMuRad, kSetpointMaxMuRad),
+			    clampedOrZero(sp.alpha_rad, -kSetpointMaxAlphaRad, kSetpointMaxAlphaRad),
+			    clampedOrZero(sp.beta_rad, -kSetpointMaxBetaRad, kSetpointMaxBetaRad)};
 	in.dt_s = dt;
 	in.first = first;
 	in.state = fs;

@@ -22,13 +22,19 @@ struct Measurement {
 	float air_density_kgpm3;    // from baro/temperature, or standard atmosphere
 };
 
-// What the pilot / mission / harness asks for.
+// What the pilot / mission / harness asks for. update() clamps each value to its range below
+// before anything uses it (a non-finite value counts as 0): a command outside it is a
+// sender's error, and clamping keeps the shaper, the bounds and the law finite whatever arrives.
 struct Setpoint {
-	float mu_rad;       // bank about the velocity vector
-	float alpha_rad;    // angle of attack
-	float beta_rad;     // sideslip
-	float airspeed_mps; // for the throttle's airspeed hold
+	float mu_rad;       // bank about the velocity vector, [-kSetpointMaxMuRad, kSetpointMaxMuRad]
+	float alpha_rad;    // angle of attack, [-kSetpointMaxAlphaRad, kSetpointMaxAlphaRad]
+	float beta_rad;     // sideslip, [-kSetpointMaxBetaRad, kSetpointMaxBetaRad]
+	float airspeed_mps; // for the throttle's airspeed hold, [0, kSetpointMaxAirspeedMps]; 0 = no hold
 };
+constexpr float kSetpointMaxMuRad = 0.5f * kPi;
+constexpr float kSetpointMaxAlphaRad = kPi / 6.f;
+constexpr float kSetpointMaxBetaRad = kPi / 6.f;
+constexpr float kSetpointMaxAirspeedMps = 200.f;
 
 struct StackOutput {
 	Vec3f surfaces_rad;   // aileron, elevator, rudder after saturation
