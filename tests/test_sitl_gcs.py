@@ -118,7 +118,9 @@ def test_failure_injection_denied_until_enabled(mavsdk_system):
     failure = Failure(mavsdk_system)
     with pytest.raises(FailureError) as refused:
         failure.inject(FailureUnit.SYSTEM_SERVO, FailureType.WRONG, 1)
-    assert refused.value.result == FailureResult.DENIED
+    # The autopilot announces PX4, so MAVSDK reads SYS_FAILURE_EN itself first, as against PX4
+    # (the autopilot's own DENIED is tested in test_sitl_gcs_hardening over raw MAVLink).
+    assert refused.value.result == FailureResult.DISABLED
     Param(mavsdk_system).set_param_int("SYS_FAILURE_EN", 1)
     for instance in (1, 2, 3, 0):
         for kind in (FailureType.WRONG, FailureType.STUCK, FailureType.OFF, FailureType.OK):

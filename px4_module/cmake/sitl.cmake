@@ -32,6 +32,7 @@ add_library(ftppc_sitl_shell STATIC
   ${FTPPC_SITL_DIR}/links.cpp
   ${FTPPC_SITL_DIR}/sim_bridge.cpp
   ${FTPPC_SITL_DIR}/gcs_server.cpp
+  ${FTPPC_SITL_DIR}/gcs_signing.cpp
   ${FTPPC_SITL_DIR}/sitl_params.cpp
   ${FTPPC_SITL_DIR}/sitl_options.cpp
   ${FTPPC_SITL_DIR}/sitl_loop.cpp)

@@ -14,7 +14,8 @@ constexpr uint64_t kCapabilities = MAV_PROTOCOL_CAPABILITY_PARAM_FLOAT | MAV_PRO
 constexpr uint32_t kFlightSwVersion = (0u << 24) | (1u << 16) | (0u << 8) | FIRMWARE_VERSION_TYPE_DEV;
 
 // Int32 parameters travel bytewise in the float field (PX4's encoding; MAVSDK decodes
-// bytewise for every autopilot but ArduPilot, and AUTOPILOT_VERSION says so).
+// bytewise for every autopilot but ArduPilot, MAVProxy for MAV_AUTOPILOT_PX4, and
+// AUTOPILOT_VERSION says so).
 float encodeWire(float value, bool is_int)
 {
 	if (!is_int) {
@@ -26,9 +27,12 @@ float encodeWire(float value, bool is_int)
 	return wire;
 }
 
-float decodeWire(float wire, bool is_int)
+// A PARAM_SET says how its value is encoded: an integer type is bytewise (PX4, MAVSDK,
+// MAVProxy once it knows the type); MAV_PARAM_TYPE_REAL32 for an integer parameter is the
+// C-cast encoding (MAVProxy before it has the parameter's type), the value as a float.
+float decodeWire(float wire, bool is_int, uint8_t wire_type)
 {
-	if (!is_int) {
+	if (!is_int || wire_type == MAV_PARAM_TYPE_REAL32) {
 		return wire;
 	}
 	int32_t i;
@@ -51,10 +55,17 @@ bool GcsServer::addressedToUs(uint8_t target_system, uint8_t target_component) c
 	       (target_component == kComponentId || target_component == MAV_COMP_ID_ALL);
 }
 
+void GcsServer::signOutgoing(mavlink_signing_t *signing, mavlink_signing_streams_t *streams)
+{
+	mavlink_status_t *status = mavlink_get_channel_status(kGcsChannel);
+	status->signing = signing;
+	status->signing_streams = streams;
+}
+
 void GcsServer::sendHeartbeat()
 {
 	mavlink_message_t msg;
-	mavlink_msg_heartbeat_pack_chan(kSystemId, kComponentId, kGcsChannel, &msg, MAV_TYPE_FIXED_WING, MAV_AUTOPILOT_GENERIC,
+	mavlink_msg_heartbeat_pack_chan(kSystemId, kComponentId, kGcsChannel, &msg, MAV_TYPE_FIXED_WING, MAV_AUTOPILOT_PX4,
 					MAV_MODE_FLAG_SAFETY_ARMED | MAV_MODE_FLAG_HIL_ENABLED | MAV_MODE_FLAG_STABILIZE_ENABLED,
 					0, MAV_STATE_ACTIVE);
 	send(msg);
@@ -77,9 +88,10 @@ void GcsServer::onMessage(const mavlink_message_t &msg)
 		mavlink_param_request_list_t req;
 		mavlink_msg_param_request_list_decode(&msg, &req);
 		if (addressedToUs(req.target_system, req.target_component)) {
-			for (size_t i = 0; i < _params.count(); ++i) {
-				sendParamValue(i);
+			if (_list_remaining == 0) {
+				_list_next = 0;
 			}
+			_list_remaining = _params.count();
 		}
 		break;
 	}
@@ -115,6 +127,16 @@ void GcsServer::onMessage(const mavlink_message_t &msg)
 	default:  // HEARTBEAT of the GCS and anything else: nothing to answer
 		break;
 	}
+}
+
+bool GcsServer::streamParams(size_t max)
+{
+	for (size_t n = 0; n < max && _list_remaining > 0; ++n) {
+		sendParamValue(_list_next);
+		_list_next = (_list_next + 1) % _params.count();
+		--_list_remaining;
+	}
+	return _list_remaining > 0;
 }
 
 void GcsServer::sendParamValue(size_t index)
@@ -164,7 +186,7 @@ void GcsServer::onParamSet(const mavlink_message_t &msg)
 		return;
 	}
 	const size_t i = static_cast<size_t>(index);
-	const float value = decodeWire(req.param_value, _params.isInt(i));
+	const float value = decodeWire(req.param_value, _params.isInt(i), req.param_type);
 	if (_params.set(i, value)) {
 		// The stack restarts only what the change touches: an unchanged value, an FTC_FLT_*
 		// size (read by the fault stage at injection) or SYS_FAILURE_EN disturb nothing.

@@ -1,5 +1,6 @@
-// GCS/API side of ftppc_sitl (UDP, as PX4 SITL): HEARTBEAT as a fixed-wing autopilot,
-// the parameter protocol over ParamTable, COMMAND_LONG -> COMMAND_ACK with
+// GCS/API side of ftppc_sitl (UDP, as PX4 SITL): HEARTBEAT as a fixed-wing PX4 (ground
+// stations then use PX4's bytewise encoding of integer parameters, which this link speaks),
+// the parameter protocol over ParamTable (a list streamed a few values per loop iteration), COMMAND_LONG -> COMMAND_ACK with
 // MAV_CMD_INJECT_FAILURE for the control surfaces, AUTOPILOT_VERSION on request, and
 // ATTITUDE telemetry.
 #pragma once
@@ -22,6 +23,12 @@ public:
 		  ftppc::SurfaceFaultStage &faults);
 
 	void onMessage(const mavlink_message_t &msg);
+	// Sends up to `max` values of a requested parameter list; true while some remain.
+	bool streamParams(size_t max);
+	bool streaming() const { return _list_remaining > 0; }
+	// Signs every message this link sends from now on (the channel state lives in the
+	// translation unit that packs: the generated helpers are static inline).
+	void signOutgoing(mavlink_signing_t *signing, mavlink_signing_streams_t *streams);
 	void sendHeartbeat();
 	void sendAttitude(const mavlink_hil_state_quaternion_t &state, uint32_t time_boot_ms);
 
@@ -46,6 +53,11 @@ private:
 	ftppc::StackParams &_working;
 	ftppc::ControlStack &_stack;
 	ftppc::SurfaceFaultStage &_faults;
+	// PARAM_REQUEST_LIST: the next index to send and how many are still owed. A request while
+	// a list is under way owes the whole table again from where the stream is, so a flood of
+	// requests costs no more than one list.
+	size_t _list_next{0};
+	size_t _list_remaining{0};
 };
 
 }  // namespace ftppc_sitl

@@ -186,8 +186,13 @@ UdpLink::~UdpLink()
 	}
 }
 
-bool UdpLink::open(uint16_t local_port, const char *remote_host, uint16_t remote_port)
+bool UdpLink::open(const char *local_host, uint16_t local_port, const char *remote_host, uint16_t remote_port)
 {
+	sockaddr_in local{};
+	if (!resolveIpv4(local_host, local_port, local)) {
+		std::snprintf(_error, sizeof(_error), "cannot resolve %s", local_host);
+		return false;
+	}
 	if (!resolveIpv4(remote_host, remote_port, _remote)) {
 		std::snprintf(_error, sizeof(_error), "cannot resolve %s", remote_host);
 		return false;
@@ -197,12 +202,8 @@ bool UdpLink::open(uint16_t local_port, const char *remote_host, uint16_t remote
 		std::snprintf(_error, sizeof(_error), "socket: %s", std::strerror(errno));
 		return false;
 	}
-	sockaddr_in local{};
-	local.sin_family = AF_INET;
-	local.sin_port = htons(local_port);
-	local.sin_addr.s_addr = htonl(INADDR_ANY);
 	if (bind(_fd, reinterpret_cast<const sockaddr *>(&local), sizeof(local)) != 0) {
-		std::snprintf(_error, sizeof(_error), "bind UDP port %u: %s", local_port, std::strerror(errno));
+		std::snprintf(_error, sizeof(_error), "bind UDP %s:%u: %s", local_host, local_port, std::strerror(errno));
 		return false;
 	}
 	return true;

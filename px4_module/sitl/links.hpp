@@ -35,6 +35,13 @@ public:
 	{
 		return mavlink_frame_char_buffer(&_rx, &_status, byte, &_msg, &_msg_status) == MAVLINK_FRAMING_OK;
 	}
+	// From now on a message is complete only if signed with `signing`'s key, or unsigned and
+	// let through by its accept_unsigned_callback.
+	void requireSignature(mavlink_signing_t *signing, mavlink_signing_streams_t *streams)
+	{
+		_status.signing = signing;
+		_status.signing_streams = streams;
+	}
 	const mavlink_message_t &message() const { return _msg; }
 
 private:
@@ -80,12 +87,12 @@ private:
 	char _error[128]{};
 };
 
-// UDP socket bound to a local port, sending to a remote port (PX4 SITL: local 14580,
-// remote 14540 on localhost).
+// UDP socket bound to a local address and port, sending to a remote port (PX4 SITL: local
+// 14580, remote 14540 on localhost).
 class UdpLink {
 public:
 	~UdpLink();
-	bool open(uint16_t local_port, const char *remote_host, uint16_t remote_port);
+	bool open(const char *local_host, uint16_t local_port, const char *remote_host, uint16_t remote_port);
 	int fd() const { return _fd; }
 	bool receive(RxChunk &rx);                  // one datagram; false if none
 	void send(const mavlink_message_t &msg);    // one datagram per message

@@ -13,6 +13,13 @@ namespace {
 constexpr double kHeartbeatPeriod_s = 1.0;
 constexpr double kAttitudePeriod_s = 0.2;
 constexpr double kConnectRetry_s = 0.1;
+// GCS work of one loop iteration, so that no GCS traffic holds up a lockstep step by more than
+// this much: at most kGcsDatagramsPerPoll datagrams read, kGcsMessagesPerPoll messages
+// handled (each answered by one or two messages), kParamValuesPerPoll values of a parameter
+// list streamed. The rest waits for the next iteration, after the simulator's turn.
+constexpr int kGcsDatagramsPerPoll = 8;
+constexpr int kGcsMessagesPerPoll = 32;
+constexpr size_t kParamValuesPerPoll = 8;
 
 double monotonicSeconds()
 {
@@ -50,13 +57,24 @@ int SitlLoop::open()
 		std::fprintf(stderr, "ftppc_sitl: --sim-host: cannot resolve '%s'\n", _opt.sim_host);
 		return kExitBadArguments;
 	}
-	if (!_gcs_link.open(_opt.gcs_local_port, _opt.gcs_remote_host, _opt.gcs_remote_port)) {
+	if (_opt.gcs_signing_key != nullptr) {
+		uint8_t key[kSigningKeyBytes];
+		char error[256];
+		if (!loadSigningKey(_opt.gcs_signing_key, key, error, sizeof(error))) {
+			std::fprintf(stderr, "ftppc_sitl: %s\n", error);
+			return kExitBadArguments;
+		}
+		_signing.enable(key, _gcs_framer);
+		_gcs.signOutgoing(_signing.signing(), _signing.streams());
+	}
+	if (!_gcs_link.open(_opt.gcs_host, _opt.gcs_local_port, _opt.gcs_remote_host, _opt.gcs_remote_port)) {
 		fail("GCS link: %s", _gcs_link.lastError());
 		return kExitLinkFailure;
 	}
-	std::fprintf(stderr, "ftppc_sitl: controller %s, simulator tcp %s:%u, GCS udp %u -> %s:%u\n",
+	std::fprintf(stderr, "ftppc_sitl: controller %s, simulator tcp %s:%u, GCS udp %s:%u -> %s:%u%s\n",
 		     ftppc::controllerName(static_cast<ftppc::ControllerType>(_params.controller)), _opt.sim_host,
-		     _opt.sim_port, _opt.gcs_local_port, _opt.gcs_remote_host, _opt.gcs_remote_port);
+		     _opt.sim_port, _opt.gcs_host, _opt.gcs_local_port, _opt.gcs_remote_host, _opt.gcs_remote_port,
+		     _opt.gcs_signing_key != nullptr ? ", signed" : "");
 	const double now_s = monotonicSeconds();
 	_connect_deadline_s = now_s + static_cast<double>(_opt.connect_timeout_s);
 	_next_connect_s = _next_heartbeat_s = _next_attitude_s = _last_sim_rx_s = now_s;
@@ -108,19 +126,36 @@ int SitlLoop::pollTimeoutMs(double now_s) const
 	} else {
 		wake_s = earliest(wake_s, _last_sim_rx_s + static_cast<double>(_opt.link_timeout_s) + 1e-3);
 	}
+	if (_gcs_pending) {
+		return 0;
+	}
 	const double wait_s = wake_s - now_s;
 	return wait_s <= 0.0 ? 0 : static_cast<int>(wait_s * 1000.0) + 1;
 }
 
 void SitlLoop::serviceGcs()
 {
-	while (_gcs_link.receive(_rx)) {
-		for (size_t i = 0; i < _rx.size; ++i) {
-			if (_gcs_framer.feed(_rx.bytes[i])) {
+	int datagrams = 0;
+	int messages = 0;
+	bool more = true;
+	while (messages < kGcsMessagesPerPoll) {
+		if (_gcs_rx_pos >= _gcs_rx.size) {
+			if (datagrams == kGcsDatagramsPerPoll || !_gcs_link.receive(_gcs_rx)) {
+				more = datagrams == kGcsDatagramsPerPoll;
+				break;
+			}
+			++datagrams;
+			_gcs_rx_pos = 0;
+		}
+		while (_gcs_rx_pos < _gcs_rx.size && messages < kGcsMessagesPerPoll) {
+			if (_gcs_framer.feed(_gcs_rx.bytes[_gcs_rx_pos++])) {
 				_gcs.onMessage(_gcs_framer.message());
+				++messages;
 			}
 		}
 	}
+	const bool streaming = _gcs.streamParams(kParamValuesPerPoll);
+	_gcs_pending = more || _gcs_rx_pos < _gcs_rx.size || streaming;
 }
 
 SitlLoop::Flow SitlLoop::serviceSim(short revents)
@@ -179,14 +214,15 @@ int SitlLoop::run(const volatile std::sig_atomic_t &stop_signal)
 			fail("poll: errno %d", errno);
 			return _exit_code;
 		}
-		if (ready <= 0) {
+		if (ready <= 0 && !_gcs_pending) {
 			continue;  // a timer is due, or a signal arrived
 		}
-		if (fds[0].revents & POLLIN) {
-			serviceGcs();
-		}
-		if (nfds == 2 && fds[1].revents != 0 && serviceSim(fds[1].revents) == Flow::Stop) {
+		// The simulator first: a step never waits for more than one iteration's GCS work.
+		if (ready > 0 && nfds == 2 && fds[1].revents != 0 && serviceSim(fds[1].revents) == Flow::Stop) {
 			return _exit_code;
+		}
+		if (_gcs_pending || (ready > 0 && (fds[0].revents & POLLIN))) {
+			serviceGcs();
 		}
 	}
 	std::fprintf(stderr, "ftppc_sitl: stopped by signal %d after %llu steps\n", static_cast<int>(stop_signal),

@@ -7,6 +7,7 @@
 
 #include "control_stack.hpp"
 #include "gcs_server.hpp"
+#include "gcs_signing.hpp"
 #include "links.hpp"
 #include "surface_fault_stage.hpp"
 #include "sim_bridge.hpp"
@@ -34,7 +35,7 @@ private:
 	int open();
 	Flow serviceTimers(double now_s);
 	int pollTimeoutMs(double now_s) const;
-	void serviceGcs();
+	void serviceGcs();  // bounded work (kGcsMessagesPerPoll ...); sets _gcs_pending
 	Flow serviceSim(short revents);
 	Flow fail(const char *format, ...) __attribute__((format(printf, 2, 3)));
 
@@ -48,7 +49,11 @@ private:
 	GcsServer _gcs;
 	MavlinkFramer _sim_framer;
 	MavlinkFramer _gcs_framer;
+	GcsSigning _signing;
 	RxChunk _rx;
+	RxChunk _gcs_rx;         // the GCS datagram being worked through, from _gcs_rx_pos
+	size_t _gcs_rx_pos{0};
+	bool _gcs_pending{false};  // GCS work left over: poll without waiting
 	TxBuffer _sim_tx;
 
 	double _connect_deadline_s{0.0};

@@ -13,6 +13,9 @@ struct SitlOptions {
 	uint16_t gcs_local_port{14580};    // PX4 SITL instance 0 binds this ...
 	uint16_t gcs_remote_port{14540};   // ... and sends to the API/offboard port
 	const char *gcs_remote_host{"127.0.0.1"};
+	// The GCS socket's own address: loopback unless a ground station on another host needs it.
+	const char *gcs_host{"127.0.0.1"};
+	const char *gcs_signing_key{nullptr};  // file with the MAVLink 2 signing key (64 hex digits)
 	const char *controller{nullptr};   // a name controllerFromName() knows
 	static constexpr int kMaxParams = 256;
 	const char *param_args[kMaxParams]{};  // "NAME=VALUE", checked against the table later
