@@ -122,6 +122,7 @@ def test_failure_injection_denied_until_enabled(mavsdk_system):
     # (the autopilot's own DENIED is tested in test_sitl_gcs_hardening over raw MAVLink).
     assert refused.value.result == FailureResult.DISABLED
     Param(mavsdk_system).set_param_int("SYS_FAILURE_EN", 1)
+    failure = Failure(mavsdk_system)  # MAVSDK's plugin reads SYS_FAILURE_EN when it is made
     for instance in (1, 2, 3, 0):
         for kind in (FailureType.WRONG, FailureType.STUCK, FailureType.OFF, FailureType.OK):
             assert failure.inject(FailureUnit.SYSTEM_SERVO, kind, instance) == FailureResult.SUCCESS

@@ -11,7 +11,7 @@ import struct
 import sys
 from dataclasses import dataclass
 
-from mavsdk import ComponentType, Configuration, LogLevel, Mavsdk, log_subscribe
+from mavsdk import ComponentType, Configuration, LogLevel, Mavsdk, System, log_subscribe
 from mavsdk.plugins.failure import Failure, FailureError, FailureType, FailureUnit
 from mavsdk.plugins.param import Param, ParamError
 
@@ -76,6 +76,7 @@ class Gcs:
         self._mavsdk = Mavsdk(Configuration.create_with_component_type(ComponentType.GROUND_STATION))
         self._param: Param | None = None
         self._failure: Failure | None = None
+        self._system: System | None = None
         self._int_params: set[str] = set()
         self._float_params: set[str] = set()
         self._values: dict[str, float] = {}   # what the autopilot holds, as it reported or acknowledged
@@ -91,6 +92,7 @@ class Gcs:
             raise GcsError(f"no autopilot heartbeat on {self._config.listen_url} within "
                            f"{self._config.connect_timeout_s:g} s{_MAVSDK_LOG.last()}")
         _MAVSDK_LOG.held = None
+        self._system = system
         self._param = Param(system)
         self._failure = Failure(system)
         try:
@@ -114,6 +116,8 @@ class Gcs:
                 wire = float(int(value))
                 if self._values.get(name) != wire:
                     self._param.set_param_int(name, int(value))
+                    if name == "SYS_FAILURE_EN":
+                        self._renew_failure_plugin()
             elif name in self._float_params:
                 wire = _FLOAT32.unpack(_FLOAT32.pack(value))[0]
                 if self._values.get(name) != wire:
@@ -123,6 +127,14 @@ class Gcs:
         except ParamError as err:
             raise GcsError(f"setting {name} = {value:g} failed: {err}") from None
         self._values[name] = wire
+
+    def _renew_failure_plugin(self) -> None:
+        # MAVSDK's failure plugin reads SYS_FAILURE_EN of a PX4 autopilot once, when it is made,
+        # and refuses (DISABLED) on that value: a new one reads the value now in force.
+        assert self._system is not None
+        if self._failure is not None:
+            self._failure.destroy()
+        self._failure = Failure(self._system)
 
     def get_param(self, name: str) -> float:
         assert self._param is not None

@@ -200,6 +200,7 @@ TEST(ControlStackProperty, ArbitraryInputsGiveBoundedOutputsAndControlReturns)
 			const float dt = g.pick(3) == 0 ? g.value(0.05f) : kSaneDt;
 			stack.update(m, g.pick(4) == 0 ? sp : bad, dt, out);
 			expectBounded(stack, out, "garbage", episode, k);
+			if (::testing::Test::HasFatalFailure()) { return; }
 		}
 
 		stack.setParams(defaults);
@@ -208,8 +209,9 @@ TEST(ControlStackProperty, ArbitraryInputsGiveBoundedOutputsAndControlReturns)
 	}
 }
 
-// The case that disabled control for good: one reference of 3.4e38 rad in bank. The shaped
-// reference stays finite and in range, and the law flies again once the references are good.
+// One reference of 3.4e38 rad in bank (unclamped, the shaper's x1d overflows to inf, then NaN,
+// for good): the shaped reference stays finite and in range, and the law flies again once the
+// references are good.
 TEST(ControlStackProperty, OneHugeBankReferenceDoesNotDisableControl)
 {
 	for (const float mu : {3.4e38f, 1e30f, 1e20f, -2e37f, std::numeric_limits<float>::infinity()}) {
