@@ -118,9 +118,9 @@ def test_failure_injection_denied_until_enabled(mavsdk_system):
     failure = Failure(mavsdk_system)
     with pytest.raises(FailureError) as refused:
         failure.inject(FailureUnit.SYSTEM_SERVO, FailureType.WRONG, 1)
-    # The autopilot announces PX4, so MAVSDK reads SYS_FAILURE_EN itself first, as against PX4
-    # (the autopilot's own DENIED is tested in test_sitl_gcs_hardening over raw MAVLink).
-    assert refused.value.result == FailureResult.DISABLED
+    # The autopilot announces PX4, so MAVSDK's plugin reads SYS_FAILURE_EN itself and refuses
+    # (DISABLED) once it has the value; before that it sends, and the autopilot answers DENIED.
+    assert refused.value.result in (FailureResult.DISABLED, FailureResult.DENIED)
     Param(mavsdk_system).set_param_int("SYS_FAILURE_EN", 1)
     failure = Failure(mavsdk_system)  # MAVSDK's plugin reads SYS_FAILURE_EN when it is made
     for instance in (1, 2, 3, 0):

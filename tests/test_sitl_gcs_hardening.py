@@ -17,7 +17,7 @@ from typing import Any
 
 import pytest
 
-from ftc_hil import mavlink_dialect
+from ftc_hil.link import mavlink_dialect
 from test_sitl_lockstep import Session
 from test_sitl_support import SitlPorts, pick_ports, sitl_binary, start_sitl, stop
 
@@ -33,7 +33,7 @@ SIGNING_EPOCH_UNIX_S = 1420070400
 # A separate process, so that the flood does not share the test's interpreter lock.
 FLOOD_SOURCE = """
 import socket, sys
-from ftc_hil import mavlink_dialect
+from ftc_hil.link import mavlink_dialect
 d = mavlink_dialect.load()
 mav = d.MAVLink(None, srcSystem=255, srcComponent=190)
 frame = d.MAVLink_param_request_list_message(1, 1).pack(mav)
