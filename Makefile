@@ -48,7 +48,7 @@ test-cpp: cpp
 test-py: cpp
 	$(PY) -m pytest -q tests
 
-test: test-cpp test-py
+test: test-cpp test-py fuzz-ci
 
 # Coverage-guided fuzzing (px4_module/fuzz/README.md): libFuzzer with ASan + UBSan, built by
 # clang in its own build dir. fuzz-ci: a fixed budget (runs, seed) per target, part of

@@ -2,6 +2,8 @@
 //
 // The input is a sequence of chunks, each as one read of a link would deliver it:
 //   tag (bit 0: 0 simulator TCP link, 1 GCS UDP link), length (one byte), that many bytes.
+// Bit 7 of the first tag runs the GCS link signed (a fixed key): then no PARAM_SET,
+// COMMAND_LONG or COMMAND_INT may reach the handlers (mutation cannot forge a signature).
 // Each chunk goes through the link's own MavlinkFramer into SimBridge::onMessage or
 // GcsServer::onMessage, wired as SitlLoop wires them (one ControlStack, one fault stage,
 // one parameter table shared by both links). A ProtocolError ends the input, as it ends
@@ -22,6 +24,7 @@
 
 #include "control_stack.hpp"
 #include "gcs_server.hpp"
+#include "gcs_signing.hpp"
 #include "links.hpp"
 #include "sim_bridge.hpp"
 #include "sitl_mavlink.hpp"
@@ -37,6 +40,12 @@ using namespace ftppc_sitl;
 
 constexpr size_t kChunkHeader = 2;
 constexpr uint8_t kGcsLinkBit = 1;
+// Set in the first tag: the GCS link runs signed (--gcs-signing-key) with kKey.
+constexpr uint8_t kSigningBit = 0x80;
+constexpr uint8_t kKey[kSigningKeyBytes] = {0x46, 0x55, 0x5a, 0x5a, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12,
+					     13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28};
+// SitlLoop's kParamValuesPerPoll: PARAM_VALUEs of a requested list streamed per loop iteration.
+constexpr size_t kParamValuesPerChunk = 8;
 
 [[noreturn]] void violation(const char *what, double value)
 {
@@ -95,9 +104,21 @@ struct Autopilot {
 	GcsServer gcs{gcs_link, table, params, stack, faults};
 	MavlinkFramer sim_framer;
 	MavlinkFramer gcs_framer;
+	GcsSigning signing;
+	bool signed_link{false};
 	TxBuffer sim_tx;
 
 	Autopilot() { stack.setParams(params); }
+	// The outgoing signing state is the packing translation unit's (a global channel): it may
+	// not point into this input's Autopilot once the next input runs.
+	~Autopilot() { gcs.signOutgoing(nullptr, nullptr); }
+
+	void enableSigning()
+	{
+		signing.enable(kKey, gcs_framer);
+		gcs.signOutgoing(signing.signing(), signing.streams());
+		signed_link = true;
+	}
 
 	// false: the process would exit here (lockstep protocol error).
 	bool simChunk(const uint8_t *bytes, size_t n)
@@ -112,12 +133,25 @@ struct Autopilot {
 		return true;
 	}
 
+	// One datagram, then one loop iteration's share of a requested parameter list.
 	void gcsChunk(const uint8_t *bytes, size_t n)
 	{
 		for (size_t i = 0; i < n; ++i) {
 			if (gcs_framer.feed(bytes[i])) {
+				checkSigned(gcs_framer.message());
 				gcs.onMessage(gcs_framer.message());
 			}
+		}
+		(void)gcs.streamParams(kParamValuesPerChunk);
+	}
+
+	// A signed link takes a write only with a valid signature, which no mutation forges.
+	void checkSigned(const mavlink_message_t &msg) const
+	{
+		const bool write = msg.msgid == MAVLINK_MSG_ID_PARAM_SET || msg.msgid == MAVLINK_MSG_ID_COMMAND_LONG ||
+				   msg.msgid == MAVLINK_MSG_ID_COMMAND_INT;
+		if (signed_link && write) {
+			violation("signed GCS link took an unsigned write", static_cast<double>(msg.msgid));
 		}
 	}
 };
@@ -183,6 +217,9 @@ extern "C" size_t LLVMFuzzerCustomMutator(uint8_t *data, size_t size, size_t max
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
 	Autopilot ap;  // a fresh process per input
+	if (size > 0 && (data[0] & kSigningBit) != 0) {
+		ap.enableSigning();
+	}
 
 	size_t pos = 0;
 	while (pos + kChunkHeader <= size) {
