@@ -68,9 +68,10 @@ target_compile_options(ftppc_core_tests PRIVATE -Wall -Wextra -Wshadow -Werror)
 gtest_discover_tests(ftppc_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
 # The core's unit tests against the flight build; closed_loop_test.cpp flies the baselines
-# and the fault stage, which a flight build does not have.
+# and the fault stage, and robustness_test.cpp switches through every controller, which a
+# flight build does not have.
 set(FTPPC_FLIGHT_TESTS ${FTPPC_CORE_TESTS})
-list(REMOVE_ITEM FTPPC_FLIGHT_TESTS ${FTPPC_CORE_DIR}/closed_loop_test.cpp)
+list(REMOVE_ITEM FTPPC_FLIGHT_TESTS ${FTPPC_CORE_DIR}/closed_loop_test.cpp ${FTPPC_CORE_DIR}/robustness_test.cpp)
 add_executable(ftppc_core_flight_tests ${FTPPC_FLIGHT_TESTS})
 target_include_directories(ftppc_core_flight_tests PRIVATE ${FTPPC_TEST_SUPPORT_DIR})  # reduced_plant.hpp
 target_link_libraries(ftppc_core_flight_tests PRIVATE ftppc_core_flight GTest::gtest GTest::gtest_main)

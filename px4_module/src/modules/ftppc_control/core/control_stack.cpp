@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "control_stack.hpp"
+#include "param_table.hpp"
 
 namespace ftppc {
 namespace {

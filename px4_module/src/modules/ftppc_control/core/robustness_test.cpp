@@ -13,6 +13,7 @@
 #include <random>
 
 #include "control_stack.hpp"
+#include "param_table.hpp"
 
 using namespace ftppc;
 
