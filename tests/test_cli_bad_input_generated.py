@@ -159,6 +159,7 @@ OPTION_CASES: dict[str, list[tuple[str, str]]] = {
     "--build": [("{tmp}/no-build", "--build"), ("{file}", "--build")],
     "--workers": [("0", "--workers"), ("x", "--workers"), ("-1", "--workers"), (HUGE_INT + "x", "--workers")],
     "--scheduler": [("127.0.0.1:8786", "--scheduler"), ("nan", "--scheduler")],
+    "--px4-build": [("{tmp}/no-build", "--px4-build"), ("{file}", "--px4-build")],
     "--serial": [("{tmp}/no-device", "--serial"), ("{file}", "--serial"), ("nan", "--serial")],
     "--gcs-url": [("bogus://x", "--gcs-url"), ("udpin://127.0.0.1:70000", "--gcs-url"), ("nan", "--gcs-url"),
                   ("udpin://:14540", "--gcs-url"), ("udpin://h:" + "9" * 400, "--gcs-url"),
@@ -221,6 +222,8 @@ def _argv(command: str, scenario: Path, tmp_path: Path, build: Path, option: str
         argv += ["--build", str(build)]
     if option == "--serial":
         argv += ["--no-spawn"]
+    if option == "--px4-build":
+        argv += ["--autopilot", "px4"]
     return argv + ["--no-progress"]
 
 

@@ -94,6 +94,20 @@ def check_options(args: argparse.Namespace) -> None:
         check_gcs_url(args.gcs_url)
     if args.serial is not None:
         _serial(args.serial, not args.no_spawn)
+    if getattr(args, "autopilot", "ftppc_sitl") == "px4":
+        _px4_build(args.px4_build)
+
+
+def _px4_build(build: Path | None) -> None:
+    from ftc_hil.autopilot.px4 import BUILD_ENV, Px4Error, px4_binary
+
+    if build is None:
+        raise OptionError("--px4-build", "(missing)", f"--autopilot px4 needs a PX4 SITL build dir "
+                                                      f"(--px4-build DIR or {BUILD_ENV})")
+    try:
+        px4_binary(build)
+    except Px4Error as err:
+        raise OptionError("--px4-build", build, str(err)) from None
 
 
 def controller_names(text: str) -> list[str]:

@@ -31,7 +31,6 @@ from ftc_hil.run.lockstep import Flight, RunNotPossible, Silence, StepFrames, fl
 from ftc_hil.scenario import reference
 from ftc_hil.scenario.spec import (
     FAULT_PARAM_PREFIX,
-    FAULT_TYPE_MAVLINK,
     SURFACES,
     Fault,
     Scenario,
@@ -165,7 +164,8 @@ class Pilot:
                 got = self.gcs.view.params.get(name)
                 if got is None or not math.isclose(got[0], value, rel_tol=1e-6, abs_tol=1e-6):
                     raise GcsError(f"PX4 did not confirm {name} = {value:g} before the fault at {fault.time_s:g} s")
-        self.gcs.command(px4.MAV_CMD_INJECT_FAILURE, FAILURE_UNIT_SYSTEM_SERVO, FAULT_TYPE_MAVLINK[fault.type],
+        failure_type = getattr(self.gcs.dialect, f"FAILURE_TYPE_{fault.type.upper()}")  # MAVLink's own code
+        self.gcs.command(px4.MAV_CMD_INJECT_FAILURE, FAILURE_UNIT_SYSTEM_SERVO, failure_type,
                          SERVO_INSTANCE[fault.surface])
         self.injections.append(Injection(fault, fault.time_s))
 
