@@ -1,12 +1,14 @@
 """Scenario loader: every shipped scenario loads; each kind of bad input is one line naming file and key."""
 from __future__ import annotations
 
+import dataclasses
 import math
 from pathlib import Path
 
 import pytest
 
 from ftc_hil import paths
+from ftc_hil.scenario import spec
 from ftc_hil.scenario.spec import ScenarioError, load, performance_params, reference_commands
 
 PAPER = paths.SCENARIO_DIR / "paper.toml"
@@ -111,3 +113,22 @@ def test_reference_commands_step_and_ramp(tmp_path: Path) -> None:
     assert at(7.0)[0] == pytest.approx(math.radians(-10.0))      # a step
     assert at(7.0)[1] == pytest.approx(0.1 + math.radians(1.0))
     assert len(cmd) == sc.n_steps
+
+
+# The field type each schema kind checks a value into (spec.FieldValue), as the dataclasses spell it.
+_KIND_TYPE = {"Number": ("float", "float | None"), "RunTime": ("float",), "Integer": ("int",), "Text": ("str",),
+              "Flag": ("bool",), "Triple": ("tuple[float, float, float]",), "NameList": ("tuple[str, ...]",)}
+_SECTION_CLASS = {"scenario": spec.RunSection, "initial": spec.InitialSection, "environment": spec.EnvironmentSection,
+                  "sensors": spec.SensorsSection, "performance": spec.PerformanceSection,
+                  "reference": spec.ReferencePoint, "fault": spec.Fault, "criteria": spec.CriteriaSection}
+
+
+def test_every_schema_key_is_a_field_of_its_kind() -> None:
+    """The loader builds each section's dataclass from its checked keys by name: every key is a
+    field whose type is what its kind checks to, and every field has a key."""
+    assert sorted(_SECTION_CLASS) == sorted(s.name for s in spec.SCHEMA)
+    for section in spec.SCHEMA:
+        types = {f.name: f.type for f in dataclasses.fields(_SECTION_CLASS[section.name])}
+        assert sorted(types) == sorted(k.name for k in section.keys), section.name
+        for key in section.keys:
+            assert types[key.name] in _KIND_TYPE[type(key.kind).__name__], (section.name, key.name)

@@ -12,9 +12,10 @@ import re
 import reprlib
 import stat
 import tomllib
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TypeVar
 
 from ftc_hil.plant.airframe import STANDARD_GRAVITY_MPS2
 
@@ -291,7 +292,7 @@ _SHOW.maxlevel = 2
 _PATH_SAFE = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.-]*")
 
 
-def show(value: Any) -> str:
+def show(value: object) -> str:
     """A value in an error line: short, whatever its size or depth."""
     if isinstance(value, int) and not isinstance(value, bool) and abs(value) >= 10**15:
         return f"an integer of {len(str(abs(value)))} digits"
@@ -305,8 +306,17 @@ def clip(text: str, limit: int = 60) -> str:
     return text if len(text) <= limit else text[:limit - 3] + "..."
 
 
-class _Ctx:
-    """Where we are in the file, so errors name the key; last_step bounds every RunTime."""
+# What TOML gives before it is checked: any value, tables keyed by name.
+Table = dict[str, object]
+# A value once checked against its Kind (Number, RunTime -> float; Integer -> int; Text -> str;
+# Flag -> bool; Triple -> three floats; NameList -> names).
+FieldValue = float | int | str | bool | tuple[float, float, float] | tuple[str, ...]
+_Built = TypeVar("_Built")
+
+
+class _Source:
+    """The scenario file being read: its name for error lines; once [scenario] is read, the
+    controller rate and last step that bound every RunTime."""
 
     def __init__(self, file: str) -> None:
         self.file = file
@@ -317,211 +327,217 @@ class _Ctx:
         return ScenarioError(self.file, key, message)
 
 
-def _number(ctx: _Ctx, key: str, value: Any, kind: Number | None = None) -> float:
+def _number(src: _Source, key: str, value: object, kind: Number | None = None) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ctx.fail(key, f"expected a number, got {type(value).__name__} {show(value)}")
+        raise src.fail(key, f"expected a number, got {type(value).__name__} {show(value)}")
     try:
         v = float(value)
     except OverflowError:
-        raise ctx.fail(key, f"{show(value)} is too large for a number") from None
+        raise src.fail(key, f"{show(value)} is too large for a number") from None
     if not math.isfinite(v):
-        raise ctx.fail(key, f"expected a finite number, got {value!r}")
+        raise src.fail(key, f"expected a finite number, got {value!r}")
     if kind is not None:
         if v <= kind.lo if kind.lo_open else v < kind.lo:
-            raise ctx.fail(key, f"{show(value)} is below the allowed range "
+            raise src.fail(key, f"{show(value)} is below the allowed range "
                                 f"({'>' if kind.lo_open else '>='} {kind.lo:g})")
         if v > kind.hi:
-            raise ctx.fail(key, f"{show(value)} is above the allowed range (<= {kind.hi:g})")
+            raise src.fail(key, f"{show(value)} is above the allowed range (<= {kind.hi:g})")
     return v
 
 
-def _run_time(ctx: _Ctx, key: str, value: Any) -> float:
-    v = _number(ctx, key, value)
-    if not (0.0 <= v and step_at(v, ctx.rate_hz) <= ctx.last_step):
-        raise ctx.fail(key, f"{show(value)} is outside the run (0 <= t <= {ctx.last_step / ctx.rate_hz:g} s, "
+def _run_time(src: _Source, key: str, value: object) -> float:
+    v = _number(src, key, value)
+    if not (0.0 <= v and step_at(v, src.rate_hz) <= src.last_step):
+        raise src.fail(key, f"{show(value)} is outside the run (0 <= t <= {src.last_step / src.rate_hz:g} s, "
                             "the last controller step)")
     return v
 
 
-def _integer(ctx: _Ctx, key: str, value: Any, kind: Integer) -> int:
+def _integer(src: _Source, key: str, value: object, kind: Integer) -> int:
     if isinstance(value, bool) or not isinstance(value, int):
-        raise ctx.fail(key, f"expected an integer, got {type(value).__name__} {show(value)}")
+        raise src.fail(key, f"expected an integer, got {type(value).__name__} {show(value)}")
     if not kind.lo <= value <= kind.hi:
-        raise ctx.fail(key, f"{show(value)} is outside {kind.lo}..{kind.hi}")
+        raise src.fail(key, f"{show(value)} is outside {kind.lo}..{kind.hi}")
     return value
 
 
-def _string(ctx: _Ctx, key: str, value: Any, kind: Text) -> str:
+def _string(src: _Source, key: str, value: object, kind: Text) -> str:
     if not isinstance(value, str):
-        raise ctx.fail(key, f"expected a string, got {type(value).__name__} {show(value)}")
+        raise src.fail(key, f"expected a string, got {type(value).__name__} {show(value)}")
     if kind.choices:
         if value not in kind.choices:
-            raise ctx.fail(key, f"{show(value)} is not one of {', '.join(kind.choices)}")
+            raise src.fail(key, f"{show(value)} is not one of {', '.join(kind.choices)}")
         return value
     if not 1 <= len(value) <= kind.max_len:
-        raise ctx.fail(key, f"expected 1 to {kind.max_len} characters, got {len(value)}")
+        raise src.fail(key, f"expected 1 to {kind.max_len} characters, got {len(value)}")
     if not value.isprintable():
-        raise ctx.fail(key, f"{show(value)} holds a control character (one printable line expected)")
+        raise src.fail(key, f"{show(value)} holds a control character (one printable line expected)")
     if kind.path_safe and (not _PATH_SAFE.fullmatch(value) or value in (".", "..")):
-        raise ctx.fail(key, f"{show(value)} is not a safe file name (letters, digits, _ . -; "
+        raise src.fail(key, f"{show(value)} is not a safe file name (letters, digits, _ . -; "
                             "not starting with . or -): it names output directories")
     return value
 
 
-def _flag(ctx: _Ctx, key: str, value: Any) -> bool:
+def _flag(src: _Source, key: str, value: object) -> bool:
     if not isinstance(value, bool):
-        raise ctx.fail(key, f"expected true or false, got {type(value).__name__} {show(value)}")
+        raise src.fail(key, f"expected true or false, got {type(value).__name__} {show(value)}")
     return value
 
 
-def _triple(ctx: _Ctx, key: str, value: Any, kind: Triple) -> tuple[float, float, float]:
+def _triple(src: _Source, key: str, value: object, kind: Triple) -> tuple[float, float, float]:
     if not isinstance(value, list) or len(value) != 3:
-        raise ctx.fail(key, f"expected a list of 3 numbers, got {show(value)}")
-    a, b, c = (_number(ctx, f"{key}[{i}]", v, kind.item) for i, v in enumerate(value))
+        raise src.fail(key, f"expected a list of 3 numbers, got {show(value)}")
+    a, b, c = (_number(src, f"{key}[{i}]", v, kind.item) for i, v in enumerate(value))
     return (a, b, c)
 
 
-def _names(ctx: _Ctx, key: str, value: Any, kind: NameList) -> tuple[str, ...]:
+def _names(src: _Source, key: str, value: object, kind: NameList) -> tuple[str, ...]:
     if not isinstance(value, list):
-        raise ctx.fail(key, f"expected a list of names, got {show(value)}")
-    names = tuple(_string(ctx, f"{key}[{i}]", a, Text(kind.choices)) for i, a in enumerate(value))
+        raise src.fail(key, f"expected a list of names, got {show(value)}")
+    names = tuple(_string(src, f"{key}[{i}]", a, Text(kind.choices)) for i, a in enumerate(value))
     if len(set(names)) != len(names):
-        raise ctx.fail(key, f"{show(value)} names an entry twice")
+        raise src.fail(key, f"{show(value)} names an entry twice")
     return names
 
 
-def check_value(ctx: _Ctx, key: str, kind: Kind, value: Any) -> Any:
+def check_value(src: _Source, key: str, kind: Kind, value: object) -> FieldValue:
     """One value against its kind in the schema; raises ScenarioError naming key."""
     if isinstance(kind, Number):
-        return _number(ctx, key, value, kind)
+        return _number(src, key, value, kind)
     if isinstance(kind, RunTime):
-        return _run_time(ctx, key, value)
+        return _run_time(src, key, value)
     if isinstance(kind, Integer):
-        return _integer(ctx, key, value, kind)
+        return _integer(src, key, value, kind)
     if isinstance(kind, Text):
-        return _string(ctx, key, value, kind)
+        return _string(src, key, value, kind)
     if isinstance(kind, Flag):
-        return _flag(ctx, key, value)
+        return _flag(src, key, value)
     if isinstance(kind, Triple):
-        return _triple(ctx, key, value, kind)
-    return _names(ctx, key, value, kind)
+        return _triple(src, key, value, kind)
+    return _names(src, key, value, kind)
 
 
-def _table(ctx: _Ctx, key: str, value: Any) -> dict[str, Any]:
+def _table(src: _Source, key: str, value: object) -> Table:
     if not isinstance(value, dict):
-        raise ctx.fail(key, f"expected a table, got {type(value).__name__} {show(value)}")
+        raise src.fail(key, f"expected a table, got {type(value).__name__} {show(value)}")
     return value
 
 
-def _fields(ctx: _Ctx, prefix: str, table: dict[str, Any], section: Section) -> dict[str, Any]:
+def _fields(src: _Source, prefix: str, table: Table, section: Section) -> dict[str, FieldValue]:
     keys = {k.name: k for k in section.keys}
     for k in table:
         if k not in keys:
-            raise ctx.fail(f"{prefix}.{clip(k)}",
+            raise src.fail(f"{prefix}.{clip(k)}",
                            f"unknown key (known: {', '.join(keys)})")
     for key in section.keys:
         if key.required and key.name not in table:
-            raise ctx.fail(f"{prefix}.{key.name}", "missing required key")
-    return {k: check_value(ctx, f"{prefix}.{k}", keys[k].kind, v) for k, v in table.items()}
+            raise src.fail(f"{prefix}.{key.name}", "missing required key")
+    return {k: check_value(src, f"{prefix}.{k}", keys[k].kind, v) for k, v in table.items()}
 
 
-def _entries(ctx: _Ctx, section: Section, value: Any) -> list[tuple[str, dict[str, Any]]]:
+def _entries(src: _Source, section: Section, value: object) -> list[tuple[str, dict[str, FieldValue]]]:
     """[[name]] tables: (key prefix, checked fields) per entry."""
     if not isinstance(value, list):
-        raise ctx.fail(section.name, f"expected an array of tables [[{section.name}]], got {show(value)}")
+        raise src.fail(section.name, f"expected an array of tables [[{section.name}]], got {show(value)}")
     out = []
     for i, item in enumerate(value):
         p = f"{section.name}[{i}]"
-        out.append((p, _fields(ctx, p, _table(ctx, p, item), section)))
+        out.append((p, _fields(src, p, _table(src, p, item), section)))
     return out
 
 
 # ---------------------------------------------------------------- sections
 
-def _run_section(ctx: _Ctx, t: dict[str, Any]) -> RunSection:
+def _build(section: Callable[..., _Built], fields: dict[str, FieldValue]) -> _Built:
+    """A section's dataclass from its checked fields: SECTIONS gives each key the Kind of its
+    field's type, and keys left out keep the dataclass's defaults."""
+    return section(**fields)
+
+
+def _run_section(src: _Source, t: Table) -> RunSection:
     p = "scenario"
-    r = RunSection(**_fields(ctx, p, t, SECTIONS[p]))
+    r = _build(RunSection, _fields(src, p, t, SECTIONS[p]))
     ratio = r.plant_rate_hz / r.controller_rate_hz
     if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
-        raise ctx.fail(f"{p}.plant_rate_hz",
+        raise src.fail(f"{p}.plant_rate_hz",
                        f"{r.plant_rate_hz:g} is not a whole multiple of controller_rate_hz {r.controller_rate_hz:g}")
     steps = round(r.duration_s * r.controller_rate_hz)
     if steps < 1:
-        raise ctx.fail(f"{p}.duration_s", f"{r.duration_s:g} s is shorter than one controller step "
+        raise src.fail(f"{p}.duration_s", f"{r.duration_s:g} s is shorter than one controller step "
                                           f"({1.0 / r.controller_rate_hz:g} s at {r.controller_rate_hz:g} Hz)")
-    ctx.rate_hz, ctx.last_step = r.controller_rate_hz, steps - 1
+    src.rate_hz, src.last_step = r.controller_rate_hz, steps - 1
     return r
 
 
-def _initial_section(ctx: _Ctx, t: dict[str, Any]) -> InitialSection:
-    return InitialSection(**_fields(ctx, "initial", t, SECTIONS["initial"]))
+def _initial_section(src: _Source, t: Table) -> InitialSection:
+    return _build(InitialSection, _fields(src, "initial", t, SECTIONS["initial"]))
 
 
-def _environment_section(ctx: _Ctx, t: dict[str, Any]) -> EnvironmentSection:
-    return EnvironmentSection(**_fields(ctx, "environment", t, SECTIONS["environment"]))
+def _environment_section(src: _Source, t: Table) -> EnvironmentSection:
+    return _build(EnvironmentSection, _fields(src, "environment", t, SECTIONS["environment"]))
 
 
-def _sensors_section(ctx: _Ctx, t: dict[str, Any]) -> SensorsSection:
-    return SensorsSection(**_fields(ctx, "sensors", t, SECTIONS["sensors"]))
+def _sensors_section(src: _Source, t: Table) -> SensorsSection:
+    return _build(SensorsSection, _fields(src, "sensors", t, SECTIONS["sensors"]))
 
 
-def _performance_section(ctx: _Ctx, t: dict[str, Any]) -> PerformanceSection:
+def _performance_section(src: _Source, t: Table) -> PerformanceSection:
     p = "performance"
-    perf = PerformanceSection(**_fields(ctx, p, t, SECTIONS[p]))
+    perf = _build(PerformanceSection, _fields(src, p, t, SECTIONS[p]))
     for i, axis in enumerate(AXES):
         if perf.epsinf_deg[i] > perf.eps0_deg[i]:
-            raise ctx.fail(f"{p}.epsinf_deg[{i}]",
+            raise src.fail(f"{p}.epsinf_deg[{i}]",
                            f"{perf.epsinf_deg[i]:g} exceeds eps0_deg[{i}] {perf.eps0_deg[i]:g} ({axis})")
     return perf
 
 
-def _reference_points(ctx: _Ctx, value: Any) -> tuple[ReferencePoint, ...]:
+def _reference_points(src: _Source, value: object) -> tuple[ReferencePoint, ...]:
     points: list[ReferencePoint] = []
-    for p, fields in _entries(ctx, SECTIONS["reference"], value):
-        pt = ReferencePoint(**fields)
+    for p, fields in _entries(src, SECTIONS["reference"], value):
+        pt = _build(ReferencePoint, fields)
         if points and pt.time_s < points[-1].time_s + points[-1].ramp_s:
-            raise ctx.fail(f"{p}.time_s", f"{pt.time_s:g} starts before the previous point's ramp ends")
+            raise src.fail(f"{p}.time_s", f"{pt.time_s:g} starts before the previous point's ramp ends")
         points.append(pt)
     return tuple(points)
 
 
-def _faults(ctx: _Ctx, value: Any) -> tuple[Fault, ...]:
+def _faults(src: _Source, value: object) -> tuple[Fault, ...]:
     faults = []
-    for p, fields in _entries(ctx, SECTIONS["fault"], value):
+    for p, fields in _entries(src, SECTIONS["fault"], value):
         if fields["type"] != "wrong":
             for k in ("effectiveness", "bias_deg"):
                 if k in fields:
-                    raise ctx.fail(f"{p}.{k}", f"only a 'wrong' fault has a size (type is {fields['type']!r})")
-        faults.append(Fault(**fields))
+                    raise src.fail(f"{p}.{k}", f"only a 'wrong' fault has a size (type is {fields['type']!r})")
+        faults.append(_build(Fault, fields))
     times = [f.time_s for f in faults]
     if times != sorted(times):
-        raise ctx.fail("fault", "faults must be listed in time order")
+        raise src.fail("fault", "faults must be listed in time order")
     return tuple(faults)
 
 
-def _params(ctx: _Ctx, value: Any) -> tuple[tuple[str, float], ...]:
-    t = _table(ctx, PARAMS, value)
+def _params(src: _Source, value: object) -> tuple[tuple[str, float], ...]:
+    t = _table(src, PARAMS, value)
     out = []
     for name, v in t.items():
         key = f"{PARAMS}.{clip(name)}"
         if not (1 <= len(name) <= 16 and name.replace("_", "").isalnum() and name.isascii()
                 and name.upper() == name):
-            raise ctx.fail(key, "parameter names are upper case, at most 16 characters (PX4 rule)")
+            raise src.fail(key, "parameter names are upper case, at most 16 characters (PX4 rule)")
         if any(name.startswith(pre) for pre in FAULT_PARAM_PREFIX.values()) or name == "SYS_FAILURE_EN":
-            raise ctx.fail(key, "fault sizes and SYS_FAILURE_EN come from [[fault]] entries, not [params]")
+            raise src.fail(key, "fault sizes and SYS_FAILURE_EN come from [[fault]] entries, not [params]")
         if any(name.startswith(pre + "_") for pre in PERFORMANCE_PARAMS.values()):
-            raise ctx.fail(key, "prescribed-performance parameters come from [performance], not [params]")
+            raise src.fail(key, "prescribed-performance parameters come from [performance], not [params]")
         if name == "FTC_CTRL":
-            raise ctx.fail(key, "the controller is chosen by scenario.controller or --controller, not [params]")
-        out.append((name, _number(ctx, key, v)))
+            raise src.fail(key, "the controller is chosen by scenario.controller or --controller, not [params]")
+        out.append((name, _number(src, key, v)))
     return tuple(out)
 
 
-def _criteria_section(ctx: _Ctx, t: dict[str, Any]) -> CriteriaSection:
+def _criteria_section(src: _Source, t: Table) -> CriteriaSection:
     p = "criteria"
-    c = CriteriaSection(**_fields(ctx, p, t, SECTIONS[p]))
+    c = _build(CriteriaSection, _fields(src, p, t, SECTIONS[p]))
     if c.min_airspeed_mps >= c.max_airspeed_mps:
-        raise ctx.fail(f"{p}.min_airspeed_mps", f"{c.min_airspeed_mps:g} is not below max_airspeed_mps "
+        raise src.fail(f"{p}.min_airspeed_mps", f"{c.min_airspeed_mps:g} is not below max_airspeed_mps "
                                                 f"{c.max_airspeed_mps:g}")
     return c
 
@@ -531,57 +547,58 @@ def _criteria_section(ctx: _Ctx, t: dict[str, Any]) -> CriteriaSection:
 _INDEXED = re.compile(r"([A-Za-z_][A-Za-z0-9_]*)\[([0-9]{1,9})\]")
 
 
-def _toml(ctx: _Ctx, key: str, text: str) -> dict[str, Any]:
+def _toml(src: _Source, key: str, text: str) -> Table:
     """tomllib.loads, with nesting too deep for its recursive parser as bad input too."""
     try:
         return tomllib.loads(text)
     except tomllib.TOMLDecodeError as err:
-        raise ctx.fail(key, f"TOML syntax error: {err}") from None
+        raise src.fail(key, f"TOML syntax error: {err}") from None
     except RecursionError:
-        raise ctx.fail(key, "arrays or tables nested too deeply") from None
+        raise src.fail(key, "arrays or tables nested too deeply") from None
 
 
-def _parse_override_value(ctx: _Ctx, key: str, text: str) -> Any:
+def _parse_override_value(src: _Source, key: str, text: str) -> object:
     """A TOML value (number, bool, array, quoted string); a bare word is taken as a string."""
     try:
         return tomllib.loads(f"v = {text}")["v"]
     except tomllib.TOMLDecodeError:
         return text
     except RecursionError:
-        raise ctx.fail(f"--set {clip(key)}", "arrays or tables nested too deeply") from None
+        raise src.fail(f"--set {clip(key)}", "arrays or tables nested too deeply") from None
 
 
-def _step_into(ctx: _Ctx, key: str, node: dict[str, Any], part: str) -> Any:
+def _step_into(src: _Source, key: str, node: Table, part: str) -> object:
     """One dotted part of an override's key: a table, or entry N of an array of tables."""
     indexed = _INDEXED.fullmatch(part)
     if indexed is None:
         if "[" in part or "]" in part:
-            raise ctx.fail(f"--set {clip(key)}", f"{clip(part)!r}: an entry is written NAME[N], N = 0, 1, ...")
+            raise src.fail(f"--set {clip(key)}", f"{clip(part)!r}: an entry is written NAME[N], N = 0, 1, ...")
         return node.setdefault(part, {})
     name, index = indexed.group(1), int(indexed.group(2))
     array = node.get(name)
     if not isinstance(array, list) or index >= len(array):
         have = len(array) if isinstance(array, list) else 0
-        raise ctx.fail(f"--set {clip(key)}", f"no entry {clip(part)} in the scenario ({name} has {have})")
+        raise src.fail(f"--set {clip(key)}", f"no entry {clip(part)} in the scenario ({name} has {have})")
     return array[index]
 
 
-def apply_overrides(ctx: _Ctx, raw: dict[str, Any], overrides: tuple[str, ...]) -> None:
+def apply_overrides(src: _Source, raw: Table, overrides: tuple[str, ...]) -> None:
     """--set section.key=value, --set fault[1].time_s=20, --set params.FTC_K1=5 (in place)."""
     for item in overrides:
         key, sep, text = item.partition("=")
         key = key.strip()
         if not sep or not key:
-            raise ctx.fail(f"--set {clip(item)}", "expected KEY=VALUE")
+            raise src.fail(f"--set {clip(item)}", "expected KEY=VALUE")
         if not key.isprintable():
-            raise ctx.fail(f"--set {clip(key)}", "the key holds a control character")
+            raise src.fail(f"--set {clip(key)}", "the key holds a control character")
         parts = key.split(".")
-        node: Any = raw
+        node = raw
         for depth, part in enumerate(parts[:-1]):
-            node = _step_into(ctx, key, node, part)
-            if not isinstance(node, dict):
-                raise ctx.fail(f"--set {clip(key)}", f"{clip('.'.join(parts[:depth + 1]))} is not a table")
-        node[parts[-1]] = _parse_override_value(ctx, key, text.strip())
+            inner = _step_into(src, key, node, part)
+            if not isinstance(inner, dict):
+                raise src.fail(f"--set {clip(key)}", f"{clip('.'.join(parts[:depth + 1]))} is not a table")
+            node = inner
+        node[parts[-1]] = _parse_override_value(src, key, text.strip())
 
 
 # ---------------------------------------------------------------- entry point
@@ -589,47 +606,47 @@ def apply_overrides(ctx: _Ctx, raw: dict[str, Any], overrides: tuple[str, ...]) 
 TOP_LEVEL = tuple(s.name for s in SCHEMA[:5]) + ("reference", "fault", PARAMS, "criteria")
 
 
-def _read(ctx: _Ctx, path: Path) -> str:
+def _read(src: _Source, path: Path) -> str:
     """The file's text; only a regular file of sane size (a FIFO or a device would block or never end)."""
     try:
         info = os.stat(path)
     except FileNotFoundError:
-        raise ctx.fail("(file)", "no such file") from None
+        raise src.fail("(file)", "no such file") from None
     except (OSError, ValueError) as err:
-        raise ctx.fail("(file)", f"cannot read: {err}") from None
+        raise src.fail("(file)", f"cannot read: {err}") from None
     if not stat.S_ISREG(info.st_mode):
-        raise ctx.fail("(file)", "not a regular file")
+        raise src.fail("(file)", "not a regular file")
     if info.st_size > FILE_MAX_BYTES:
-        raise ctx.fail("(file)", f"{info.st_size} bytes: larger than a scenario can be ({FILE_MAX_BYTES} bytes)")
+        raise src.fail("(file)", f"{info.st_size} bytes: larger than a scenario can be ({FILE_MAX_BYTES} bytes)")
     try:
         with open(path, "rb") as f:
             return f.read(FILE_MAX_BYTES + 1).decode("utf-8")
     except (OSError, UnicodeDecodeError) as err:
-        raise ctx.fail("(file)", f"cannot read: {err}") from None
+        raise src.fail("(file)", f"cannot read: {err}") from None
 
 
 def load(path: Path | str, overrides: tuple[str, ...] = ()) -> Scenario:
     path = Path(path)
-    ctx = _Ctx(clip(str(path), 1000))
-    raw = _toml(ctx, "(syntax)", _read(ctx, path))
-    apply_overrides(ctx, raw, overrides)
+    src = _Source(clip(str(path), 1000))
+    raw = _toml(src, "(syntax)", _read(src, path))
+    apply_overrides(src, raw, overrides)
     for k in raw:
         if k not in TOP_LEVEL:
-            raise ctx.fail(clip(k), f"unknown key (known: {', '.join(TOP_LEVEL)})")
+            raise src.fail(clip(k), f"unknown key (known: {', '.join(TOP_LEVEL)})")
     if "scenario" not in raw:
-        raise ctx.fail("scenario", "missing required table [scenario]")
-    run = _run_section(ctx, _table(ctx, "scenario", raw["scenario"]))
+        raise src.fail("scenario", "missing required table [scenario]")
+    run = _run_section(src, _table(src, "scenario", raw["scenario"]))
     scenario = Scenario(
         path=path,
         run=run,
-        initial=_initial_section(ctx, _table(ctx, "initial", raw.get("initial", {}))),
-        environment=_environment_section(ctx, _table(ctx, "environment", raw.get("environment", {}))),
-        performance=_performance_section(ctx, _table(ctx, "performance", raw.get("performance", {}))),
-        reference=_reference_points(ctx, raw.get("reference", [])),
-        faults=_faults(ctx, raw.get("fault", [])),
-        params=_params(ctx, raw.get(PARAMS, {})),
-        criteria=_criteria_section(ctx, _table(ctx, "criteria", raw.get("criteria", {}))),
-        sensors=_sensors_section(ctx, _table(ctx, "sensors", raw.get("sensors", {}))),
+        initial=_initial_section(src, _table(src, "initial", raw.get("initial", {}))),
+        environment=_environment_section(src, _table(src, "environment", raw.get("environment", {}))),
+        performance=_performance_section(src, _table(src, "performance", raw.get("performance", {}))),
+        reference=_reference_points(src, raw.get("reference", [])),
+        faults=_faults(src, raw.get("fault", [])),
+        params=_params(src, raw.get(PARAMS, {})),
+        criteria=_criteria_section(src, _table(src, "criteria", raw.get("criteria", {}))),
+        sensors=_sensors_section(src, _table(src, "sensors", raw.get("sensors", {}))),
     )
     return scenario
 
