@@ -39,7 +39,8 @@ def test_real_yaml_gives_both_tables_and_extra_units(repo_root: Path, tmp_path: 
     assert done.returncode == 0, done.stderr
     text = out.read_text()
     assert "enum class StackParamId" in text and "enum class FaultParamId" in text
-    assert '{"FTC_AF_CLLB", "Rolling moment derivative Cl_beta", ParamType::Float, -0.12f, -10.0f, 10.0f, "1/rad"},' in text
+    cllb = '{"FTC_AF_CLLB", "Rolling moment derivative Cl_beta", ParamType::Float, -0.12f, -10.0f, 10.0f, "1/rad"},'
+    assert cllb in text
     assert '"FTC_CTRL", "Controller: 0 pidftppc' in text and "0.0f, 0.0f, 4.0f" in text  # enum range
     assert "FTC_ENG_VMIN" not in text  # the PX4 shell's own
 

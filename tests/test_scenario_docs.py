@@ -52,7 +52,8 @@ def test_every_key_is_documented_with_its_range_and_default(section: Section) ->
             assert re.search(rf"(?<!\d){re.escape(bound)}(?!\d|\.\d)", kind_cell), (key.name, bound, kind_cell)
         if isinstance(key.kind, (Text, NameList)):
             for choice in key.kind.choices:
-                assert f"`{choice}`" in kind_cell + meaning or f'`"{choice}"`' in kind_cell + meaning, (key.name, choice)
+                cells = kind_cell + meaning
+                assert f"`{choice}`" in cells or f'`"{choice}"`' in cells, (key.name, choice)
         if isinstance(key.kind, Text) and key.kind.path_safe:
             assert str(key.kind.max_len) in kind_cell
         if isinstance(key.kind, RunTime):
