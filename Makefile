@@ -95,11 +95,20 @@ fuzz-seeds: cpp fuzz-build
 run: cpp
 	$(VENV)/bin/ftc-hil compare scenarios/paper.toml --controllers pidftppc,bsc --out $(OUT)/paper
 
-# The figure and table README.md shows, made by `make run` and copied into docs/.
+# The scenario matrix of scenarios/README.md (every shipped scenario, every controller).
+MATRIX_SCENARIOS := paper bank_manoeuvres_faults stuck_rudder turn_faults turbulence
+MATRIX_CONTROLLERS := pidftppc,pidftppc_literal,bsc,bsc_soft,cascade
+
+# The figures and result tables README.md and scenarios/README.md show: `make run` and the
+# matrix, their JSON kept in docs/, each table written from it (tests/test_doc_tables.py checks).
 docs: run
-	mkdir -p docs/paper
+	$(VENV)/bin/ftc-hil matrix $(MATRIX_SCENARIOS:%=scenarios/%.toml) --controllers $(MATRIX_CONTROLLERS) \
+	  --no-figures --no-progress --out $(OUT)/matrix
+	mkdir -p docs/paper docs/results
 	cp $(OUT)/paper/angles.png $(OUT)/paper/errors.png $(OUT)/paper/deflections.png \
-	   $(OUT)/paper/comparison.md docs/paper/
+	   $(OUT)/paper/comparison.md $(OUT)/paper/comparison.json docs/paper/
+	cp $(OUT)/matrix/matrix.json docs/results/
+	$(PY) -m ftc_hil.report.doc_tables
 
 # The trimmed airframe flown open loop for 60 s (the plant on its own).
 open-loop: $(STAMP)

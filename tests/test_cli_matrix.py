@@ -1,9 +1,11 @@
 """`ftc-hil matrix`: every scenario validated before anything runs, one verdict table at the end."""
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 from ftc_hil import paths
+from ftc_hil.report.doc_tables import scenario_matrix_table
 from test_hil_support import build_dir, ftc_hil
 
 PAPER = str(paths.SCENARIO_DIR / "paper.toml")
@@ -18,6 +20,8 @@ def test_matrix_writes_one_row_per_scenario(cpp_build_dir: Path, tmp_path: Path)
     assert table[0] == "| scenario | pidftppc |"
     assert table[2].startswith("| paper | pass (") and table[3].startswith("| turn_faults | ")
     assert (tmp_path / "turn_faults" / "pidftppc" / "log.csv").is_file()
+    # matrix.json is what make docs renders scenarios/README.md's table from: the same table
+    assert scenario_matrix_table(json.loads((tmp_path / "matrix.json").read_text())) == "\n".join(table) + "\n"
 
 
 def test_matrix_checks_every_file_first(cpp_build_dir: Path, tmp_path: Path) -> None:

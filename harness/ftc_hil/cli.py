@@ -217,7 +217,7 @@ def _cmd_matrix(args: argparse.Namespace) -> int:
         for scenarios in plans:                 # every file validated above, before anything runs
             summaries = _compare_runs(args, scenarios, staged.path / scenarios[0].run.name)
             results.append((scenarios[0].run.name, compare.metrics_rows(summaries)))
-        (staged.path / "matrix.md").write_text(compare.matrix_table(results, names))
+        compare.write_matrix(staged.path, results, names)
         staged.commit()
     print(f"matrix: {args.out / 'matrix.md'}", flush=True)
     return EXIT_PASSED

@@ -13,6 +13,8 @@ from ftc_hil.scenario.spec import AXES, Scenario
 
 TABLE_NAME = "comparison.md"
 JSON_NAME = "comparison.json"
+MATRIX_TABLE_NAME = "matrix.md"
+MATRIX_JSON_NAME = "matrix.json"
 
 
 def fmt_value(x: Any, digits: int = 3) -> str:
@@ -88,3 +90,13 @@ def matrix_table(results: list[tuple[str, list[dict[str, Any]]]], controllers: l
         by = {r["controller"]: r for r in rows}
         lines.append(f"| {name} | " + " | ".join(verdict_cell(by[c]) for c in controllers) + " |")
     return "\n".join(lines) + "\n"
+
+
+def write_matrix(out_dir: Path, results: list[tuple[str, list[dict[str, Any]]]], controllers: list[str]) -> None:
+    """matrix.md (the verdict table) and matrix.json (what it is made from: `make docs` keeps it)."""
+    out_dir.mkdir(parents=True, exist_ok=True)
+    (out_dir / MATRIX_TABLE_NAME).write_text(matrix_table(results, controllers))
+    doc = {"controllers": controllers, "scenarios": [{"scenario": name, "runs": rows} for name, rows in results]}
+    tmp = out_dir / (MATRIX_JSON_NAME + ".tmp")
+    tmp.write_text(json.dumps(doc, indent=2) + "\n")
+    os.replace(tmp, out_dir / MATRIX_JSON_NAME)

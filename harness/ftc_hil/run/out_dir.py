@@ -21,7 +21,7 @@ from typing import Self
 # What ftc-hil writes: a directory holding only these (and directories of them, as compare and
 # matrix write) is an earlier output, which a new run may replace whole; anything else is not ours.
 OUTPUT_FILES = ("summary.json", "log.csv", "junit.xml", "comparison.md", "comparison.json", "matrix.md",
-                "px4.ulg", "px4.log")   # the last two: runs through PX4 (--autopilot px4)
+                "matrix.json", "px4.ulg", "px4.log")   # the last two: runs through PX4 (--autopilot px4)
 FIGURE_SUFFIX = ".png"
 OUTPUT_DEPTH = 3                        # matrix/<scenario>/<controller>
 _STAGING, _OLD, _LOCK = ".staging-", ".old-", ".lock"
