@@ -215,8 +215,8 @@ float settlingTime(const RunResult &r, int i, float tol)
 }
 }  // namespace
 
-// docs/control-law.md 4.6: the feed-forward speeds fault-free settling (0.22-0.28 s vs
-// 0.32-0.50 s there). From the paper's initial errors, no fault, the default gains.
+// docs/control-law.md 4.6: the feed-forward speeds fault-free settling into a tight band.
+// From the paper's initial errors, no fault, the default gains.
 TEST(ClosedLoop, SettlingWithAndWithoutFeedForward)
 {
 	const char *axis[3] = {"mu", "alpha", "beta"};
@@ -252,14 +252,12 @@ TEST(ClosedLoop, SettlingWithAndWithoutFeedForward)
 	// overshoot on mu and alpha whose tail reaches 2 % only after about 0.6 s. Into the 5 %
 	// band the feed-forward is not faster (it removes the overshoot, not the rise time).
 	float worst2[2] = {0.f, 0.f};
-	for (int ff = 0; ff < 2; ff++) {
-		for (int i = 0; i < 3; i++) {
+	for (int i = 0; i < 3; i++) {
+		for (int ff = 0; ff < 2; ff++) {
 			EXPECT_GT(settle[ff][0][i], 0.f) << axis[i];
 			EXPECT_GT(settle[ff][1][i], 0.f) << axis[i];
 			worst2[ff] = std::fmax(worst2[ff], settle[ff][1][i]);
 		}
-	}
-	for (int i = 0; i < 3; i++) {
 		EXPECT_LT(settle[1][1][i], 0.32f) << axis[i];
 		EXPECT_LT(overshoot[1][i], 0.02f) << axis[i];
 	}

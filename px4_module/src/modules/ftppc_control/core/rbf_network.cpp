@@ -25,6 +25,21 @@ void RbfNetwork::configure(int nodes, float width)
 	}
 }
 
+namespace {
+// The geometric walk away from the largest node: phi_j = phi_(j - dir) ratio_j, with the ratio
+// itself multiplied by q each node (the exponent is quadratic in j on the diagonal).
+void walkNodes(float v, float ratio, float q, int from, int end, int dir, float phi[kRbfMaxNodes])
+{
+	constexpr float kTiny = 1e-20f;  // below this a node is zero (and no denormals are made)
+	for (int j = from + dir; j != end; j += dir) {
+		v *= ratio;
+		ratio *= q;
+		if (v < kTiny) { v = 0.f; ratio = 0.f; }
+		phi[j] = v;
+	}
+}
+}  // namespace
+
 void RbfNetwork::evaluate(const float z[kRbfInputs], float phi[kRbfMaxNodes]) const
 {
 	float sum = 0.f, sum2 = 0.f;
@@ -52,29 +67,10 @@ void RbfNetwork::evaluate(const float z[kRbfInputs], float phi[kRbfMaxNodes]) co
 	phi[jp] = expClipped(e_p);
 	// D_j = E_(j+1) - E_j = (2 dc sum - n dc (2 c_j + dc)) / w^2, and D_(j+1) - D_j = ln q.
 	auto step = [&](int j) { return (2.f * _dc * sum - n_in * _dc * (2.f * _centre[j] + _dc)) * _inv_w2; };
-	constexpr float kTiny = 1e-20f;  // below this a node is zero (and no denormals are made)
 	// exp(D_jp) walks up; exp(-D_(jp-1)) = q / exp(D_jp) walks down (one exp for both).
 	const float up = expClipped(step(jp));
-	if (jp + 1 < _nodes) {
-		float ratio = up;
-		float v = phi[jp];
-		for (int j = jp + 1; j < _nodes; j++) {
-			v *= ratio;
-			ratio *= _q;
-			if (v < kTiny) { v = 0.f; ratio = 0.f; }
-			phi[j] = v;
-		}
-	}
-	if (jp > 0) {
-		float ratio = up > 1e-30f ? _q / up : expClipped(-step(jp - 1));
-		float v = phi[jp];
-		for (int j = jp - 1; j >= 0; j--) {
-			v *= ratio;
-			ratio *= _q;
-			if (v < kTiny) { v = 0.f; ratio = 0.f; }
-			phi[j] = v;
-		}
-	}
+	if (jp + 1 < _nodes) { walkNodes(phi[jp], up, _q, jp, _nodes, 1, phi); }
+	if (jp > 0) { walkNodes(phi[jp], up > 1e-30f ? _q / up : expClipped(-step(jp - 1)), _q, jp, -1, -1, phi); }
 }
 
 void rbfInput(const Vec3f &s, const Vec3f &s_dot, const Vec3f &x2_radps, const Vec3f &u0_filtered_rad,
