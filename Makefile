@@ -48,7 +48,7 @@ test-cpp: cpp
 test-py: cpp
 	$(PY) -m pytest -q tests
 
-test: test-cpp test-py fuzz-ci
+test: format-check test-cpp test-py fuzz-ci
 
 # Coverage-guided fuzzing (px4_module/fuzz/README.md): libFuzzer with ASan + UBSan, built by
 # clang in its own build dir. fuzz-ci: a fixed budget (runs, seed) per target, part of
@@ -134,6 +134,7 @@ format: deps
 
 format-check: deps
 	@$(ASTYLE_VERSION_OK)
+	@python3 px4_module/tools/license_header.py --check
 	@out=$$($(ASTYLE) --dry-run --formatted $(CXX_SOURCES)); \
 	if [ -n "$$out" ]; then echo "$$out" | sed 's/^Formatted  */not formatted as PX4 formats it (make format): /'; exit 1; fi
 

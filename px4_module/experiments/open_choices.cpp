@@ -1,3 +1,36 @@
+/****************************************************************************
+ *
+ *   Copyright (c) 2026 The PIDFTPPC project authors. All rights reserved.
+ *
+ * Redistribution and use in source and binary forms, with or without
+ * modification, are permitted provided that the following conditions
+ * are met:
+ *
+ * 1. Redistributions of source code must retain the above copyright
+ *    notice, this list of conditions and the following disclaimer.
+ * 2. Redistributions in binary form must reproduce the above copyright
+ *    notice, this list of conditions and the following disclaimer in
+ *    the documentation and/or other materials provided with the
+ *    distribution.
+ * 3. Neither the name of the copyright holder nor the names of its
+ *    contributors may be used to endorse or promote products derived
+ *    from this software without specific prior written permission.
+ *
+ * THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ * "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ * LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ * FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ * COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ * INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ * BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES; LOSS
+ * OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER CAUSED
+ * AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ * LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ * ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ * POSSIBILITY OF SUCH DAMAGE.
+ *
+ ****************************************************************************/
+
 // The open choices of docs/control-law.md, measured on the core's reduced model
 // (test_support/closed_loop_run) through the paper's three faults: experiments, not unit
 // tests (`make experiments`). DESIGN.md section 5 quotes the lines they print; each asserts
@@ -14,7 +47,8 @@
 using namespace ftppc;
 using namespace ftppc::test;
 
-namespace {
+namespace
+{
 void printChoice(const char *label, const RunResult &r)
 {
 	std::printf("[open choice] %-44s worst |err|/bound after the event: mu %.3f alpha %.3f beta %.3f%s\n", label,
@@ -26,6 +60,7 @@ void printChoice(const char *label, const RunResult &r)
 TEST(OpenChoices, NetworkSizeAndWidth)
 {
 	float chosen = 0.f;
+
 	for (int nodes : {9, 25, 49}) {
 		for (float width : {0.5f, 1.f, 2.f}) {
 			RunOptions o;
@@ -36,9 +71,11 @@ TEST(OpenChoices, NetworkSizeAndWidth)
 			char label[64];
 			std::snprintf(label, sizeof label, "network N %d width %.1f", nodes, static_cast<double>(width));
 			printChoice(label, r);
+
 			if (nodes == 25 && width == 1.f) { chosen = worst(r); }
 		}
 	}
+
 	// Input scaling: how far s' and the rates reach across the centres.
 	for (float sc : {5.f, 80.f}) {
 		RunOptions o;
@@ -48,6 +85,7 @@ TEST(OpenChoices, NetworkSizeAndWidth)
 		std::snprintf(label, sizeof label, "network input s'/%.0f (default /20)", static_cast<double>(sc));
 		printChoice(label, run(o));
 	}
+
 	for (float sc : {0.1f, 2.f}) {
 		RunOptions o;
 		o.faults = true;
@@ -77,6 +115,7 @@ TEST(OpenChoices, LoopRateAndFilterCutoff)
 		EXPECT_TRUE(r.finite);
 		EXPECT_LT(worst(r), 1.f) << label;
 	}
+
 	for (float hz : {5.f, 10.f, 20.f, 40.f}) {
 		RunOptions o;
 		o.faults = true;
@@ -92,8 +131,11 @@ TEST(OpenChoices, LoopRateAndFilterCutoff)
 TEST(OpenChoices, FaultSeverity)
 {
 	const float sizes[][2] = {{0.7f, 1.f}, {0.5f, 2.f}, {0.3f, 3.f}, {0.2f, 4.f}};
-	for (ControllerType c : {ControllerType::Pidftppc, ControllerType::PidftppcLiteral, ControllerType::Bsc,
-				 ControllerType::Cascade}) {
+
+	for (ControllerType c : {
+		     ControllerType::Pidftppc, ControllerType::PidftppcLiteral, ControllerType::Bsc,
+		     ControllerType::Cascade
+	     }) {
 		for (const auto &sz : sizes) {
 			RunOptions o;
 			o.controller = c;
@@ -106,9 +148,11 @@ TEST(OpenChoices, FaultSeverity)
 				      static_cast<double>(sz[0]), static_cast<double>(sz[1]));
 			printChoice(label, r);
 			EXPECT_TRUE(r.finite) << label;
+
 			// Within authority (0.7 / 1 and 0.5 / 2 deg) pidftppc stays inside its bounds;
 			// the comparison laws leave them at every size (DESIGN.md section 5 table).
 			if (c == ControllerType::Pidftppc && sz[0] >= 0.5f) { EXPECT_LT(worst(r), 1.f) << label; }
+
 			if (c == ControllerType::Bsc || c == ControllerType::Cascade) { EXPECT_GT(worst(r), 1.f) << label; }
 		}
 	}
@@ -116,6 +160,7 @@ TEST(OpenChoices, FaultSeverity)
 TEST(OpenChoices, ReferenceShaperOmega)
 {
 	float at_default = 0.f, fast_no_ff = 0.f;
+
 	for (float omega : {2.f, 4.f, 8.f}) {
 		for (bool ff : {false, true}) {
 			RunOptions o;
@@ -129,7 +174,9 @@ TEST(OpenChoices, ReferenceShaperOmega)
 			std::snprintf(label, sizeof label, "pidftppc%s, bank step, shaper %.0f rad/s", ff ? " + ff" : "",
 				      static_cast<double>(omega));
 			printChoice(label, r);
+
 			if (!ff && omega == StackParams{}.ref_omega_radps) { at_default = worst(r); }
+
 			if (!ff && omega == 8.f) { fast_no_ff = worst(r); }
 		}
 	}
@@ -145,6 +192,7 @@ TEST(OpenChoices, ReferenceShaperOmega)
 TEST(OpenChoices, ObserverGainInATurn)
 {
 	float paper = 0.f, fast = 0.f;
+
 	for (float k4 : {1.5f, 5.f, 15.f}) {
 		RunOptions o;
 		o.faults = true;
@@ -156,9 +204,12 @@ TEST(OpenChoices, ObserverGainInATurn)
 		std::snprintf(label, sizeof label, "pidftppc, 30 deg turn, faults, k4 %.1f", static_cast<double>(k4));
 		printChoice(label, r);
 		EXPECT_TRUE(r.finite);
+
 		if (k4 == 1.5f) { paper = worst(r); }
+
 		if (k4 == 15.f) { fast = worst(r); }
 	}
+
 	for (float bank : {10.f, -30.f}) {
 		RunOptions o;
 		o.faults = true;
@@ -169,6 +220,7 @@ TEST(OpenChoices, ObserverGainInATurn)
 		std::snprintf(label, sizeof label, "pidftppc, %.0f deg turn, faults, k4 1.5", static_cast<double>(bank));
 		printChoice(label, r);
 	}
+
 	for (float k4 : {1.5f, 15.f}) {
 		for (float eff : {0.5f, 0.3f}) {
 			RunOptions o;  // straight flight, the paper's profile
@@ -181,6 +233,7 @@ TEST(OpenChoices, ObserverGainInATurn)
 			std::snprintf(label, sizeof label, "pidftppc, straight, faults %.1f / %.0f deg, k4 %.1f",
 				      static_cast<double>(eff), static_cast<double>(o.fault_bias_deg), static_cast<double>(k4));
 			printChoice(label, r);
+
 			if (eff == 0.5f) { EXPECT_LT(worst(r), 1.f) << label; }
 		}
 	}
@@ -200,11 +253,14 @@ TEST(OpenChoices, RecoveryAfterTheBound)
 {
 	struct Case { const char *name; float bank_deg; float eff; float bias_deg; };
 	const Case cases[] = {{"straight, faults 0.5 / 2 deg", 0.f, 0.5f, 2.f},
-			      {"30 deg turn, faults 0.5 / 2 deg", 30.f, 0.5f, 2.f},
-			      {"straight, faults 0.3 / 3 deg", 0.f, 0.3f, 3.f}};
+		{"30 deg turn, faults 0.5 / 2 deg", 30.f, 0.5f, 2.f},
+		{"straight, faults 0.3 / 3 deg", 0.f, 0.3f, 3.f}
+	};
+
 	for (const Case &c : cases) {
 		float by_rate[4] = {};
 		const float rates[4] = {0.f, 0.5f, 1.f, 2.f};
+
 		for (int k = 0; k < 4; k++) {
 			RunOptions o;
 			o.faults = true;
@@ -220,8 +276,10 @@ TEST(OpenChoices, RecoveryAfterTheBound)
 			ASSERT_TRUE(r.finite);
 			by_rate[k] = worst(r);
 		}
+
 		if (by_rate[0] < 0.9f) {
 			for (int k = 1; k < 4; k++) { EXPECT_EQ(by_rate[k], by_rate[0]) << c.name; }  // never engaged
+
 		} else {
 			EXPECT_LT(by_rate[2], 0.6f * by_rate[0]) << c.name;
 		}
@@ -237,17 +295,20 @@ TEST(OpenChoices, PathRatesMeasuredVsModel)
 {
 	struct Est { const char *name; PathEstimate est; float noise; };
 	const Est ests[] = {{"measured, exact", PathEstimate::Measured, 0.f},
-			    {"measured, noise 0.05 m/s^2", PathEstimate::MeasuredNoisy, 0.05f},
-			    {"measured, noise 0.5 m/s^2", PathEstimate::MeasuredNoisy, 0.5f},
-			    {"eq. 12, thrust known", PathEstimate::Eq12, 0.f},
-			    {"eq. 12, thrust 0", PathEstimate::Eq12NoThrust, 0.f},
-			    {"eq. 12, lift 10 % high", PathEstimate::Eq12Lift10, 0.f},
-			    {"none (d1 = d2 = 0)", PathEstimate::Zero, 0.f}};
+		{"measured, noise 0.05 m/s^2", PathEstimate::MeasuredNoisy, 0.05f},
+		{"measured, noise 0.5 m/s^2", PathEstimate::MeasuredNoisy, 0.5f},
+		{"eq. 12, thrust known", PathEstimate::Eq12, 0.f},
+		{"eq. 12, thrust 0", PathEstimate::Eq12NoThrust, 0.f},
+		{"eq. 12, lift 10 % high", PathEstimate::Eq12Lift10, 0.f},
+		{"none (d1 = d2 = 0)", PathEstimate::Zero, 0.f}
+	};
 	struct Case { const char *name; float turn_deg; float k4; bool faults; float bank_step_deg; };
 	const Case cases[] = {{"straight, paper faults", 0.f, 1.5f, true, 0.f},
-			      {"30 deg turn, faults, k4 15", 30.f, 15.f, true, 0.f},
-			      {"20 deg bank step, no fault", 0.f, 1.5f, false, 20.f}};
+		{"30 deg turn, faults, k4 15", 30.f, 15.f, true, 0.f},
+		{"20 deg bank step, no fault", 0.f, 1.5f, false, 20.f}
+	};
 	RunResult results[3][7];
+
 	for (const Case &c : cases) {
 		for (const Est &e : ests) {
 			RunOptions o;
@@ -258,10 +319,12 @@ TEST(OpenChoices, PathRatesMeasuredVsModel)
 			o.k4 = c.k4;
 			o.turn_bank_deg = c.turn_deg;
 			o.duration_s = c.turn_deg != 0.f ? 45.f : (c.faults ? 60.f : 10.f);
+
 			if (c.bank_step_deg != 0.f) {
 				o.bank_step_time_s = 5.f;
 				o.bank_step_deg = c.bank_step_deg;
 			}
+
 			const RunResult r = run(o);
 			std::printf("[open choice] path rates, %-27s %-27s d1 err rms %.4f max %.4f, d2 err rms %.4f max %.4f rad/s;"
 				    " worst |err|/bound after the event mu %.3f alpha %.3f beta %.3f; gamma at end %.2f deg\n", c.name, e.name,
@@ -273,6 +336,7 @@ TEST(OpenChoices, PathRatesMeasuredVsModel)
 			results[&c - cases][&e - ests] = r;
 		}
 	}
+
 	for (int c = 0; c < 3; c++) {
 		const RunResult *r = results[c];
 		// Tracking of d1, d2: exact both ways when everything is known; the measured route with
@@ -283,12 +347,14 @@ TEST(OpenChoices, PathRatesMeasuredVsModel)
 		EXPECT_LT(r[1].gamma_dot_err_rms, 0.6f * r[4].gamma_dot_err_rms) << cases[c].name;
 		EXPECT_GT(r[5].gamma_dot_err_rms, 0.03f) << cases[c].name;
 		EXPECT_LT(r[2].gamma_dot_err_rms, 0.5f * r[5].gamma_dot_err_rms) << cases[c].name;
+
 		// In the closed loop the choice hardly matters: the observer absorbs a d1/d2 error as
 		// a slow disturbance of x1' (every estimate within 0.03 of the exact one).
 		for (int e = 1; e < 6; e++) {
 			EXPECT_NEAR(worst(r[e]), worst(r[0]), 0.03f) << cases[c].name << " " << ests[e].name;
 		}
 	}
+
 	// Leaving d1, d2 out altogether does show: in a bank chi' = g tan(mu) / V is large and
 	// enters beta' through f1 (the sideslip error of the bank step grows several-fold).
 	EXPECT_GT(results[2][6].max_ratio_after[2], 3.f * results[2][0].max_ratio_after[2]);

@@ -1,3 +1,36 @@
+/****************************************************************************
+ *
+ *   Copyright (c) 2026 The PIDFTPPC project authors. All rights reserved.
+ *
+ * Redistribution and use in source and binary forms, with or without
+ * modification, are permitted provided that the following conditions
+ * are met:
+ *
+ * 1. Redistributions of source code must retain the above copyright
+ *    notice, this list of conditions and the following disclaimer.
+ * 2. Redistributions in binary form must reproduce the above copyright
+ *    notice, this list of conditions and the following disclaimer in
+ *    the documentation and/or other materials provided with the
+ *    distribution.
+ * 3. Neither the name of the copyright holder nor the names of its
+ *    contributors may be used to endorse or promote products derived
+ *    from this software without specific prior written permission.
+ *
+ * THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ * "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ * LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ * FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ * COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ * INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ * BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES; LOSS
+ * OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER CAUSED
+ * AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ * LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ * ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ * POSSIBILITY OF SUCH DAMAGE.
+ *
+ ****************************************************************************/
+
 // libFuzzer target: the core's ControlStack::update with arbitrary inputs.
 //
 // The input is a program of records over one stack, starting in trimmed level flight
@@ -24,7 +57,8 @@
 #include "param_table.hpp"
 #include "stack_params.hpp"
 
-namespace {
+namespace
+{
 
 using ftppc::Vec3f;
 
@@ -83,10 +117,12 @@ void checkOutput(const ftppc::ControlStack &stack, const ftppc::StackOutput &out
 	checkRange("surface limit not positive", limit, 1e-6f, 10.f);
 	const float *u = &out.surfaces_rad.x;
 	const float *n = &out.surfaces_norm.x;
+
 	for (int i = 0; i < 3; ++i) {
 		checkRange("surface outside the limit", u[i], -limit, limit);
 		checkRange("normalised surface outside [-1, 1]", n[i], -1.f, 1.f);
 	}
+
 	checkRange("throttle outside [0, 1]", out.throttle, 0.f, 1.f);
 }
 
@@ -120,7 +156,8 @@ struct Inputs {
 	}
 };
 
-class Reader {
+class Reader
+{
 public:
 	Reader(const uint8_t *data, size_t size) : _p(data), _end(data + size) {}
 	bool byte(uint8_t &b)
@@ -128,6 +165,7 @@ public:
 		if (_p >= _end) {
 			return false;
 		}
+
 		b = *_p++;
 		return true;
 	}
@@ -136,6 +174,7 @@ public:
 		if (_end - _p < 4) {
 			return false;
 		}
+
 		std::memcpy(&v, _p, 4);
 		_p += 4;
 		return true;
@@ -158,29 +197,38 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 
 	Reader r(data, size);
 	uint8_t tag;
+
 	while (r.byte(tag)) {
 		uint8_t index;
 		float value;
+
 		switch (tag % 4) {
 		case 0:
 			if (!r.byte(index) || !r.raw(value)) {
 				break;
 			}
+
 			in.f[index % kFieldCount] = value;
 			break;
+
 		case 1:
 			if (!r.byte(index) || !r.raw(value)) {
 				break;
 			}
+
 			if (ftppc::setParam(params, index % ftppc::paramCount(), value)) {
 				stack.setParams(params);
 			}
+
 			break;
+
 		case 2:
 			for (int k = 0; k <= tag / 4; ++k) {
 				in.step(stack);
 			}
+
 			break;
+
 		default:
 			stack.reset();
 			break;
@@ -188,9 +236,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	}
 
 	std::memcpy(in.f, kTrim, sizeof(in.f));
+
 	for (int k = 0; k < kRecoverySteps; ++k) {
 		in.step(stack);
 	}
+
 	checkStatusFinite(stack.status());
 	return 0;
 }

@@ -1,12 +1,47 @@
+/****************************************************************************
+ *
+ *   Copyright (c) 2026 The PIDFTPPC project authors. All rights reserved.
+ *
+ * Redistribution and use in source and binary forms, with or without
+ * modification, are permitted provided that the following conditions
+ * are met:
+ *
+ * 1. Redistributions of source code must retain the above copyright
+ *    notice, this list of conditions and the following disclaimer.
+ * 2. Redistributions in binary form must reproduce the above copyright
+ *    notice, this list of conditions and the following disclaimer in
+ *    the documentation and/or other materials provided with the
+ *    distribution.
+ * 3. Neither the name of the copyright holder nor the names of its
+ *    contributors may be used to endorse or promote products derived
+ *    from this software without specific prior written permission.
+ *
+ * THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ * "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ * LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ * FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ * COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ * INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ * BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES; LOSS
+ * OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER CAUSED
+ * AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ * LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ * ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ * POSSIBILITY OF SUCH DAMAGE.
+ *
+ ****************************************************************************/
+
 #include "gcs_server.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 
-namespace ftppc_sitl {
+namespace ftppc_sitl
+{
 
-namespace {
+namespace
+{
 
 constexpr uint64_t kCapabilities = MAV_PROTOCOL_CAPABILITY_PARAM_FLOAT | MAV_PROTOCOL_CAPABILITY_MAVLINK2 |
 				   MAV_PROTOCOL_CAPABILITY_PARAM_ENCODE_BYTEWISE;
@@ -21,6 +56,7 @@ float encodeWire(float value, bool is_int)
 	if (!is_int) {
 		return value;
 	}
+
 	const int32_t i = static_cast<int32_t>(std::lround(value));
 	float wire;
 	std::memcpy(&wire, &i, sizeof(wire));
@@ -35,6 +71,7 @@ float decodeWire(float wire, bool is_int, uint8_t wire_type)
 	if (!is_int || wire_type == MAV_PARAM_TYPE_REAL32) {
 		return wire;
 	}
+
 	int32_t i;
 	std::memcpy(&i, &wire, sizeof(i));
 	return static_cast<float>(i);
@@ -85,45 +122,58 @@ void GcsServer::onMessage(const mavlink_message_t &msg)
 {
 	switch (msg.msgid) {
 	case MAVLINK_MSG_ID_PARAM_REQUEST_LIST: {
-		mavlink_param_request_list_t req;
-		mavlink_msg_param_request_list_decode(&msg, &req);
-		if (addressedToUs(req.target_system, req.target_component)) {
-			if (_list_remaining == 0) {
-				_list_next = 0;
+			mavlink_param_request_list_t req;
+			mavlink_msg_param_request_list_decode(&msg, &req);
+
+			if (addressedToUs(req.target_system, req.target_component)) {
+				if (_list_remaining == 0) {
+					_list_next = 0;
+				}
+
+				_list_remaining = _params.count();
 			}
-			_list_remaining = _params.count();
+
+			break;
 		}
-		break;
-	}
+
 	case MAVLINK_MSG_ID_PARAM_REQUEST_READ:
 		onParamRequestRead(msg);
 		break;
+
 	case MAVLINK_MSG_ID_PARAM_SET:
 		onParamSet(msg);
 		break;
+
 	case MAVLINK_MSG_ID_COMMAND_LONG:
 		onCommandLong(msg);
 		break;
+
 	case MAVLINK_MSG_ID_COMMAND_INT: {
-		mavlink_command_int_t cmd;
-		mavlink_msg_command_int_decode(&msg, &cmd);
-		if (addressedToUs(cmd.target_system, cmd.target_component)) {
-			sendAck(cmd.command, MAV_RESULT_UNSUPPORTED, msg);
+			mavlink_command_int_t cmd;
+			mavlink_msg_command_int_decode(&msg, &cmd);
+
+			if (addressedToUs(cmd.target_system, cmd.target_component)) {
+				sendAck(cmd.command, MAV_RESULT_UNSUPPORTED, msg);
+			}
+
+			break;
 		}
-		break;
-	}
+
 	case MAVLINK_MSG_ID_PING: {
-		// A ping request (target 0) is answered to its sender (MAVSDK measures latency so).
-		mavlink_ping_t ping;
-		mavlink_msg_ping_decode(&msg, &ping);
-		if (ping.target_system == 0 && ping.target_component == 0) {
-			mavlink_message_t reply;
-			mavlink_msg_ping_pack_chan(kSystemId, kComponentId, kGcsChannel, &reply, ping.time_usec, ping.seq,
-						   msg.sysid, msg.compid);
-			send(reply);
+			// A ping request (target 0) is answered to its sender (MAVSDK measures latency so).
+			mavlink_ping_t ping;
+			mavlink_msg_ping_decode(&msg, &ping);
+
+			if (ping.target_system == 0 && ping.target_component == 0) {
+				mavlink_message_t reply;
+				mavlink_msg_ping_pack_chan(kSystemId, kComponentId, kGcsChannel, &reply, ping.time_usec, ping.seq,
+							   msg.sysid, msg.compid);
+				send(reply);
+			}
+
+			break;
 		}
-		break;
-	}
+
 	default:  // HEARTBEAT of the GCS and anything else: nothing to answer
 		break;
 	}
@@ -136,6 +186,7 @@ bool GcsServer::streamParams(size_t max)
 		_list_next = (_list_next + 1) % _params.count();
 		--_list_remaining;
 	}
+
 	return _list_remaining > 0;
 }
 
@@ -157,18 +208,23 @@ void GcsServer::onParamRequestRead(const mavlink_message_t &msg)
 {
 	mavlink_param_request_read_t req;
 	mavlink_msg_param_request_read_decode(&msg, &req);
+
 	if (!addressedToUs(req.target_system, req.target_component)) {
 		return;
 	}
+
 	int index = req.param_index;
+
 	if (index < 0) {
 		char id[17] = {};
 		std::memcpy(id, req.param_id, 16);
 		index = _params.index(id);
 	}
+
 	if (index >= 0 && static_cast<size_t>(index) < _params.count()) {
 		sendParamValue(static_cast<size_t>(index));
 	}
+
 	// Unknown names get no answer, as in PX4 (the client times out).
 }
 
@@ -176,26 +232,33 @@ void GcsServer::onParamSet(const mavlink_message_t &msg)
 {
 	mavlink_param_set_t req;
 	mavlink_msg_param_set_decode(&msg, &req);
+
 	if (!addressedToUs(req.target_system, req.target_component)) {
 		return;
 	}
+
 	char id[17] = {};
 	std::memcpy(id, req.param_id, 16);
 	const int index = _params.index(id);
+
 	if (index < 0) {
 		return;
 	}
+
 	const size_t i = static_cast<size_t>(index);
 	const float value = decodeWire(req.param_value, _params.isInt(i), req.param_type);
+
 	if (_params.set(i, value)) {
 		// The stack restarts only what the change touches: an unchanged value, an FTC_FLT_*
 		// size (read by the fault stage at injection) or SYS_FAILURE_EN disturb nothing.
 		_stack.setParams(_working);
+
 	} else {
 		std::fprintf(stderr, "ftppc_sitl: PARAM_SET %s = %g rejected (outside %g..%g); value kept\n", id,
 			     static_cast<double>(value), static_cast<double>(_params.info(i).min_value),
 			     static_cast<double>(_params.info(i).max_value));
 	}
+
 	// Answer with the value now in force: the new one, or the old one if rejected.
 	sendParamValue(i);
 }
@@ -204,18 +267,23 @@ uint8_t GcsServer::injectFailure(float unit, float type, float instance, bool en
 				 ftppc::SurfaceFaultStage &faults)
 {
 	ftppc::FailureRequest req{};
+
 	switch (ftppc::decodeServoFailure(unit, type, instance, enabled, req)) {
 	case ftppc::FailureDecision::NotOurs:
 		// This process is the whole autopilot, so it answers for the other units too, as PX4's
 		// failure injector does: DENIED while disabled, otherwise not implemented here.
 		return enabled ? MAV_RESULT_UNSUPPORTED : MAV_RESULT_DENIED;
+
 	case ftppc::FailureDecision::Denied:
 		return MAV_RESULT_DENIED;
+
 	case ftppc::FailureDecision::Unsupported:
 		return MAV_RESULT_UNSUPPORTED;
+
 	case ftppc::FailureDecision::Accepted:
 		break;
 	}
+
 	faults.inject(req, sizes);
 	return MAV_RESULT_ACCEPTED;
 }
@@ -224,9 +292,11 @@ void GcsServer::onCommandLong(const mavlink_message_t &msg)
 {
 	mavlink_command_long_t cmd;
 	mavlink_msg_command_long_decode(&msg, &cmd);
+
 	if (!addressedToUs(cmd.target_system, cmd.target_component)) {
 		return;
 	}
+
 	switch (cmd.command) {
 	case MAV_CMD_INJECT_FAILURE:
 		sendAck(cmd.command,
@@ -234,18 +304,23 @@ void GcsServer::onCommandLong(const mavlink_message_t &msg)
 				      _faults),
 			msg);
 		break;
+
 	case MAV_CMD_REQUEST_MESSAGE:
 		if (cmd.param1 == static_cast<float>(MAVLINK_MSG_ID_AUTOPILOT_VERSION)) {
 			sendAck(cmd.command, MAV_RESULT_ACCEPTED, msg);
 			sendAutopilotVersion();
+
 		} else {
 			sendAck(cmd.command, MAV_RESULT_UNSUPPORTED, msg);
 		}
+
 		break;
+
 	case MAV_CMD_REQUEST_AUTOPILOT_CAPABILITIES:
 		sendAck(cmd.command, MAV_RESULT_ACCEPTED, msg);
 		sendAutopilotVersion();
 		break;
+
 	default:
 		sendAck(cmd.command, MAV_RESULT_UNSUPPORTED, msg);
 		break;

@@ -1,3 +1,36 @@
+/****************************************************************************
+ *
+ *   Copyright (c) 2026 The PIDFTPPC project authors. All rights reserved.
+ *
+ * Redistribution and use in source and binary forms, with or without
+ * modification, are permitted provided that the following conditions
+ * are met:
+ *
+ * 1. Redistributions of source code must retain the above copyright
+ *    notice, this list of conditions and the following disclaimer.
+ * 2. Redistributions in binary form must reproduce the above copyright
+ *    notice, this list of conditions and the following disclaimer in
+ *    the documentation and/or other materials provided with the
+ *    distribution.
+ * 3. Neither the name of the copyright holder nor the names of its
+ *    contributors may be used to endorse or promote products derived
+ *    from this software without specific prior written permission.
+ *
+ * THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ * "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ * LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ * FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ * COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ * INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ * BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES; LOSS
+ * OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER CAUSED
+ * AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ * LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ * ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ * POSSIBILITY OF SUCH DAMAGE.
+ *
+ ****************************************************************************/
+
 // Sockets of ftppc_sitl: the simulator link (TCP client, as PX4 SITL) and the GCS/API
 // link (UDP, as PX4 SITL), both non-blocking and driven by the poll() loop of SitlLoop.
 // A link moves bytes and frames MAVLink; what the messages mean is decided elsewhere.
@@ -9,11 +42,13 @@
 
 #include "sitl_mavlink.hpp"
 
-namespace ftppc_sitl {
+namespace ftppc_sitl
+{
 
 // Outgoing bytes of one loop iteration, flushed with a single send() (one TCP segment
 // per control step: FTPPC_STATUS and HIL_ACTUATOR_CONTROLS travel together).
-class TxBuffer {
+class TxBuffer
+{
 public:
 	bool append(const mavlink_message_t &msg);  // false if full (message dropped)
 	const uint8_t *data() const { return _bytes; }
@@ -28,7 +63,8 @@ private:
 };
 
 // Frames MAVLink from a byte stream with its own parser state (no global channel).
-class MavlinkFramer {
+class MavlinkFramer
+{
 public:
 	// Feeds one byte; true when it completed a message with a good CRC (then message()).
 	bool feed(uint8_t byte)
@@ -64,7 +100,8 @@ struct RxChunk {
 // TCP client to the simulator. Connect attempts are retried (the simulator may not
 // listen yet) until the caller's connect deadline; TCP_NODELAY keeps the lockstep
 // round trip short.
-class TcpClientLink {
+class TcpClientLink
+{
 public:
 	~TcpClientLink();
 	bool resolve(const char *host, uint16_t port);  // false: not an IPv4 address or host name
@@ -84,12 +121,13 @@ private:
 	int _fd{-1};
 	bool _connected{false};
 	sockaddr_in _addr{};
-	char _error[128]{};
+	char _error[128] {};
 };
 
 // UDP socket bound to a local address and port, sending to a remote port (PX4 SITL: local
 // 14580, remote 14540 on localhost).
-class UdpLink {
+class UdpLink
+{
 public:
 	~UdpLink();
 	bool open(const char *local_host, uint16_t local_port, const char *remote_host, uint16_t remote_port);
@@ -101,7 +139,7 @@ public:
 private:
 	int _fd{-1};
 	sockaddr_in _remote{};
-	char _error[128]{};
+	char _error[128] {};
 };
 
 }  // namespace ftppc_sitl

@@ -1,3 +1,36 @@
+/****************************************************************************
+ *
+ *   Copyright (c) 2026 The PIDFTPPC project authors. All rights reserved.
+ *
+ * Redistribution and use in source and binary forms, with or without
+ * modification, are permitted provided that the following conditions
+ * are met:
+ *
+ * 1. Redistributions of source code must retain the above copyright
+ *    notice, this list of conditions and the following disclaimer.
+ * 2. Redistributions in binary form must reproduce the above copyright
+ *    notice, this list of conditions and the following disclaimer in
+ *    the documentation and/or other materials provided with the
+ *    distribution.
+ * 3. Neither the name of the copyright holder nor the names of its
+ *    contributors may be used to endorse or promote products derived
+ *    from this software without specific prior written permission.
+ *
+ * THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ * "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ * LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ * FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ * COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ * INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ * BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES; LOSS
+ * OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER CAUSED
+ * AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ * LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ * ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ * POSSIBILITY OF SUCH DAMAGE.
+ *
+ ****************************************************************************/
+
 // ftppc_sitl: the ftppc core as a host MAVLink autopilot, in place of PX4 SITL.
 // main() parses the command line and the parameter overrides, then hands over to
 // SitlLoop (sitl_loop.hpp), the single-threaded poll() loop over both links.
@@ -11,7 +44,8 @@
 #include "sitl_params.hpp"
 #include "stack_params.hpp"
 
-namespace {
+namespace
+{
 
 using namespace ftppc_sitl;
 
@@ -22,12 +56,15 @@ void onStopSignal(int sig) { g_stop_signal = sig; }
 void printJsonString(const char *s)
 {
 	std::putchar('"');
+
 	for (; *s != '\0'; ++s) {
 		if (*s == '"' || *s == '\\') {
 			std::putchar('\\');
 		}
+
 		std::putchar(*s);
 	}
+
 	std::putchar('"');
 }
 
@@ -35,15 +72,19 @@ void listParams(const ParamTable &table, ListFormat format)
 {
 	if (format == ListFormat::Tsv) {
 		std::printf("name\ttype\tdefault\tmin\tmax\tunit\tdescription\n");
+
 	} else {
 		std::printf("[\n");
 	}
+
 	for (size_t i = 0; i < table.count(); ++i) {
 		const ftppc::ParamInfo &p = table.info(i);
 		const char *type = p.type == ftppc::ParamType::Int32 ? "int32" : "float";
+
 		if (format == ListFormat::Tsv) {
 			std::printf("%s\t%s\t%.7g\t%.7g\t%.7g\t%s\t%s\n", p.name, type, static_cast<double>(p.default_value),
 				    static_cast<double>(p.min_value), static_cast<double>(p.max_value), p.unit, p.description);
+
 		} else {
 			std::printf("  {\"name\": ");
 			printJsonString(p.name);
@@ -56,6 +97,7 @@ void listParams(const ParamTable &table, ListFormat format)
 			std::printf("}%s\n", i + 1 < table.count() ? "," : "");
 		}
 	}
+
 	if (format == ListFormat::Json) {
 		std::printf("]\n");
 	}
@@ -69,46 +111,61 @@ bool applyArguments(const SitlOptions &opt, ParamTable &table, ftppc::StackParam
 		const char *arg = opt.param_args[k];
 		const char *eq = std::strchr(arg, '=');
 		const size_t len = static_cast<size_t>(eq - arg);
+
 		if (len >= sizeof(name)) {
 			std::fprintf(stderr, "ftppc_sitl: --param %s: name too long\n", arg);
 			return false;
 		}
+
 		std::memcpy(name, arg, len);
 		const SetResult r = table.setFromText(name, eq + 1);
+
 		if (r == SetResult::Ok) {
 			continue;
 		}
+
 		const int i = table.index(name);
+
 		switch (r) {
 		case SetResult::UnknownName:
 			std::fprintf(stderr, "ftppc_sitl: --param %s: unknown parameter '%s' (see --list-params)\n", arg, name);
 			break;
+
 		case SetResult::NotANumber:
 			std::fprintf(stderr, "ftppc_sitl: --param %s: '%s' is not a number\n", arg, eq + 1);
 			break;
+
 		case SetResult::NotAnInteger:
 			std::fprintf(stderr, "ftppc_sitl: --param %s: %s is an integer parameter\n", arg, name);
 			break;
+
 		default:
 			std::fprintf(stderr, "ftppc_sitl: --param %s: outside %g..%g\n", arg,
 				     static_cast<double>(table.info(static_cast<size_t>(i)).min_value),
 				     static_cast<double>(table.info(static_cast<size_t>(i)).max_value));
 			break;
 		}
+
 		return false;
 	}
+
 	if (opt.controller != nullptr) {
 		ftppc::ControllerType type;
+
 		if (!ftppc::controllerFromName(opt.controller, type)) {
 			std::fprintf(stderr, "ftppc_sitl: --controller: unknown controller '%s' (known:", opt.controller);
+
 			for (int c = 0; c < static_cast<int>(ftppc::ControllerType::Count); ++c) {
 				std::fprintf(stderr, " %s", ftppc::controllerName(static_cast<ftppc::ControllerType>(c)));
 			}
+
 			std::fprintf(stderr, ")\n");
 			return false;
 		}
+
 		params.controller = static_cast<int32_t>(type);
 	}
+
 	return true;
 }
 
@@ -129,24 +186,30 @@ int main(int argc, char **argv)
 {
 	SitlOptions opt;
 	char error[256];
+
 	if (!parseOptions(argc, argv, opt, error, sizeof(error))) {
 		std::fprintf(stderr, "ftppc_sitl: %s\n", error);
 		return kExitBadArguments;
 	}
+
 	if (opt.help) {
 		std::fputs(kUsage, stdout);
 		return kExitOk;
 	}
+
 	static ftppc::StackParams params;  // defaults: the paper's values
 	static ftppc::FaultParams fault_params;
 	ParamTable table(params, fault_params);
+
 	if (opt.list_params != ListFormat::None) {
 		listParams(table, opt.list_params);
 		return kExitOk;
 	}
+
 	if (!applyArguments(opt, table, params)) {
 		return kExitBadArguments;
 	}
+
 	installSignalHandlers();
 	static SitlLoop loop(opt, table, params);  // large buffers: static storage, not the stack
 	return loop.run(g_stop_signal);

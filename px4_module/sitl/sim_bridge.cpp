@@ -1,3 +1,36 @@
+/****************************************************************************
+ *
+ *   Copyright (c) 2026 The PIDFTPPC project authors. All rights reserved.
+ *
+ * Redistribution and use in source and binary forms, with or without
+ * modification, are permitted provided that the following conditions
+ * are met:
+ *
+ * 1. Redistributions of source code must retain the above copyright
+ *    notice, this list of conditions and the following disclaimer.
+ * 2. Redistributions in binary form must reproduce the above copyright
+ *    notice, this list of conditions and the following disclaimer in
+ *    the documentation and/or other materials provided with the
+ *    distribution.
+ * 3. Neither the name of the copyright holder nor the names of its
+ *    contributors may be used to endorse or promote products derived
+ *    from this software without specific prior written permission.
+ *
+ * THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ * "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ * LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ * FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ * COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ * INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ * BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES; LOSS
+ * OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER CAUSED
+ * AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ * LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ * ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ * POSSIBILITY OF SUCH DAMAGE.
+ *
+ ****************************************************************************/
+
 #include "sim_bridge.hpp"
 
 #include <cmath>
@@ -5,9 +38,11 @@
 
 #include "stack_params.hpp"
 
-namespace ftppc_sitl {
+namespace ftppc_sitl
+{
 
-namespace {
+namespace
+{
 
 constexpr float kGravity_mps2 = 9.80665f;
 constexpr float kGasConstantDryAir_JpkgK = 287.05f;
@@ -41,9 +76,11 @@ float airDensity(float abs_pressure_hpa, float temperature_degc)
 {
 	const float pressure_pa = abs_pressure_hpa * 100.f;
 	const float temperature_k = temperature_degc + 273.15f;
+
 	if (!(pressure_pa > 0.f) || !(temperature_k > 0.f) || !std::isfinite(pressure_pa) || !std::isfinite(temperature_k)) {
 		return ftppc::kIsaSeaLevelDensityKgpm3;  // the baro data is unusable
 	}
+
 	return pressure_pa / (kGasConstantDryAir_JpkgK * temperature_k);
 }
 
@@ -58,28 +95,28 @@ StepResult SimBridge::onMessage(const mavlink_message_t &msg, TxBuffer &tx)
 		return StepResult::NoStep;
 
 	case MAVLINK_MSG_ID_WIND_COV: {
-		// The simulator's wind stands in for an estimator's (PX4: the EKF's wind topic);
-		// NaN means unknown and counts as calm air.
-		mavlink_wind_cov_t wind;
-		mavlink_msg_wind_cov_decode(&msg, &wind);
-		_wind_ned_mps = {finiteOr(wind.wind_x, 0.f), finiteOr(wind.wind_y, 0.f), finiteOr(wind.wind_z, 0.f)};
-		return StepResult::NoStep;
-	}
+			// The simulator's wind stands in for an estimator's (PX4: the EKF's wind topic);
+			// NaN means unknown and counts as calm air.
+			mavlink_wind_cov_t wind;
+			mavlink_msg_wind_cov_decode(&msg, &wind);
+			_wind_ned_mps = {finiteOr(wind.wind_x, 0.f), finiteOr(wind.wind_y, 0.f), finiteOr(wind.wind_z, 0.f)};
+			return StepResult::NoStep;
+		}
 
 	case MAVLINK_MSG_ID_FTPPC_REFERENCE: {
-		mavlink_ftppc_reference_t ref;
-		mavlink_msg_ftppc_reference_decode(&msg, &ref);
-		_setpoint = {ref.mu_rad, ref.alpha_rad, ref.beta_rad, ref.airspeed_mps};
-		_have_setpoint = true;
-		return StepResult::NoStep;
-	}
+			mavlink_ftppc_reference_t ref;
+			mavlink_msg_ftppc_reference_decode(&msg, &ref);
+			_setpoint = {ref.mu_rad, ref.alpha_rad, ref.beta_rad, ref.airspeed_mps};
+			_have_setpoint = true;
+			return StepResult::NoStep;
+		}
 
 	case MAVLINK_MSG_ID_HIL_SENSOR: {
-		mavlink_hil_sensor_t sensor;
-		mavlink_msg_hil_sensor_decode(&msg, &sensor);
-		// Only the primary IMU (id 0) clocks the loop; a simulator may add redundant ones.
-		return sensor.id == 0 ? step(sensor, tx) : StepResult::NoStep;
-	}
+			mavlink_hil_sensor_t sensor;
+			mavlink_msg_hil_sensor_decode(&msg, &sensor);
+			// Only the primary IMU (id 0) clocks the loop; a simulator may add redundant ones.
+			return sensor.id == 0 ? step(sensor, tx) : StepResult::NoStep;
+		}
 
 	default:  // HIL_GPS (position is not used by the attitude controller), anything else
 		return StepResult::NoStep;
@@ -103,17 +140,22 @@ StepResult SimBridge::step(const mavlink_hil_sensor_t &sensor, TxBuffer &tx)
 			      static_cast<unsigned long long>(sensor.time_usec));
 		return StepResult::ProtocolError;
 	}
+
 	float dt_s = kFirstStepDt_s;
+
 	if (_steps == 0) {
 		_stack.reset();  // the prescribed bounds' clock starts at the first HIL_SENSOR
+
 	} else if (sensor.time_usec <= _last_sensor_usec) {
 		std::snprintf(_error, sizeof(_error), "HIL_SENSOR time_usec did not increase (%llu after %llu): lockstep broken",
 			      static_cast<unsigned long long>(sensor.time_usec),
 			      static_cast<unsigned long long>(_last_sensor_usec));
 		return StepResult::ProtocolError;
+
 	} else {
 		dt_s = static_cast<float>(sensor.time_usec - _last_sensor_usec) * 1e-6f;
 	}
+
 	_last_sensor_usec = sensor.time_usec;
 
 	ftppc::Measurement m;
@@ -156,6 +198,7 @@ StepResult SimBridge::step(const mavlink_hil_sensor_t &sensor, TxBuffer &tx)
 	status.controller = static_cast<uint8_t>(_stack.controller());
 	status.bound_reached = bits(st.bound_reached);
 	status.saturated = bits(out.saturated);
+
 	for (int i = 0; i < 3; ++i) {
 		if (_faults.state(i).type != ftppc::SurfaceFault::Ok) {
 			status.faulted = static_cast<uint8_t>(status.faulted | (1u << i));
@@ -172,8 +215,8 @@ StepResult SimBridge::step(const mavlink_hil_sensor_t &sensor, TxBuffer &tx)
 	controls[kRudderChannel] = applied_rad.z / limit_rad;
 	controls[kThrottleChannel] = out.throttle;
 	mavlink_msg_hil_actuator_controls_pack_chan(kSystemId, kComponentId, kSimChannel, &msg, sensor.time_usec, controls,
-						    MAV_MODE_FLAG_SAFETY_ARMED | MAV_MODE_FLAG_HIL_ENABLED,
-						    HIL_ACTUATOR_CONTROLS_FLAGS_LOCKSTEP);
+			MAV_MODE_FLAG_SAFETY_ARMED | MAV_MODE_FLAG_HIL_ENABLED,
+			HIL_ACTUATOR_CONTROLS_FLAGS_LOCKSTEP);
 	tx.append(msg);
 	return StepResult::Stepped;
 }

@@ -1,3 +1,36 @@
+/****************************************************************************
+ *
+ *   Copyright (c) 2026 The PIDFTPPC project authors. All rights reserved.
+ *
+ * Redistribution and use in source and binary forms, with or without
+ * modification, are permitted provided that the following conditions
+ * are met:
+ *
+ * 1. Redistributions of source code must retain the above copyright
+ *    notice, this list of conditions and the following disclaimer.
+ * 2. Redistributions in binary form must reproduce the above copyright
+ *    notice, this list of conditions and the following disclaimer in
+ *    the documentation and/or other materials provided with the
+ *    distribution.
+ * 3. Neither the name of the copyright holder nor the names of its
+ *    contributors may be used to endorse or promote products derived
+ *    from this software without specific prior written permission.
+ *
+ * THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ * "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ * LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ * FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ * COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ * INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ * BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES; LOSS
+ * OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER CAUSED
+ * AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ * LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ * ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ * POSSIBILITY OF SUCH DAMAGE.
+ *
+ ****************************************************************************/
+
 #include "sitl_loop.hpp"
 
 #include <cerrno>
@@ -6,9 +39,11 @@
 #include <ctime>
 #include <poll.h>
 
-namespace ftppc_sitl {
+namespace ftppc_sitl
+{
 
-namespace {
+namespace
+{
 
 constexpr double kHeartbeatPeriod_s = 1.0;
 constexpr double kAttitudePeriod_s = 0.2;
@@ -57,20 +92,25 @@ int SitlLoop::open()
 		std::fprintf(stderr, "ftppc_sitl: --sim-host: cannot resolve '%s'\n", _opt.sim_host);
 		return kExitBadArguments;
 	}
+
 	if (_opt.gcs_signing_key != nullptr) {
 		uint8_t key[kSigningKeyBytes];
 		char error[256];
+
 		if (!loadSigningKey(_opt.gcs_signing_key, key, error, sizeof(error))) {
 			std::fprintf(stderr, "ftppc_sitl: %s\n", error);
 			return kExitBadArguments;
 		}
+
 		_signing.enable(key, _gcs_framer);
 		_gcs.signOutgoing(_signing.signing(), _signing.streams());
 	}
+
 	if (!_gcs_link.open(_opt.gcs_host, _opt.gcs_local_port, _opt.gcs_remote_host, _opt.gcs_remote_port)) {
 		fail("GCS link: %s", _gcs_link.lastError());
 		return kExitLinkFailure;
 	}
+
 	std::fprintf(stderr, "ftppc_sitl: controller %s, simulator tcp %s:%u, GCS udp %s:%u -> %s:%u%s\n",
 		     ftppc::controllerName(static_cast<ftppc::ControllerType>(_params.controller)), _opt.sim_host,
 		     _opt.sim_port, _opt.gcs_host, _opt.gcs_local_port, _opt.gcs_remote_host, _opt.gcs_remote_port,
@@ -89,46 +129,59 @@ SitlLoop::Flow SitlLoop::serviceTimers(double now_s)
 				    static_cast<double>(_opt.connect_timeout_s),
 				    _sim.lastError()[0] != '\0' ? _sim.lastError() : "no answer");
 		}
+
 		if (_sim.fd() < 0 && now_s >= _next_connect_s) {
 			_next_connect_s = now_s + kConnectRetry_s;
+
 			if (_sim.startConnect() == ConnectStart::Connected) {
 				_last_sim_rx_s = now_s;
 			}
 		}
+
 	} else if (now_s - _last_sim_rx_s > static_cast<double>(_opt.link_timeout_s)) {
 		return fail("simulator link silent for more than %g s after %llu steps",
 			    static_cast<double>(_opt.link_timeout_s), static_cast<unsigned long long>(_bridge.steps()));
 	}
+
 	if (now_s >= _next_heartbeat_s) {
 		_gcs.sendHeartbeat();
 		_next_heartbeat_s += kHeartbeatPeriod_s;
+
 		if (_next_heartbeat_s < now_s) {  // the loop was held up: do not burst to catch up
 			_next_heartbeat_s = now_s + kHeartbeatPeriod_s;
 		}
 	}
+
 	if (now_s >= _next_attitude_s) {
 		if (_bridge.steps() > 0) {
 			_gcs.sendAttitude(_bridge.state(), static_cast<uint32_t>(_bridge.lastSensorTimeUsec() / 1000u));
 		}
+
 		_next_attitude_s = now_s + kAttitudePeriod_s;
 	}
+
 	return Flow::Continue;
 }
 
 int SitlLoop::pollTimeoutMs(double now_s) const
 {
 	double wake_s = earliest(_next_heartbeat_s, _next_attitude_s);
+
 	if (!_sim.connected()) {
 		wake_s = earliest(wake_s, _connect_deadline_s);
+
 		if (_sim.fd() < 0) {
 			wake_s = earliest(wake_s, _next_connect_s);
 		}
+
 	} else {
 		wake_s = earliest(wake_s, _last_sim_rx_s + static_cast<double>(_opt.link_timeout_s) + 1e-3);
 	}
+
 	if (_gcs_pending) {
 		return 0;
 	}
+
 	const double wait_s = wake_s - now_s;
 	return wait_s <= 0.0 ? 0 : static_cast<int>(wait_s * 1000.0) + 1;
 }
@@ -138,15 +191,18 @@ void SitlLoop::serviceGcs()
 	int datagrams = 0;
 	int messages = 0;
 	bool more = true;
+
 	while (messages < kGcsMessagesPerPoll) {
 		if (_gcs_rx_pos >= _gcs_rx.size) {
 			if (datagrams == kGcsDatagramsPerPoll || !_gcs_link.receive(_gcs_rx)) {
 				more = datagrams == kGcsDatagramsPerPoll;
 				break;
 			}
+
 			++datagrams;
 			_gcs_rx_pos = 0;
 		}
+
 		while (_gcs_rx_pos < _gcs_rx.size && messages < kGcsMessagesPerPoll) {
 			if (_gcs_framer.feed(_gcs_rx.bytes[_gcs_rx_pos++])) {
 				_gcs.onMessage(_gcs_framer.message());
@@ -154,6 +210,7 @@ void SitlLoop::serviceGcs()
 			}
 		}
 	}
+
 	const bool streaming = _gcs.streamParams(kParamValuesPerPoll);
 	_gcs_pending = more || _gcs_rx_pos < _gcs_rx.size || streaming;
 }
@@ -162,69 +219,88 @@ SitlLoop::Flow SitlLoop::serviceSim(short revents)
 {
 	const LinkEvent ev = _sim.service(revents, _rx);
 	const double now_s = monotonicSeconds();
+
 	switch (ev) {
 	case LinkEvent::Connected:
 		_last_sim_rx_s = now_s;
 		std::fprintf(stderr, "ftppc_sitl: connected to the simulator\n");
 		return Flow::Continue;
+
 	case LinkEvent::Error:
 		if (!_sim.connected()) {
 			return Flow::Continue;  // connect refused or failed: retried until the deadline
 		}
+
 		return fail("simulator link lost after %llu steps: %s", static_cast<unsigned long long>(_bridge.steps()),
 			    _sim.lastError());
+
 	case LinkEvent::Closed:
 		return fail("simulator link lost after %llu steps: %s", static_cast<unsigned long long>(_bridge.steps()),
 			    _sim.lastError());
+
 	case LinkEvent::None:
 		return Flow::Continue;
+
 	case LinkEvent::Data:
 		break;
 	}
+
 	_last_sim_rx_s = now_s;
+
 	for (size_t i = 0; i < _rx.size; ++i) {
 		if (_sim_framer.feed(_rx.bytes[i]) &&
 		    _bridge.onMessage(_sim_framer.message(), _sim_tx) == StepResult::ProtocolError) {
 			return fail("%s", _bridge.lastError());
 		}
 	}
+
 	// Every step answered in this chunk goes out in one write.
 	const int send_timeout_ms = static_cast<int>(_opt.link_timeout_s * 1000.f);
+
 	if (_sim_tx.size() > 0 && !_sim.sendAll(_sim_tx, send_timeout_ms)) {
 		return fail("simulator link lost after %llu steps: %s", static_cast<unsigned long long>(_bridge.steps()),
 			    _sim.lastError());
 	}
+
 	return Flow::Continue;
 }
 
 int SitlLoop::run(const volatile std::sig_atomic_t &stop_signal)
 {
 	const int opened = open();
+
 	if (opened != kExitOk) {
 		return opened;
 	}
+
 	while (stop_signal == 0) {
 		if (serviceTimers(monotonicSeconds()) == Flow::Stop) {
 			return _exit_code;
 		}
+
 		pollfd fds[2] = {{_gcs_link.fd(), POLLIN, 0}, {_sim.fd(), _sim.pollEvents(), 0}};
 		const nfds_t nfds = _sim.fd() >= 0 ? 2 : 1;
 		const int ready = poll(fds, nfds, pollTimeoutMs(monotonicSeconds()));
+
 		if (ready < 0 && errno != EINTR) {
 			fail("poll: errno %d", errno);
 			return _exit_code;
 		}
+
 		if (ready <= 0 && !_gcs_pending) {
 			continue;  // a timer is due, or a signal arrived
 		}
+
 		// The simulator first: a step never waits for more than one iteration's GCS work.
 		if (ready > 0 && nfds == 2 && fds[1].revents != 0 && serviceSim(fds[1].revents) == Flow::Stop) {
 			return _exit_code;
 		}
+
 		if (_gcs_pending || (ready > 0 && (fds[0].revents & POLLIN))) {
 			serviceGcs();
 		}
 	}
+
 	std::fprintf(stderr, "ftppc_sitl: stopped by signal %d after %llu steps\n", static_cast<int>(stop_signal),
 		     static_cast<unsigned long long>(_bridge.steps()));
 	return kExitOk;

@@ -1,3 +1,36 @@
+/****************************************************************************
+ *
+ *   Copyright (c) 2026 The PIDFTPPC project authors. All rights reserved.
+ *
+ * Redistribution and use in source and binary forms, with or without
+ * modification, are permitted provided that the following conditions
+ * are met:
+ *
+ * 1. Redistributions of source code must retain the above copyright
+ *    notice, this list of conditions and the following disclaimer.
+ * 2. Redistributions in binary form must reproduce the above copyright
+ *    notice, this list of conditions and the following disclaimer in
+ *    the documentation and/or other materials provided with the
+ *    distribution.
+ * 3. Neither the name of the copyright holder nor the names of its
+ *    contributors may be used to endorse or promote products derived
+ *    from this software without specific prior written permission.
+ *
+ * THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ * "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ * LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ * FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ * COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ * INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ * BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES; LOSS
+ * OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER CAUSED
+ * AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ * LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ * ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ * POSSIBILITY OF SUCH DAMAGE.
+ *
+ ****************************************************************************/
+
 #include "sitl_params.hpp"
 
 #include <cerrno>
@@ -5,15 +38,19 @@
 #include <cstdlib>
 #include <cstring>
 
-namespace ftppc_sitl {
+namespace ftppc_sitl
+{
 
-namespace {
+namespace
+{
 
 // Rows owned by the shell, after the core's and the fault-injection part's. PX4 spells failure injection this way and
 // MAVSDK's failure plugin reads it.
 const ftppc::ParamInfo kShellParams[] = {
-	{"SYS_FAILURE_EN", "Enable failure injection (MAV_CMD_INJECT_FAILURE)", ftppc::ParamType::Int32,
-	 0.f, 0.f, 1.f, ""},
+	{
+		"SYS_FAILURE_EN", "Enable failure injection (MAV_CMD_INJECT_FAILURE)", ftppc::ParamType::Int32,
+		0.f, 0.f, 1.f, ""
+	},
 };
 constexpr size_t kShellParamCount = sizeof(kShellParams) / sizeof(kShellParams[0]);
 constexpr size_t kSysFailureEn = 0;
@@ -34,9 +71,11 @@ const ftppc::ParamInfo &ParamTable::info(size_t index) const
 {
 	const size_t core = ftppc::paramCount();
 	const size_t fault = core + ftppc::faultParamCount();
+
 	if (index < core) {
 		return ftppc::paramInfo(index);
 	}
+
 	return index < fault ? ftppc::faultParamInfo(index - core) : kShellParams[index - fault];
 }
 
@@ -47,18 +86,22 @@ int ParamTable::index(const char *name) const
 			return static_cast<int>(i);
 		}
 	}
+
 	return -1;
 }
 
 float ParamTable::get(size_t index) const
 {
 	const size_t core = ftppc::paramCount();
+
 	if (index < core) {
 		return ftppc::getParam(_stack, index);
 	}
+
 	if (index < core + ftppc::faultParamCount()) {
 		return ftppc::getFaultParam(_fault, index - core);
 	}
+
 	return static_cast<float>(_sys_failure_en);  // the only shell row (kSysFailureEn)
 }
 
@@ -67,18 +110,24 @@ bool ParamTable::set(size_t index, float value)
 	if (index >= count() || !std::isfinite(value)) {
 		return false;
 	}
+
 	const size_t core = ftppc::paramCount();
+
 	if (index < core) {
 		return ftppc::setParam(_stack, index, value);  // range and whole-number rules are the core's
 	}
+
 	if (index < core + ftppc::faultParamCount()) {
 		return ftppc::setFaultParam(_fault, index - core, value);
 	}
+
 	static_assert(kSysFailureEn == 0, "one shell row");
 	const ftppc::ParamInfo &row = info(index);
+
 	if (std::nearbyint(value) != value || value < row.min_value || value > row.max_value) {
 		return false;
 	}
+
 	_sys_failure_en = static_cast<int32_t>(value);
 	return true;
 }
@@ -86,18 +135,23 @@ bool ParamTable::set(size_t index, float value)
 SetResult ParamTable::setFromText(const char *name, const char *value_text)
 {
 	const int i = index(name);
+
 	if (i < 0 || std::strlen(name) > 16) {
 		return SetResult::UnknownName;
 	}
+
 	errno = 0;
 	char *end = nullptr;
 	const float value = std::strtof(value_text, &end);
+
 	if (end == value_text || *end != '\0' || errno == ERANGE || !std::isfinite(value)) {
 		return SetResult::NotANumber;
 	}
+
 	if (isInt(static_cast<size_t>(i)) && std::nearbyint(value) != value) {
 		return SetResult::NotAnInteger;
 	}
+
 	return set(static_cast<size_t>(i), value) ? SetResult::Ok : SetResult::OutOfRange;
 }
 

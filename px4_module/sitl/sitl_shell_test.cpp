@@ -1,3 +1,36 @@
+/****************************************************************************
+ *
+ *   Copyright (c) 2026 The PIDFTPPC project authors. All rights reserved.
+ *
+ * Redistribution and use in source and binary forms, with or without
+ * modification, are permitted provided that the following conditions
+ * are met:
+ *
+ * 1. Redistributions of source code must retain the above copyright
+ *    notice, this list of conditions and the following disclaimer.
+ * 2. Redistributions in binary form must reproduce the above copyright
+ *    notice, this list of conditions and the following disclaimer in
+ *    the documentation and/or other materials provided with the
+ *    distribution.
+ * 3. Neither the name of the copyright holder nor the names of its
+ *    contributors may be used to endorse or promote products derived
+ *    from this software without specific prior written permission.
+ *
+ * THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ * "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ * LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ * FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ * COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ * INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ * BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES; LOSS
+ * OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER CAUSED
+ * AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ * LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ * ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ * POSSIBILITY OF SUCH DAMAGE.
+ *
+ ****************************************************************************/
+
 // Unit tests of the ftppc_sitl shell's pure parts: options, measurement conversions,
 // the parameter table, failure-injection decisions and the lockstep bridge (messages in,
 // messages out, no sockets). The socket-level behaviour is tested from pytest.
@@ -16,7 +49,8 @@
 
 using namespace ftppc_sitl;
 
-namespace {
+namespace
+{
 
 bool parse(std::vector<const char *> args, SitlOptions &opt, std::string &error)
 {
@@ -31,11 +65,13 @@ std::vector<mavlink_message_t> decodeAll(const TxBuffer &tx)
 {
 	std::vector<mavlink_message_t> out;
 	MavlinkFramer framer;
+
 	for (size_t i = 0; i < tx.size(); ++i) {
 		if (framer.feed(tx.data()[i])) {
 			out.push_back(framer.message());
 		}
 	}
+
 	return out;
 }
 
@@ -166,14 +202,17 @@ TEST(SitlFailureInjection, Decisions)
 	EXPECT_FLOAT_EQ(faults.state(1).effectiveness, 0.5f);
 	EXPECT_NEAR(faults.state(1).bias_rad, -2.f * ftppc::kDegToRad, 1e-7f);
 	EXPECT_EQ(GcsServer::injectFailure(servo, FAILURE_TYPE_STUCK, 0, true, p, faults), MAV_RESULT_ACCEPTED);
+
 	for (int s = 0; s < 3; ++s) {
 		EXPECT_EQ(faults.state(s).type, ftppc::SurfaceFault::Stuck);
 	}
+
 	EXPECT_EQ(GcsServer::injectFailure(servo, FAILURE_TYPE_OK, 0, true, p, faults), MAV_RESULT_ACCEPTED);
 	EXPECT_EQ(faults.state(2).type, ftppc::SurfaceFault::Ok);
 }
 
-class SitlBridge : public ::testing::Test {
+class SitlBridge : public ::testing::Test
+{
 protected:
 	void SetUp() override { stack.setParams(params); }
 
@@ -182,18 +221,21 @@ protected:
 	{
 		mavlink_message_t msg;
 		tx.clear();
+
 		if (with_state) {
 			const float theta = 0.0935f;
 			const float q[4] = {std::cos(theta / 2), 0.f, std::sin(theta / 2), 0.f};
 			mavlink_msg_hil_state_quaternion_pack_chan(200, 51, MAVLINK_COMM_2, &msg, time_usec, q, 0.02f, -0.01f, 0.f,
-								   0, 0, 0, 2500, 0, 0, 2500, 2500, 0, 0, -1000);
+					0, 0, 0, 2500, 0, 0, 2500, 2500, 0, 0, -1000);
 			EXPECT_EQ(bridge.onMessage(msg, tx), StepResult::NoStep);
 		}
+
 		if (with_reference) {
 			mavlink_msg_ftppc_reference_pack_chan(200, 51, MAVLINK_COMM_2, &msg, time_usec, 0.f, 0.0935f, 0.f, 25.f);
 			EXPECT_EQ(bridge.onMessage(msg, tx), StepResult::NoStep);
 			EXPECT_EQ(tx.size(), 0u);
 		}
+
 		mavlink_msg_hil_sensor_pack_chan(200, 51, MAVLINK_COMM_2, &msg, time_usec, 0.916f, 0.f, -9.76f, 0.02f, -0.01f, 0.f,
 						 0.2f, 0.f, 0.4f, 1001.3f, 3.7f, 100.f, 14.35f, 0x1FFF, 0);
 		last_result = bridge.onMessage(msg, tx);
@@ -224,11 +266,14 @@ TEST_F(SitlBridge, StatusThenActuatorsForEachSensor)
 		EXPECT_EQ(status.time_usec, t);
 		EXPECT_EQ(act.time_usec, t);
 		EXPECT_NEAR(status.bound_time_s, 0.004f * static_cast<float>(k), 1e-5f);  // clock from the first sensor
+
 		for (int i = 0; i < 3; ++i) {
 			EXPECT_NEAR(act.controls[i] * 25.f * ftppc::kDegToRad, status.u_applied_rad[i], 1e-6f);
 		}
+
 		EXPECT_FLOAT_EQ(act.controls[3], status.throttle);
 	}
+
 	EXPECT_EQ(bridge.steps(), 10u);
 }
 

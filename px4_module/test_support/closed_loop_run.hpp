@@ -1,3 +1,36 @@
+/****************************************************************************
+ *
+ *   Copyright (c) 2026 The PIDFTPPC project authors. All rights reserved.
+ *
+ * Redistribution and use in source and binary forms, with or without
+ * modification, are permitted provided that the following conditions
+ * are met:
+ *
+ * 1. Redistributions of source code must retain the above copyright
+ *    notice, this list of conditions and the following disclaimer.
+ * 2. Redistributions in binary form must reproduce the above copyright
+ *    notice, this list of conditions and the following disclaimer in
+ *    the documentation and/or other materials provided with the
+ *    distribution.
+ * 3. Neither the name of the copyright holder nor the names of its
+ *    contributors may be used to endorse or promote products derived
+ *    from this software without specific prior written permission.
+ *
+ * THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ * "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ * LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ * FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ * COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ * INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ * BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES; LOSS
+ * OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER CAUSED
+ * AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ * LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ * ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ * POSSIBILITY OF SUCH DAMAGE.
+ *
+ ****************************************************************************/
+
 // One closed-loop flight on the reduced plant: the ControlStack driven through
 // Measurements exactly as a shell drives it, the SurfaceFaultStage between the stack and
 // the plant, RK4 at 1 kHz, control at 250 Hz (or 1 kHz). From the paper's initial errors
@@ -11,8 +44,10 @@
 #include "reduced_plant.hpp"
 #include "stack_params.hpp"
 
-namespace ftppc {
-namespace test {
+namespace ftppc
+{
+namespace test
+{
 
 struct RunOptions {
 	ControllerType controller{ControllerType::Pidftppc};
@@ -37,18 +72,18 @@ struct RunOptions {
 	float nn_rate_scale_radps{0.5f};
 	float recovery_rate_per_s{StackParams{}.pid.recovery_rate_per_s};
 	float turn_bank_deg{0.f};       // != 0: ramp into a level turn at this bank over 2-6 s
-					// (alpha + 1.6 deg), faults at 15/25/35 s
+	// (alpha + 1.6 deg), faults at 15/25/35 s
 	bool path_forces{false};        // chi', gamma' of the plant from eq. 12 (ReducedPlant::path_forces)
 	PathEstimate path_estimate{PathEstimate::Measured};
 	float accel_noise_mps2{0.f};    // MeasuredNoisy: uniform +- this on each NED axis
 };
 
 struct RunResult {
-	float max_ratio[3]{0.f, 0.f, 0.f};         // max |error| / bound on its side
-	float max_ratio_after[3]{0.f, 0.f, 0.f};   // same, from the first fault (or the bank step) on
-	int clamp_steps[3]{0, 0, 0};
-	float first_exit_s[3]{-1.f, -1.f, -1.f};   // first time |error| > bound, -1 if never
-	bool exit_lower[3]{false, false, false};    // that first exit was through the lower bound
+	float max_ratio[3] {0.f, 0.f, 0.f};        // max |error| / bound on its side
+	float max_ratio_after[3] {0.f, 0.f, 0.f};  // same, from the first fault (or the bank step) on
+	int clamp_steps[3] {0, 0, 0};
+	float first_exit_s[3] {-1.f, -1.f, -1.f};  // first time |error| > bound, -1 if never
+	bool exit_lower[3] {false, false, false};   // that first exit was through the lower bound
 	bool finite{true};
 	float max_abs_u_rad{0.f};
 	float chi_dot_err_rms{0.f}, gamma_dot_err_rms{0.f};  // the stack's d1, d2 against the plant's

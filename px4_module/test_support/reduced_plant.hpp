@@ -1,3 +1,36 @@
+/****************************************************************************
+ *
+ *   Copyright (c) 2026 The PIDFTPPC project authors. All rights reserved.
+ *
+ * Redistribution and use in source and binary forms, with or without
+ * modification, are permitted provided that the following conditions
+ * are met:
+ *
+ * 1. Redistributions of source code must retain the above copyright
+ *    notice, this list of conditions and the following disclaimer.
+ * 2. Redistributions in binary form must reproduce the above copyright
+ *    notice, this list of conditions and the following disclaimer in
+ *    the documentation and/or other materials provided with the
+ *    distribution.
+ * 3. Neither the name of the copyright holder nor the names of its
+ *    contributors may be used to endorse or promote products derived
+ *    from this software without specific prior written permission.
+ *
+ * THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ * "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ * LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ * FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ * COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ * INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ * BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES; LOSS
+ * OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER CAUSED
+ * AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ * LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ * ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ * POSSIBILITY OF SUCH DAMAGE.
+ *
+ ****************************************************************************/
+
 // The reduced plant every core test and the core bench fly: the core's own model
 // (x1' = f1 + g1 x2, x2' = f2 + g2 u) at a fixed airspeed, plus the flight path (chi, gamma),
 // integrated by RK4. chi' and gamma' come from a coordinated turn, from the forces of eq. 12
@@ -11,8 +44,10 @@
 #include "stack_io.hpp"
 #include "wind_axes.hpp"
 
-namespace ftppc {
-namespace test {
+namespace ftppc
+{
+namespace test
+{
 
 constexpr float kAirspeed = 25.f;
 constexpr float kRho = 1.2682f;
@@ -68,9 +103,11 @@ struct ReducedPlant {
 	{
 		if (path_forces) {
 			pathRates(a, gamma_rad, 1.f, thrust_n, chi_dot, gamma_dot);
+
 		} else if (turn) {
 			chi_dot = kGravity * std::tan(a.x) / kAirspeed;
 			gamma_dot = 0.f;
+
 		} else {
 			chi_dot = chi_dot_held_radps;
 			gamma_dot = gamma_dot_held_radps;
@@ -115,7 +152,7 @@ struct ReducedPlant {
 	Vec3f accelFromPathRates(float chi_dot, float gamma_dot) const
 	{
 		const float sc = std::sin(chi), cc = std::cos(chi), sg = std::sin(gamma), cg = std::cos(gamma);
-		return Vec3f{-cg * sc * chi_dot - sg * cc * gamma_dot, cg * cc * chi_dot - sg * sc * gamma_dot, -cg * gamma_dot}
+		return Vec3f{-cg *sc *chi_dot - sg *cc * gamma_dot, cg *cc *chi_dot - sg *sc * gamma_dot, -cg * gamma_dot}
 		       * kAirspeed;
 	}
 	Measurement measure(PathEstimate est, float noise_mps2, uint32_t &seed) const
@@ -123,15 +160,22 @@ struct ReducedPlant {
 		Measurement m{};
 		stateFromWindAxes(chi, gamma, x1.x, x1.y, x1.z, kAirspeed, Vec3f{}, m.q_body_to_ned, m.vel_ned_mps);
 		float cd = 0.f, gd = 0.f;
+
 		switch (est) {
 		case PathEstimate::Measured:
 		case PathEstimate::MeasuredNoisy: truePathRates(x1, gamma, cd, gd); break;
+
 		case PathEstimate::Eq12: pathRates(x1, gamma, 1.f, thrust_n, cd, gd); break;
+
 		case PathEstimate::Eq12NoThrust: pathRates(x1, gamma, 1.f, 0.f, cd, gd); break;
+
 		case PathEstimate::Eq12Lift10: pathRates(x1, gamma, 1.1f, thrust_n, cd, gd); break;
+
 		case PathEstimate::Zero: break;
 		}
+
 		m.accel_ned_mps2 = accelFromPathRates(cd, gd);
+
 		if (est == PathEstimate::MeasuredNoisy) {
 			for (int i = 0; i < 3; i++) {  // xorshift32, uniform in [-1, 1]: deterministic
 				seed ^= seed << 13;
@@ -140,6 +184,7 @@ struct ReducedPlant {
 				m.accel_ned_mps2(i) += noise_mps2 * (static_cast<float>(seed) / 2147483648.f - 1.f);
 			}
 		}
+
 		m.rates_body_radps = x2;
 		m.airspeed_mps = kAirspeed;
 		m.air_density_kgpm3 = kRho;

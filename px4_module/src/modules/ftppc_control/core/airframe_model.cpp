@@ -1,6 +1,40 @@
+/****************************************************************************
+ *
+ *   Copyright (c) 2026 The PIDFTPPC project authors. All rights reserved.
+ *
+ * Redistribution and use in source and binary forms, with or without
+ * modification, are permitted provided that the following conditions
+ * are met:
+ *
+ * 1. Redistributions of source code must retain the above copyright
+ *    notice, this list of conditions and the following disclaimer.
+ * 2. Redistributions in binary form must reproduce the above copyright
+ *    notice, this list of conditions and the following disclaimer in
+ *    the documentation and/or other materials provided with the
+ *    distribution.
+ * 3. Neither the name of the copyright holder nor the names of its
+ *    contributors may be used to endorse or promote products derived
+ *    from this software without specific prior written permission.
+ *
+ * THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ * "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ * LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ * FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ * COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ * INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ * BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES; LOSS
+ * OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER CAUSED
+ * AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ * LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ * ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ * POSSIBILITY OF SUCH DAMAGE.
+ *
+ ****************************************************************************/
+
 #include "airframe_model.hpp"
 
-namespace ftppc {
+namespace ftppc
+{
 
 void AirframeModel::setParams(const AirframeParams &p)
 {
@@ -18,13 +52,14 @@ void AirframeModel::setParams(const AirframeParams &p)
 	_c[8] = jx / g;
 }
 
-namespace {
+namespace
+{
 
 Vec3f f1From(float smu, float cmu, float sg, float cg, float cb, float tb, float d1, float d2)
 {
-	return {d1 * (sg + cg * smu * tb) + d2 * cmu * tb,
-		-(d1 * cg * smu + d2 * cmu) / cb,
-		d1 * cg * cmu - d2 * smu};
+	return {d1 *(sg + cg *smu * tb) + d2 *cmu * tb,
+		-(d1 *cg * smu + d2 * cmu) / cb,
+		d1 *cg *cmu - d2 * smu};
 }
 
 Mat3f g1From(float sa, float ca, float cb, float tb)
@@ -70,19 +105,21 @@ Vec3f AirframeModel::f2(const FlightState &s) const
 	const float cm = _p.cm0 + _p.cma * a + _p.cmq * ci2v * q;
 	const float qsb = qbar * _p.wing_area_m2 * _p.span_m;
 	const float qsc = qbar * _p.wing_area_m2 * _p.chord_m;
-	return {_c[0] * q * r + _c[1] * p * q + qsb * (_c[2] * cl + _c[3] * cn),
-		_c[4] * p * r - _c[5] * (p * p - r * r) + _c[6] * qsc * cm,
-		_c[7] * p * q - _c[1] * q * r + qsb * (_c[3] * cl + _c[8] * cn)};
+	return {_c[0] *q *r + _c[1] *p *q + qsb *(_c[2] * cl + _c[3] * cn),
+		_c[4] *p *r - _c[5] *(p * p - r * r) + _c[6] *qsc * cm,
+		_c[7] *p *q - _c[1] *q *r + qsb *(_c[3] * cl + _c[8] * cn)};
 }
 
 Mat3f AirframeModel::g1TimesG2(const Mat3f &g1, const Mat3f &g2)
 {
 	Mat3f p;
+
 	for (int i = 0; i < 3; i++) {
 		p.m[i][0] = g1.m[i][0] * g2.m[0][0] + g1.m[i][2] * g2.m[2][0];
 		p.m[i][1] = g1.m[i][1] * g2.m[1][1];
 		p.m[i][2] = g1.m[i][0] * g2.m[0][2] + g1.m[i][2] * g2.m[2][2];
 	}
+
 	return p;
 }
 
@@ -92,9 +129,9 @@ Mat3f AirframeModel::g2(const FlightState &s) const
 	const float qs = 0.5f * s.air_density_kgpm3 * v * v * _p.wing_area_m2;
 	const float bs = _p.span_m;
 	return Mat3f::fromRows(
-		{qs * bs * (_c[2] * _p.clda + _c[3] * _p.cnda), 0.f, qs * bs * (_c[2] * _p.cldr + _c[3] * _p.cndr)},
-		{0.f, qs * _c[6] * _p.chord_m * _p.cmde, 0.f},
-		{qs * bs * (_c[3] * _p.clda + _c[8] * _p.cnda), 0.f, qs * bs * (_c[3] * _p.cldr + _c[8] * _p.cndr)});
+	{qs *bs * (_c[2] * _p.clda + _c[3] * _p.cnda), 0.f, qs *bs * (_c[2] * _p.cldr + _c[3] * _p.cndr)},
+	{0.f, qs *_c[6] * _p.chord_m * _p.cmde, 0.f},
+	{qs *bs * (_c[3] * _p.clda + _c[8] * _p.cnda), 0.f, qs *bs * (_c[3] * _p.cldr + _c[8] * _p.cndr)});
 }
 
 }  // namespace ftppc

@@ -1,3 +1,36 @@
+/****************************************************************************
+ *
+ *   Copyright (c) 2026 The PIDFTPPC project authors. All rights reserved.
+ *
+ * Redistribution and use in source and binary forms, with or without
+ * modification, are permitted provided that the following conditions
+ * are met:
+ *
+ * 1. Redistributions of source code must retain the above copyright
+ *    notice, this list of conditions and the following disclaimer.
+ * 2. Redistributions in binary form must reproduce the above copyright
+ *    notice, this list of conditions and the following disclaimer in
+ *    the documentation and/or other materials provided with the
+ *    distribution.
+ * 3. Neither the name of the copyright holder nor the names of its
+ *    contributors may be used to endorse or promote products derived
+ *    from this software without specific prior written permission.
+ *
+ * THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ * "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ * LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ * FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ * COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ * INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ * BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES; LOSS
+ * OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER CAUSED
+ * AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ * LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ * ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ * POSSIBILITY OF SUCH DAMAGE.
+ *
+ ****************************************************************************/
+
 // The one small interface every attitude controller of the stack implements, and the
 // input the stack prepares for them (all in SI units, angles in rad).
 #pragma once
@@ -7,7 +40,8 @@
 #include "prescribed_performance.hpp"
 #include "reference_shaper.hpp"
 
-namespace ftppc {
+namespace ftppc
+{
 
 struct ControlInput {
 	float dt_s{0.004f};
@@ -20,7 +54,7 @@ struct ControlInput {
 	ReferenceOutput ref;        // x1d, x1d', x1d''
 	PpfEnvelope env;            // eps(t) and its derivatives
 	PpfTransform tr;            // bound check of x1 - x1d (v, ratio, flags; s and xi are the
-	                            // controller's to compute, PrescribedPerformance::transform)
+	// controller's to compute, PrescribedPerformance::transform)
 	const AirframeModel *model{nullptr};
 	float limit_rad{0.436f};    // surface saturation
 };
@@ -28,12 +62,13 @@ struct ControlInput {
 struct ControlOutput {
 	Vec3f u_rad;                // after saturation
 	Vec3f u_unclipped_rad;
-	bool saturated[3]{false, false, false};
+	bool saturated[3] {false, false, false};
 	Vec3f s, e, d_hat, nn_out;  // zero for controllers without them
 	float w_norm{0.f};
 };
 
-class AttitudeController {
+class AttitudeController
+{
 public:
 	virtual void reset() = 0;
 	virtual void update(const ControlInput &in, ControlOutput &out) = 0;
@@ -46,12 +81,16 @@ protected:
 inline Vec3f saturate(const Vec3f &u, float limit, bool saturated[3])
 {
 	Vec3f r;
+
 	for (int i = 0; i < 3; i++) {
 		const float v = u(i);
+
 		if (!std::isfinite(v)) { r(i) = 0.f; saturated[i] = true; continue; }
+
 		r(i) = clampf(v, -limit, limit);
 		saturated[i] = v > limit || v < -limit;
 	}
+
 	return r;
 }
 

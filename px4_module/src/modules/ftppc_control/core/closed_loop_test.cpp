@@ -1,3 +1,36 @@
+/****************************************************************************
+ *
+ *   Copyright (c) 2026 The PIDFTPPC project authors. All rights reserved.
+ *
+ * Redistribution and use in source and binary forms, with or without
+ * modification, are permitted provided that the following conditions
+ * are met:
+ *
+ * 1. Redistributions of source code must retain the above copyright
+ *    notice, this list of conditions and the following disclaimer.
+ * 2. Redistributions in binary form must reproduce the above copyright
+ *    notice, this list of conditions and the following disclaimer in
+ *    the documentation and/or other materials provided with the
+ *    distribution.
+ * 3. Neither the name of the copyright holder nor the names of its
+ *    contributors may be used to endorse or promote products derived
+ *    from this software without specific prior written permission.
+ *
+ * THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ * "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ * LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ * FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ * COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ * INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ * BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES; LOSS
+ * OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER CAUSED
+ * AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ * LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ * ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ * POSSIBILITY OF SUCH DAMAGE.
+ *
+ ****************************************************************************/
+
 // Closed loop on the core's own reduced model at a fixed flight condition
 // (x1' = f1 + g1 x2, x2' = f2 + g2 u; V = 25 m/s, level, chi' = gamma' = 0), flown by
 // test_support/closed_loop_run (the stack as a shell drives it, the fault stage between the
@@ -16,7 +49,8 @@
 using namespace ftppc;
 using namespace ftppc::test;
 
-namespace {
+namespace
+{
 
 // Largest |e' + k8 e + W^T phi + D^| / |k8 e| over 0.3 s after a body-rate kick at 2 s,
 // e' by the forward difference of the logged e. With the model exact and no fault,
@@ -35,23 +69,31 @@ float eq34Residual(bool feedforward, int plant_steps_per_control, float &apparen
 	const Vec3f k8 = StackParams{}.pid.k8;
 	float worst = 0.f;
 	size_t k0 = 0;
+
 	while (k0 < r.t.size() && r.t[k0] < 2.f - 1e-4f) { k0++; }
+
 	for (size_t k = k0; k + 1 < r.t.size() && r.t[k] < 2.3f; k++) {
 		const float h = r.t[k + 1] - r.t[k];
+
 		for (int i = 0; i < 3; i++) {
 			const float e_dot = (r.e[k + 1](i) - r.e[k](i)) / h;
 			const float scale = std::fabs(k8(i) * r.e[k](i));
+
 			if (scale < 0.2f * std::fabs(k8(i) * r.e[k0](i))) { continue; }  // only while e is large
+
 			const float res = std::fabs(e_dot + k8(i) * r.e[k](i) + r.learned[k](i)) / scale;
+
 			if (std::getenv("FTPPC_TRACE") != nullptr) {
 				std::printf("k %zu axis %d e %.4g edot %.4g k8e %.4g learned %.4g res %.3f\n", k, i,
 					    static_cast<double>(r.e[k](i)), static_cast<double>(e_dot),
 					    static_cast<double>(k8(i) * r.e[k](i)), static_cast<double>(r.learned[k](i)),
 					    static_cast<double>(res));
 			}
+
 			worst = std::fmax(worst, res);
 		}
 	}
+
 	const size_t k1 = k0 + static_cast<size_t>(0.02f / (r.t[k0 + 1] - r.t[k0]) + 0.5f);
 	apparent_rate_mu = -std::log(r.e[k1].x / r.e[k0].x) / (r.t[k1] - r.t[k0]);
 	return worst;
@@ -84,7 +126,8 @@ TEST(ClosedLoop, FilteredErrorDecaysAtK8WithFeedForward)
 	EXPECT_GT(res_noff, 10.f);
 }
 
-namespace {
+namespace
+{
 
 struct DecayFit {
 	Vec3f rate_per_s;      // -slope of the least-squares line through ln|e_i| over the window
@@ -108,10 +151,14 @@ DecayFit fitDecay(int plant_steps_per_control, float k6, bool observer)
 	const RunResult r = run(o);
 	EXPECT_TRUE(r.finite);
 	size_t k0 = 0;
+
 	while (k0 < r.t.size() && r.t[k0] < 2.f - 1e-4f) { k0++; }
+
 	DecayFit f;
+
 	for (int i = 0; i < 3; i++) {
 		double n = 0., st = 0., sy = 0., stt = 0., sty = 0.;
+
 		for (size_t k = k0; k < r.t.size() && r.t[k] <= 2.1f + 1e-4f; k++) {
 			const double t = static_cast<double>(r.t[k] - r.t[k0]);
 			const double y = std::log(std::fabs(static_cast<double>(r.e[k](i))));
@@ -121,18 +168,22 @@ DecayFit fitDecay(int plant_steps_per_control, float k6, bool observer)
 			stt += t * t;
 			sty += t * y;
 		}
+
 		const double slope = (n * sty - st * sy) / (n * stt - st * st);
 		const double icpt = (sy - slope * st) / n;
 		double misfit = 0.;
+
 		for (size_t k = k0; k < r.t.size() && r.t[k] <= 2.1f + 1e-4f; k++) {
 			const double t = static_cast<double>(r.t[k] - r.t[k0]);
 			const double y = std::log(std::fabs(static_cast<double>(r.e[k](i))));
 			misfit = std::fmax(misfit, std::fabs(y - (icpt + slope * t)));
 		}
+
 		f.rate_per_s(i) = static_cast<float>(-slope);
 		f.max_misfit(i) = static_cast<float>(misfit);
 		f.samples = static_cast<int>(n);
 	}
+
 	return f;
 }
 
@@ -156,10 +207,12 @@ TEST(ClosedLoop, FilteredErrorDecayRateIsK8WithoutLearning)
 	const Vec3f k8 = StackParams{}.pid.k8;
 	const int steps[4] = {1, 2, 4, 8};  // control at 1000, 500, 250, 125 Hz (plant 1 kHz RK4)
 	DecayFit fit[4];
+
 	for (int r = 0; r < 4; r++) {
 		fit[r] = fitDecay(steps[r], 0.f, false);
 		printFit("k6 = 0, observer off (eq. 34: k8)", 1000 / steps[r], fit[r]);
 	}
+
 	// The zero-order hold: u0 is computed from e_k and held for dt while the rest of e'
 	// (2 k1 k2 s' + k1^2 k2 s and F, which the command cancels only at the sample) moves on,
 	// so the sampled loop's rate differs from k8 by a term first order in dt (about
@@ -190,6 +243,7 @@ TEST(ClosedLoop, FilteredErrorDecayRateIsK8WithoutLearning)
 		EXPECT_NEAR(r250, k8i, 0.10 * k8i) << "axis " << i;
 		EXPECT_GT(r250, r500);  // the hold speeds the sampled decay, it does not slow it
 	}
+
 	// With the learning on (the paper's k6 = 10 and/or the observer) e does not decay at k8:
 	// the learned terms answer e within the decay (H2's apparent 27 /s); eq. 34 still holds
 	// as an identity (FilteredErrorDecaysAtK8WithFeedForward).
@@ -200,17 +254,20 @@ TEST(ClosedLoop, FilteredErrorDecayRateIsK8WithoutLearning)
 	printFit("paper gains (k6 = 10, observer on)", 250, fitDecay(4, 10.f, true));
 }
 
-namespace {
+namespace
+{
 // Settling time of axis i: the end of the last control step at which |x~_i| was above
 // tol times its initial value (the paper's initial errors), -1 if it never settles.
 float settlingTime(const RunResult &r, int i, float tol)
 {
 	const float band = tol * std::fabs(r.error.front()(i));
+
 	for (size_t k = r.error.size(); k-- > 0;) {
 		if (std::fabs(r.error[k](i)) > band) {
 			return k + 1 < r.error.size() ? r.t[k + 1] : -1.f;
 		}
 	}
+
 	return 0.f;
 }
 }  // namespace
@@ -222,6 +279,7 @@ TEST(ClosedLoop, SettlingWithAndWithoutFeedForward)
 	const char *axis[3] = {"mu", "alpha", "beta"};
 	float settle[2][2][3];  // [ff][tolerance 5 %, 2 %][axis], 250 Hz
 	float overshoot[2][3];  // [ff][axis], 250 Hz, fraction of the initial error
+
 	for (int ff = 0; ff < 2; ff++) {
 		for (int steps : {4, 1}) {
 			RunOptions o;
@@ -230,15 +288,19 @@ TEST(ClosedLoop, SettlingWithAndWithoutFeedForward)
 			o.plant_steps_per_control = steps;
 			const RunResult r = run(o);
 			ASSERT_TRUE(r.finite);
+
 			for (int i = 0; i < 3; i++) {
 				const float s5 = settlingTime(r, i, 0.05f);
 				const float s2 = settlingTime(r, i, 0.02f);
 				float os = 0.f;
+
 				for (const Vec3f &e : r.error) { os = std::fmax(os, -e(i) / r.error.front()(i)); }
+
 				std::printf("[closed loop] settling %-16s %4d Hz, %-5s from %+.2f deg: 5 %% band %.3f s, 2 %% band %.3f s"
 					    ", max overshoot %.1f %%\n", ff ? "with feed-forward" : "without", 1000 / steps, axis[i],
 					    static_cast<double>(r.error.front()(i) / kDegToRad), static_cast<double>(s5),
 					    static_cast<double>(s2), static_cast<double>(100.f * os));
+
 				if (steps == 4) {
 					settle[ff][0][i] = s5;
 					settle[ff][1][i] = s2;
@@ -247,20 +309,24 @@ TEST(ClosedLoop, SettlingWithAndWithoutFeedForward)
 			}
 		}
 	}
+
 	// What the measurement shows (DESIGN.md 4): with the feed-forward every axis is inside
 	// 2 % by 0.32 s with no overshoot worth the name; without it the learning leaves a 4-5 %
 	// overshoot on mu and alpha whose tail reaches 2 % only after about 0.6 s. Into the 5 %
 	// band the feed-forward is not faster (it removes the overshoot, not the rise time).
 	float worst2[2] = {0.f, 0.f};
+
 	for (int i = 0; i < 3; i++) {
 		for (int ff = 0; ff < 2; ff++) {
 			EXPECT_GT(settle[ff][0][i], 0.f) << axis[i];
 			EXPECT_GT(settle[ff][1][i], 0.f) << axis[i];
 			worst2[ff] = std::fmax(worst2[ff], settle[ff][1][i]);
 		}
+
 		EXPECT_LT(settle[1][1][i], 0.32f) << axis[i];
 		EXPECT_LT(overshoot[1][i], 0.02f) << axis[i];
 	}
+
 	EXPECT_GT(overshoot[0][0], 0.03f);
 	EXPECT_GT(overshoot[0][1], 0.03f);
 	EXPECT_GT(worst2[0], 1.5f * worst2[1]);
@@ -275,6 +341,7 @@ TEST(ClosedLoop, PidftppcKeepsEveryErrorInsideItsBoundsThroughThePapersFaults)
 	const RunResult r = run(o);
 	print("pidftppc, three faults", r);
 	ASSERT_TRUE(r.finite);
+
 	for (int i = 0; i < 3; i++) {
 		EXPECT_LT(r.max_ratio[i], 1.f) << "axis " << i;
 		EXPECT_EQ(r.clamp_steps[i], 0) << "axis " << i;
@@ -289,6 +356,7 @@ TEST(ClosedLoop, PidftppcWithFeedForwardThroughThePapersFaults)
 	const RunResult r = run(o);
 	print("pidftppc + ff, three faults", r);
 	ASSERT_TRUE(r.finite);
+
 	for (int i = 0; i < 3; i++) { EXPECT_LT(r.max_ratio[i], 1.f) << "axis " << i; }
 }
 
@@ -314,6 +382,7 @@ TEST(ClosedLoop, ComparisonControllers)
 {
 	RunResult faulty[3];
 	const ControllerType types[3] = {ControllerType::Bsc, ControllerType::BscSoft, ControllerType::Cascade};
+
 	for (int c = 0; c < 3; c++) {
 		RunOptions o;
 		o.controller = types[c];
@@ -323,7 +392,9 @@ TEST(ClosedLoop, ComparisonControllers)
 		std::snprintf(label, sizeof label, "%s, no fault", controllerName(types[c]));
 		print(label, clean);
 		ASSERT_TRUE(clean.finite);
+
 		for (int i = 0; i < 3; i++) { EXPECT_LT(clean.max_ratio[i], 1.f) << label << " axis " << i; }
+
 		o.faults = true;
 		o.duration_s = 60.f;
 		faulty[c] = run(o);
@@ -332,6 +403,7 @@ TEST(ClosedLoop, ComparisonControllers)
 		ASSERT_TRUE(faulty[c].finite);
 		EXPECT_LE(faulty[c].max_abs_u_rad, 25.f * kDegToRad + 1e-6f);
 	}
+
 	// Fair BSC (K = 20) leaves the bank bound first, at the aileron fault; alpha stays inside.
 	EXPECT_GT(faulty[0].max_ratio[0], 1.f);
 	EXPECT_GE(faulty[0].first_exit_s[0], 15.f);
@@ -356,14 +428,17 @@ TEST(ClosedLoop, BankStepTracking)
 			o.duration_s = 10.f;
 			o.bank_step_time_s = 5.f;
 			o.bank_step_deg = 20.f;
+
 			if (ff && (o.controller != ControllerType::Pidftppc && o.controller != ControllerType::PidftppcLiteral)) {
 				continue;  // the option belongs to the pidftppc forms
 			}
+
 			const RunResult r = run(o);
 			char label[64];
 			std::snprintf(label, sizeof label, "%s%s, 20 deg bank step", controllerName(o.controller), ff ? " + ff" : "");
 			print(label, r);
 			ASSERT_TRUE(r.finite);
+
 			if (o.controller == ControllerType::Pidftppc || o.controller == ControllerType::Bsc) {
 				for (int i = 0; i < 3; i++) { EXPECT_LT(r.max_ratio[i], 1.f) << label << " axis " << i; }
 			}

@@ -1,3 +1,36 @@
+/****************************************************************************
+ *
+ *   Copyright (c) 2026 The PIDFTPPC project authors. All rights reserved.
+ *
+ * Redistribution and use in source and binary forms, with or without
+ * modification, are permitted provided that the following conditions
+ * are met:
+ *
+ * 1. Redistributions of source code must retain the above copyright
+ *    notice, this list of conditions and the following disclaimer.
+ * 2. Redistributions in binary form must reproduce the above copyright
+ *    notice, this list of conditions and the following disclaimer in
+ *    the documentation and/or other materials provided with the
+ *    distribution.
+ * 3. Neither the name of the copyright holder nor the names of its
+ *    contributors may be used to endorse or promote products derived
+ *    from this software without specific prior written permission.
+ *
+ * THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ * "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ * LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ * FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ * COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ * INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ * BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES; LOSS
+ * OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER CAUSED
+ * AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ * LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ * ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ * POSSIBILITY OF SUCH DAMAGE.
+ *
+ ****************************************************************************/
+
 // The composite learning of docs/control-law.md section 4 (paper eqs. 26-32): the PID-type
 // error filter, the predictor, the disturbance observer and the adaptive law of the
 // RBF weights. Each integrates its own state by forward Euler (adequate at 50-500 Hz,
@@ -8,10 +41,12 @@
 #include "math3.hpp"
 #include "rbf_network.hpp"
 
-namespace ftppc {
+namespace ftppc
+{
 
 // e = 2 k1 k2 s + k1^2 k2 Int(s) + k2 s'   (eq. 26)
-class PidErrorFilter {
+class PidErrorFilter
+{
 public:
 	void setGains(float k1, float k2) { _k1 = k1; _k2 = k2; }
 	void reset() { _integral = Vec3f{}; }
@@ -28,7 +63,8 @@ private:
 };
 
 // e^' = W^T phi + D^ + known + k3 Y,  Y = e - e^   (eq. 30)
-class Predictor {
+class Predictor
+{
 public:
 	void reset(const Vec3f &e_hat0) { _e_hat = e_hat0; }
 	Vec3f predictionError(const Vec3f &e) const { return e - _e_hat; }
@@ -44,7 +80,8 @@ private:
 // D^ = zeta + k4 e,
 // zeta' = -k4 zeta - k4 (W^T phi + known + k4 e) + k5 Y + e   (eq. 31)
 // which gives D^' = k4 (D - D^) + k4 W~^T phi + k5 Y + e (eq. 35).
-class DisturbanceObserver {
+class DisturbanceObserver
+{
 public:
 	void reset(const Vec3f &zeta0) { _zeta = zeta0; }
 	Vec3f estimate(const Vec3f &e, float k4) const { return _zeta + e * k4; }
@@ -67,7 +104,8 @@ private:
 
 // W^' = k6 (phi (k5 Y + e)^T - k7 W^)   (eq. 32), W^ is N x 3.
 constexpr float kWeightFlush = 1e-20f;
-class AdaptiveLaw {
+class AdaptiveLaw
+{
 public:
 	void reset();
 	Vec3f output(const float phi[kRbfMaxNodes], int nodes) const;  // W^T phi
@@ -84,10 +122,10 @@ public:
 
 private:
 	// Stored by output column (axis i, node j) so every loop runs over contiguous nodes.
-	float _w[3][kRbfMaxNodes]{};
+	float _w[3][kRbfMaxNodes] {};
 	static constexpr int kFlushEvery = 64;  // about 2000 steps pass before a weight could go denormal
 	int _updates_since_flush{0};
-	float _col_sq[3]{0.f, 0.f, 0.f};
+	float _col_sq[3] {0.f, 0.f, 0.f};
 };
 
 }  // namespace ftppc

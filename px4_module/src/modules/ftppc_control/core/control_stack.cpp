@@ -1,3 +1,36 @@
+/****************************************************************************
+ *
+ *   Copyright (c) 2026 The PIDFTPPC project authors. All rights reserved.
+ *
+ * Redistribution and use in source and binary forms, with or without
+ * modification, are permitted provided that the following conditions
+ * are met:
+ *
+ * 1. Redistributions of source code must retain the above copyright
+ *    notice, this list of conditions and the following disclaimer.
+ * 2. Redistributions in binary form must reproduce the above copyright
+ *    notice, this list of conditions and the following disclaimer in
+ *    the documentation and/or other materials provided with the
+ *    distribution.
+ * 3. Neither the name of the copyright holder nor the names of its
+ *    contributors may be used to endorse or promote products derived
+ *    from this software without specific prior written permission.
+ *
+ * THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ * "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ * LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ * FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ * COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ * INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ * BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES; LOSS
+ * OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER CAUSED
+ * AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ * LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ * ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ * POSSIBILITY OF SUCH DAMAGE.
+ *
+ ****************************************************************************/
+
 // ControlStack: Measurement -> wind axes, chi'/gamma' -> reference shaper -> prescribed
 // performance -> selected attitude controller -> saturation; throttle by airspeed hold.
 #include <cstring>
@@ -5,8 +38,10 @@
 #include "control_stack.hpp"
 #include "param_table.hpp"
 
-namespace ftppc {
-namespace {
+namespace ftppc
+{
+namespace
+{
 
 constexpr float kMaxRateRadps = 20.f;    // beyond any airframe this core is for
 constexpr float kMaxAccelMps2 = 200.f;
@@ -24,7 +59,8 @@ ControlStack::ControlStack()
 	reset();
 }
 
-namespace {
+namespace
+{
 template <typename T>
 bool same(const T &a, const T &b) { return std::memcmp(&a, &b, sizeof(T)) == 0; }  // plain 4-byte fields
 }  // namespace
@@ -34,15 +70,19 @@ void ControlStack::setParams(const StackParams &requested)
 	// Each value outside its row's range (or not finite) keeps the one in force: the shells
 	// check every write against the table, and no other caller can hand the law a NaN gain.
 	StackParams p = _params;
+
 	for (size_t i = 0; i < paramCount(); i++) { (void)setParam(p, i, getParam(requested, i)); }
+
 	const StackParams old = _params;
 	_params = p;
 #if FTPPC_BASELINES
+
 	if (p.controller != old.controller) {
 		applyParams();
 		reset();
 		return;
 	}
+
 #endif
 	// Re-initialise only what a change touches: the airspeed hold and the shaper keep
 	// their state, a controller restarts (its learning, integrators, filters) only when
@@ -58,6 +98,7 @@ void ControlStack::setParams(const StackParams &requested)
 #endif
 	_speed.setParams(p.speed);
 	_shaper.setOmega(p.ref_omega_radps);
+
 	if (pid_changed || bsc_changed || cascade_changed) {
 		applyParams(pid_changed, bsc_changed, cascade_changed);
 	}
@@ -71,7 +112,7 @@ void ControlStack::applyParams(bool pid, bool bsc, bool cascade)
 #if FTPPC_BASELINES
 	const int32_t c = p.controller;
 	_type = (c >= 0 && c < static_cast<int32_t>(ControllerType::Count)) ? static_cast<ControllerType>(c)
-									      : ControllerType::Pidftppc;
+		: ControllerType::Pidftppc;
 #endif
 	_limit_rad = p.surface_limit_deg * kDegToRad;
 	_model.setParams(p.airframe);
@@ -90,14 +131,16 @@ void ControlStack::applyParams(bool pid, bool bsc, bool cascade)
 	if (pid) {
 #if FTPPC_BASELINES
 		PidftppcConfig pc = _type == ControllerType::PidftppcLiteral ? PidftppcConfig::literal(p.pid)
-									     : PidftppcConfig::corrected(p.pid);
+				    : PidftppcConfig::corrected(p.pid);
 #else
 		PidftppcConfig pc = PidftppcConfig::corrected(p.pid);
 #endif
 		pc.u_scale_rad = _limit_rad;
 		_pid.setConfig(pc);
 	}
+
 #if FTPPC_BASELINES
+
 	if (bsc) {
 		BscConfig bc;
 		const bool soft = _type == ControllerType::BscSoft;
@@ -106,7 +149,9 @@ void ControlStack::applyParams(bool pid, bool bsc, bool cascade)
 		bc.tau_s = p.bsc.tau_s;
 		_bsc.setConfig(bc);
 	}
+
 	if (cascade) { _cascade.setConfig(p.cascade); }
+
 #else
 	(void)bsc;
 	(void)cascade;
@@ -117,14 +162,18 @@ void ControlStack::applyParams(bool pid, bool bsc, bool cascade)
 AttitudeController &ControlStack::active()
 {
 #if FTPPC_BASELINES
+
 	switch (_type) {
 	case ControllerType::Bsc:
 	case ControllerType::BscSoft: return _bsc;
+
 	case ControllerType::Cascade: return _cascade;
+
 	case ControllerType::Pidftppc:
 	case ControllerType::PidftppcLiteral:
 	case ControllerType::Count: break;
 	}
+
 #endif
 	return _pid;
 }
@@ -156,6 +205,7 @@ void ControlStack::update(const Measurement &m, const Setpoint &sp, float dt_s, 
 
 	ControlOutput co;
 	active().update(in, co);
+
 	// A non-finite output means a poisoned internal state (it cannot come from the inputs,
 	// which are sanitised above): restart the law, and the shaper with it, rather than fly
 	// zeros forever. This step flies 0 (saturate) and reports zeros for the law's internals.
@@ -175,7 +225,9 @@ void ControlStack::update(const Measurement &m, const Setpoint &sp, float dt_s, 
 	const Vec3f u = saturate(co.u_rad, _limit_rad, sat);  // final guard: finite and within limits
 	out.surfaces_rad = u;
 	out.surfaces_norm = u * (1.f / _limit_rad);
+
 	for (int i = 0; i < 3; i++) { out.saturated[i] = sat[i] || co.saturated[i]; }
+
 	out.throttle = _speed.update(clampedOrZero(sp.airspeed_mps, 0.f, kSetpointMaxAirspeedMps), fs.airspeed_mps, dt);
 	updateStatus(in, co, u);
 }
@@ -191,7 +243,8 @@ FlightState ControlStack::flightState(const Measurement &m)
 	// Physical ranges: a glitch cannot drive the model terms to overflow and poison the states.
 	const Vec3f rates = m.rates_body_radps.isFinite() ? m.rates_body_radps : Vec3f{};
 	fs.x2_radps = {clampf(rates.x, -kMaxRateRadps, kMaxRateRadps), clampf(rates.y, -kMaxRateRadps, kMaxRateRadps),
-		       clampf(rates.z, -kMaxRateRadps, kMaxRateRadps)};
+		       clampf(rates.z, -kMaxRateRadps, kMaxRateRadps)
+		      };
 	const Vec3f accel = m.accel_ned_mps2.isFinite() ? m.accel_ned_mps2 : Vec3f{};
 	const Vec3f accel_clamped{clampf(accel.x, -kMaxAccelMps2, kMaxAccelMps2), clampf(accel.y, -kMaxAccelMps2, kMaxAccelMps2),
 				  clampf(accel.z, -kMaxAccelMps2, kMaxAccelMps2)};
@@ -218,11 +271,14 @@ void ControlStack::controlInput(const FlightState &fs, const Setpoint &sp, float
 	in.g2 = _model.g2(fs);
 	in.x1_dot_radps = in.f1 + in.g1 * fs.x2_radps;
 	_shaper.update(command, dt, in.ref);
+
 	if (first) {
 		_ppf.restartDecay();
+
 	} else {
 		_ppf.advanceDecay(dt);
 	}
+
 	_ppf.envelopeFromDecay(in.env);  // = envelope(time_s), one exp per loop rate
 	_ppf.check(fs.x1_rad - in.ref.x1d_rad, in.env, in.tr);  // pidftppc runs the full transform itself
 	in.model = &_model;
@@ -244,7 +300,9 @@ void ControlStack::updateStatus(const ControlInput &in, const ControlOutput &co,
 	st.nn_out = co.nn_out;
 	st.w_norm = co.w_norm;
 	st.u_unclipped_rad = co.u_unclipped_rad.isFinite() ? co.u_unclipped_rad : u;
+
 	for (int i = 0; i < 3; i++) { st.bound_reached[i] = in.tr.bound_reached[i]; }
+
 	st.chi_dot_radps = in.state.chi_dot_radps;
 	st.gamma_dot_radps = in.state.gamma_dot_radps;
 }

@@ -1,10 +1,44 @@
+/****************************************************************************
+ *
+ *   Copyright (c) 2026 The PIDFTPPC project authors. All rights reserved.
+ *
+ * Redistribution and use in source and binary forms, with or without
+ * modification, are permitted provided that the following conditions
+ * are met:
+ *
+ * 1. Redistributions of source code must retain the above copyright
+ *    notice, this list of conditions and the following disclaimer.
+ * 2. Redistributions in binary form must reproduce the above copyright
+ *    notice, this list of conditions and the following disclaimer in
+ *    the documentation and/or other materials provided with the
+ *    distribution.
+ * 3. Neither the name of the copyright holder nor the names of its
+ *    contributors may be used to endorse or promote products derived
+ *    from this software without specific prior written permission.
+ *
+ * THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ * "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ * LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ * FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ * COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ * INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ * BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES; LOSS
+ * OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER CAUSED
+ * AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ * LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ * ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ * POSSIBILITY OF SUCH DAMAGE.
+ *
+ ****************************************************************************/
+
 // Fixed-size 3-vectors, 3x3 matrices and quaternions in float: header-only, no heap,
 // no exceptions. Written for this project in the spirit of PX4's matrix library.
 #pragma once
 
 #include <cmath>
 
-namespace ftppc {
+namespace ftppc
+{
 
 struct Vec3f {
 	float x{0.f}, y{0.f}, z{0.f};
@@ -27,7 +61,7 @@ struct Vec3f {
 	Vec3f &operator*=(float k) { x *= k; y *= k; z *= k; return *this; }
 
 	float dot(const Vec3f &o) const { return x * o.x + y * o.y + z * o.z; }
-	Vec3f cross(const Vec3f &o) const { return {y * o.z - z * o.y, z * o.x - x * o.z, x * o.y - y * o.x}; }
+	Vec3f cross(const Vec3f &o) const { return {y *o.z - z * o.y, z *o.x - x * o.z, x *o.y - y * o.x}; }
 	float norm() const { return std::sqrt(dot(*this)); }
 	// Element-wise product (diagonal matrix times vector).
 	Vec3f emult(const Vec3f &o) const { return {x * o.x, y * o.y, z * o.z}; }
@@ -40,7 +74,7 @@ inline Vec3f operator*(float k, const Vec3f &v) { return v * k; }
 
 // Row-major 3x3 matrix.
 struct Mat3f {
-	float m[3][3]{{0.f, 0.f, 0.f}, {0.f, 0.f, 0.f}, {0.f, 0.f, 0.f}};
+	float m[3][3] {{0.f, 0.f, 0.f}, {0.f, 0.f, 0.f}, {0.f, 0.f, 0.f}};
 
 	static Mat3f identity()
 	{
@@ -57,7 +91,9 @@ struct Mat3f {
 	static Mat3f fromRows(const Vec3f &r0, const Vec3f &r1, const Vec3f &r2)
 	{
 		Mat3f r;
+
 		for (int j = 0; j < 3; j++) { r.m[0][j] = r0(j); r.m[1][j] = r1(j); r.m[2][j] = r2(j); }
+
 		return r;
 	}
 
@@ -68,43 +104,53 @@ struct Mat3f {
 
 	Vec3f operator*(const Vec3f &v) const
 	{
-		return {m[0][0] * v.x + m[0][1] * v.y + m[0][2] * v.z,
-			m[1][0] * v.x + m[1][1] * v.y + m[1][2] * v.z,
-			m[2][0] * v.x + m[2][1] * v.y + m[2][2] * v.z};
+		return {m[0][0] *v.x + m[0][1] *v.y + m[0][2] *v.z,
+			m[1][0] *v.x + m[1][1] *v.y + m[1][2] *v.z,
+			m[2][0] *v.x + m[2][1] *v.y + m[2][2] *v.z};
 	}
 	Mat3f operator*(const Mat3f &o) const
 	{
 		Mat3f r;
+
 		for (int i = 0; i < 3; i++) {
 			for (int j = 0; j < 3; j++) {
 				r.m[i][j] = m[i][0] * o.m[0][j] + m[i][1] * o.m[1][j] + m[i][2] * o.m[2][j];
 			}
 		}
+
 		return r;
 	}
 	Mat3f operator+(const Mat3f &o) const
 	{
 		Mat3f r;
+
 		for (int i = 0; i < 3; i++) { for (int j = 0; j < 3; j++) { r.m[i][j] = m[i][j] + o.m[i][j]; } }
+
 		return r;
 	}
 	Mat3f operator*(float k) const
 	{
 		Mat3f r;
+
 		for (int i = 0; i < 3; i++) { for (int j = 0; j < 3; j++) { r.m[i][j] = m[i][j] * k; } }
+
 		return r;
 	}
 	Mat3f transpose() const
 	{
 		Mat3f r;
+
 		for (int i = 0; i < 3; i++) { for (int j = 0; j < 3; j++) { r.m[i][j] = m[j][i]; } }
+
 		return r;
 	}
 	// diag(d) * this: scales row i by d(i).
 	Mat3f scaleRows(const Vec3f &d) const
 	{
 		Mat3f r;
+
 		for (int i = 0; i < 3; i++) { for (int j = 0; j < 3; j++) { r.m[i][j] = m[i][j] * d(i); } }
+
 		return r;
 	}
 	float determinant() const
@@ -118,16 +164,20 @@ struct Mat3f {
 	bool inverse(Mat3f &out) const
 	{
 		float scale = 0.f;
+
 		for (int i = 0; i < 3; i++) {
 			for (int j = 0; j < 3; j++) {
 				const float a = std::fabs(m[i][j]);
 				scale = a > scale ? a : scale;
 			}
 		}
+
 		const float det = determinant();
+
 		if (!(scale > 0.f) || !std::isfinite(det) || std::fabs(det) <= 1e-12f * scale * scale * scale) {
 			return false;
 		}
+
 		const float inv = 1.f / det;
 		Mat3f r;
 		r.m[0][0] = (m[1][1] * m[2][2] - m[1][2] * m[2][1]) * inv;
@@ -145,6 +195,7 @@ struct Mat3f {
 	bool isFinite() const
 	{
 		for (int i = 0; i < 3; i++) { for (int j = 0; j < 3; j++) { if (!std::isfinite(m[i][j])) { return false; } } }
+
 		return true;
 	}
 };
@@ -159,16 +210,18 @@ struct Quatf {
 
 	Quatf operator*(const Quatf &o) const
 	{
-		return {w * o.w - x * o.x - y * o.y - z * o.z,
-			w * o.x + x * o.w + y * o.z - z * o.y,
-			w * o.y - x * o.z + y * o.w + z * o.x,
-			w * o.z + x * o.y - y * o.x + z * o.w};
+		return {w *o.w - x *o.x - y *o.y - z * o.z,
+			w *o.x + x *o.w + y *o.z - z * o.y,
+			w *o.y - x *o.z + y *o.w + z * o.x,
+			w *o.z + x *o.y - y *o.x + z * o.w};
 	}
 	float norm() const { return std::sqrt(w * w + x * x + y * y + z * z); }
 	Quatf normalized() const
 	{
 		const float n = norm();
+
 		if (!(n > 0.f)) { return {}; }
+
 		return {w / n, x / n, y / n, z / n};
 	}
 	Quatf conjugate() const { return {w, -x, -y, -z}; }
@@ -196,19 +249,24 @@ struct Quatf {
 	{
 		const float tr = r.m[0][0] + r.m[1][1] + r.m[2][2];
 		Quatf q;
+
 		if (tr > 0.f) {
 			const float s = 2.f * std::sqrt(tr + 1.f);
 			q = {0.25f * s, (r.m[2][1] - r.m[1][2]) / s, (r.m[0][2] - r.m[2][0]) / s, (r.m[1][0] - r.m[0][1]) / s};
+
 		} else if (r.m[0][0] > r.m[1][1] && r.m[0][0] > r.m[2][2]) {
 			const float s = 2.f * std::sqrt(1.f + r.m[0][0] - r.m[1][1] - r.m[2][2]);
 			q = {(r.m[2][1] - r.m[1][2]) / s, 0.25f * s, (r.m[0][1] + r.m[1][0]) / s, (r.m[0][2] + r.m[2][0]) / s};
+
 		} else if (r.m[1][1] > r.m[2][2]) {
 			const float s = 2.f * std::sqrt(1.f + r.m[1][1] - r.m[0][0] - r.m[2][2]);
 			q = {(r.m[0][2] - r.m[2][0]) / s, (r.m[0][1] + r.m[1][0]) / s, 0.25f * s, (r.m[1][2] + r.m[2][1]) / s};
+
 		} else {
 			const float s = 2.f * std::sqrt(1.f + r.m[2][2] - r.m[0][0] - r.m[1][1]);
 			q = {(r.m[1][0] - r.m[0][1]) / s, (r.m[0][2] + r.m[2][0]) / s, (r.m[1][2] + r.m[2][1]) / s, 0.25f * s};
 		}
+
 		return q.normalized();
 	}
 
@@ -218,8 +276,8 @@ struct Quatf {
 		const float cr = std::cos(0.5f * phi), sr = std::sin(0.5f * phi);
 		const float cp = std::cos(0.5f * theta), sp = std::sin(0.5f * theta);
 		const float cy = std::cos(0.5f * psi), sy = std::sin(0.5f * psi);
-		return {cr * cp * cy + sr * sp * sy, sr * cp * cy - cr * sp * sy,
-			cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy};
+		return {cr *cp *cy + sr *sp * sy, sr *cp *cy - cr *sp * sy,
+			cr *sp *cy + sr *cp * sy, cr *cp *sy - sr *sp * cy};
 	}
 };
 

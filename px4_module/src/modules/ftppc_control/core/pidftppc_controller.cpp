@@ -1,6 +1,40 @@
+/****************************************************************************
+ *
+ *   Copyright (c) 2026 The PIDFTPPC project authors. All rights reserved.
+ *
+ * Redistribution and use in source and binary forms, with or without
+ * modification, are permitted provided that the following conditions
+ * are met:
+ *
+ * 1. Redistributions of source code must retain the above copyright
+ *    notice, this list of conditions and the following disclaimer.
+ * 2. Redistributions in binary form must reproduce the above copyright
+ *    notice, this list of conditions and the following disclaimer in
+ *    the documentation and/or other materials provided with the
+ *    distribution.
+ * 3. Neither the name of the copyright holder nor the names of its
+ *    contributors may be used to endorse or promote products derived
+ *    from this software without specific prior written permission.
+ *
+ * THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ * "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ * LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ * FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ * COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ * INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ * BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES; LOSS
+ * OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER CAUSED
+ * AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ * LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ * ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ * POSSIBILITY OF SUCH DAMAGE.
+ *
+ ****************************************************************************/
+
 #include "pidftppc_controller.hpp"
 
-namespace ftppc {
+namespace ftppc
+{
 
 PidftppcConfig PidftppcConfig::corrected(const PidftppcParams &g)
 {
@@ -42,6 +76,7 @@ Vec3f PidftppcController::nominalF(const ControlInput &in, const PpfEnvelope &en
 	const Vec3f kin_dot = (in.model->x1Dot(ahead) - in.x1_dot_radps) / h;
 	const Vec3f g1f2 = in.g1 * in.model->f2(in.state);
 	Vec3f f;
+
 	for (int i = 0; i < 3; i++) {
 		const float eps = env.eps(i);
 		const float r1 = env.eps_dot(i) / eps;
@@ -50,6 +85,7 @@ Vec3f PidftppcController::nominalF(const ControlInput &in, const PpfEnvelope &en
 		f(i) = k2 * (xi_dot * w(i) + xi * (-error_dot(i) * r1 - error(i) * (env.eps_ddot(i) / eps - r1 * r1))
 			     + xi * (kin_dot(i) + g1f2(i)));
 	}
+
 	return f;
 }
 
@@ -67,6 +103,7 @@ void PidftppcController::update(const ControlInput &in, ControlOutput &out)
 
 	if (!_started || in.first) {
 		initialise(in.dt_s, tr.s, s_dot, tr.xi);
+
 	} else if (std::fabs(_lpf.dt() - in.dt_s) > 1e-6f) {
 		_lpf.configure(_c.gains.lpf_cutoff_hz, in.dt_s);  // keep the state, follow the loop rate
 	}
@@ -82,7 +119,9 @@ void PidftppcController::update(const ControlInput &in, ControlOutput &out)
 
 	out.u_rad = law.u;
 	out.u_unclipped_rad = law.u_unclipped;
+
 	for (int i = 0; i < 3; i++) { out.saturated[i] = law.sat[i]; }
+
 	out.s = tr.s;
 	out.e = e;
 	out.d_hat = law.d_hat;
@@ -97,23 +136,28 @@ void PidftppcController::update(const ControlInput &in, ControlOutput &out)
 const PpfEnvelope &PidftppcController::envelope(const ControlInput &in, const Vec3f &error, PpfEnvelope &own)
 {
 	const bool recovery_on = _c.gains.recovery_rate_per_s > 0.f;
+
 	if (!recovery_on) {
 		_scale = Vec3f{1.f, 1.f, 1.f};
 		return in.env;
 	}
+
 	const PpfConfig &pc = _ppf.config();
 	const bool running = _started && !in.first;
 	Vec3f need;
 	bool any = false;
+
 	for (int i = 0; i < 3; i++) {
 		const float k = error(i) >= 0.f ? pc.ku(i) : pc.kl(i);
 		need(i) = std::fabs(error(i)) * (1.f / 0.9f) / (k * in.env.eps(i));
 		any = any || need(i) > 1.f || (running && _scale(i) > 1.f);
 	}
+
 	if (!any) {
 		_scale = Vec3f{1.f, 1.f, 1.f};  // the usual case: on the prescribed envelope
 		return in.env;
 	}
+
 	widenEnvelope(in, need, running, own);
 	return own;
 }
@@ -124,16 +168,22 @@ void PidftppcController::widenEnvelope(const ControlInput &in, const Vec3f &need
 {
 	const PpfConfig &pc = _ppf.config();
 	const float rho = _c.gains.recovery_rate_per_s;
+
 	if (std::fabs(in.dt_s - _decay_dt) > 1e-9f) {  // exp once per loop rate, not per step
 		_decay_dt = in.dt_s;
 		_decay = std::exp(-rho * in.dt_s);
 	}
+
 	for (int i = 0; i < 3; i++) {
 		const float prev = running ? _scale(i) : 1.f;
 		float sc = 1.f + (prev - 1.f) * _decay;
+
 		if (sc < 1.f + 1e-4f) { sc = 1.f; }  // back on the prescribed envelope (0.01 % off)
+
 		const bool widening = need(i) > sc;
+
 		if (widening) { sc = need(i); }
+
 		const float sc_dot = running ? (sc - prev) / in.dt_s : 0.f;
 		const float sc_ddot = widening ? 0.f : rho * rho * (sc - 1.f);
 		_scale(i) = sc;
@@ -153,11 +203,14 @@ void PidftppcController::initialise(float dt_s, const Vec3f &s, const Vec3f &s_d
 	_lpf.reset(Vec3f{});
 	_u0_filtered = Vec3f{};
 	_w.reset();
+
 	if (_c.initial_values) {
 		_filter.initialiseForZeroError(s, s_dot);
+
 	} else {
 		_filter.reset();
 	}
+
 	const Vec3f e0 = _filter.filtered(s, s_dot);
 	_predictor.reset(_c.initial_values ? e0 : Vec3f{});
 	_observer.reset(_c.initial_values ? e0 * (-_c.gains.k4) : Vec3f{});
@@ -174,7 +227,9 @@ void PidftppcController::learnedTerms(const ControlInput &in, const PpfTransform
 	const int n = _net.nodes();
 	const Vec3f ratio = _c.physical_units ? tr.xi.edivide(_xi_prev) : Vec3f{1.f, 1.f, 1.f};
 	const bool observer_on = g.observer != 0;
+
 	if (_c.physical_units && observer_on) { _observer.scaleEstimate(ratio, e, g.k4); }
+
 	float z[kRbfInputs];
 	rbfInput(tr.s, s_dot, in.state.x2_radps, _u0_filtered, g.nn_sdot_scale, g.nn_rate_scale_radps, _c.u_scale_rad, z);
 	_net.evaluate(z, law.phi);
@@ -198,9 +253,11 @@ void PidftppcController::command(const ControlInput &in, const PpfEnvelope &env,
 	law.known_free = s_dot * (2.f * k1 * k2) + tr.s * (k1 * k1 * k2) - tr.xi.emult(in.ref.x1d_ddot_radps2) * k2 + f_nom;
 
 	law.u_unclipped = _u_last;
+
 	if (law.inverse_ok) {
 		law.u_unclipped = law.b_inv * (-g.k8.emult(e) - law.known_free - law.nn - law.d_hat);
 	}
+
 	law.u = saturate(law.u_unclipped, in.limit_rad, law.sat);
 	law.u_learn = _c.clipped_to_learning ? law.u : law.u_unclipped;
 }
@@ -213,7 +270,9 @@ float PidftppcController::learn(float dt_s, const Law &law, const Vec3f &e)
 	const Vec3f known = law.known_free + law.b * law.u_learn;
 	const Vec3f y = _predictor.predictionError(e);
 	_predictor.update(dt_s, g.k3, law.nn, law.d_hat, known, y);
+
 	if (g.observer != 0) { _observer.update(dt_s, g.k4, g.k5, law.nn, known, e, y); }
+
 	return _w.update(dt_s, g.k6, g.k7, law.phi, _net.nodes(), y * g.k5 + e, law.nn);
 }
 
@@ -222,6 +281,7 @@ float PidftppcController::learn(float dt_s, const Law &law, const Vec3f &e)
 void PidftppcController::updateIntegral(const Vec3f &s, float dt_s, const Law &law)
 {
 	bool hold[3] = {false, false, false};
+
 	if (law.inverse_ok && (law.sat[0] || law.sat[1] || law.sat[2])) {
 		for (int i = 0; i < 3; i++) {
 			for (int j = 0; j < 3; j++) {
@@ -229,6 +289,7 @@ void PidftppcController::updateIntegral(const Vec3f &s, float dt_s, const Law &l
 			}
 		}
 	}
+
 	_filter.integrate(s, dt_s, hold);
 }
 

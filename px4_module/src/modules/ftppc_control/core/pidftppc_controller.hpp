@@ -1,3 +1,36 @@
+/****************************************************************************
+ *
+ *   Copyright (c) 2026 The PIDFTPPC project authors. All rights reserved.
+ *
+ * Redistribution and use in source and binary forms, with or without
+ * modification, are permitted provided that the following conditions
+ * are met:
+ *
+ * 1. Redistributions of source code must retain the above copyright
+ *    notice, this list of conditions and the following disclaimer.
+ * 2. Redistributions in binary form must reproduce the above copyright
+ *    notice, this list of conditions and the following disclaimer in
+ *    the documentation and/or other materials provided with the
+ *    distribution.
+ * 3. Neither the name of the copyright holder nor the names of its
+ *    contributors may be used to endorse or promote products derived
+ *    from this software without specific prior written permission.
+ *
+ * THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ * "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ * LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ * FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ * COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ * INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ * BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES; LOSS
+ * OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER CAUSED
+ * AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ * LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ * ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ * POSSIBILITY OF SUCH DAMAGE.
+ *
+ ****************************************************************************/
+
 // PIDFTPPC (docs/control-law.md section 4, paper eqs. 26-35): PID-type filter of the
 // transformed error, composite learning (RBF network + disturbance observer + predictor),
 // and u0 = (k2 xi g1 g2)^-1 (-k8 e - 2 k1 k2 s' - k1^2 k2 s + k2 xi x1d'' - W^T phi - D^).
@@ -11,7 +44,8 @@
 #include "rbf_network.hpp"
 #include "stack_params.hpp"
 
-namespace ftppc {
+namespace ftppc
+{
 
 struct PidftppcConfig {
 	PidftppcParams gains{};
@@ -24,7 +58,8 @@ struct PidftppcConfig {
 	static PidftppcConfig literal(const PidftppcParams &g);
 };
 
-class PidftppcController final : public AttitudeController {
+class PidftppcController final : public AttitudeController
+{
 public:
 	// ppf: kl, ku and the clamp margin of the transform, which the controller runs itself
 	// (on its own envelope while recovering).

@@ -1,3 +1,36 @@
+/****************************************************************************
+ *
+ *   Copyright (c) 2026 The PIDFTPPC project authors. All rights reserved.
+ *
+ * Redistribution and use in source and binary forms, with or without
+ * modification, are permitted provided that the following conditions
+ * are met:
+ *
+ * 1. Redistributions of source code must retain the above copyright
+ *    notice, this list of conditions and the following disclaimer.
+ * 2. Redistributions in binary form must reproduce the above copyright
+ *    notice, this list of conditions and the following disclaimer in
+ *    the documentation and/or other materials provided with the
+ *    distribution.
+ * 3. Neither the name of the copyright holder nor the names of its
+ *    contributors may be used to endorse or promote products derived
+ *    from this software without specific prior written permission.
+ *
+ * THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ * "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ * LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ * FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ * COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ * INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ * BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES; LOSS
+ * OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER CAUSED
+ * AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ * LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ * ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ * POSSIBILITY OF SUCH DAMAGE.
+ *
+ ****************************************************************************/
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,7 +41,8 @@
 using namespace ftppc;
 using ftppc::test::ReducedPlant;
 
-namespace {
+namespace
+{
 
 // The reduced plant with the flight path turning at a held chi', gamma'.
 ReducedPlant windPlant()
@@ -37,6 +71,7 @@ TEST(Pidftppc, NominalFeedForwardEqualsModelPartOfK2SDoubleDot)
 	const float k2 = 11.6f;
 	const Vec3f x1d{0.05f, 0.09f, 0.f};
 	const Vec3f u{0.01f, -0.12f, 0.005f};
+
 	for (int c = 0; c < 4; c++) {
 		ReducedPlant p = windPlant();
 		p.x1 = x1d + Vec3f{0.004f, -0.01f, 0.003f} * static_cast<float>(c + 1) * 0.5f;
@@ -69,9 +104,10 @@ TEST(Pidftppc, NominalFeedForwardEqualsModelPartOfK2SDoubleDot)
 		const Vec3f f_nom = PidftppcController::nominalF(in, env, tr, k2, w);
 		const Mat3f b = (AirframeModel::g1(p.x1) * p.model.g2(in.state)).scaleRows(tr.xi * k2);
 		const Vec3f predicted = f_nom + b * u;
+
 		for (int i = 0; i < 3; i++) {
 			EXPECT_NEAR(predicted(i), k2 * s_ddot(i), 0.01f * std::fabs(k2 * s_ddot(i)) + 0.5f)
-				<< "case " << c << " axis " << i;
+					<< "case " << c << " axis " << i;
 		}
 	}
 }
@@ -88,12 +124,14 @@ TEST(Pidftppc, InitialValuesGiveZeroFilteredErrorAndNoLearning)
 	const Setpoint sp{0.f, 0.0935f, 0.f, 25.f};
 	StackOutput out;
 	stack.update(m, sp, 0.004f, out);
+
 	for (int i = 0; i < 3; i++) {
 		EXPECT_NEAR(stack.status().e(i), 0.f, 1e-3f);
 		EXPECT_NEAR(stack.status().d_hat(i), 0.f, 1e-3f);
 		EXPECT_EQ(stack.status().nn_out(i), 0.f);
 		EXPECT_LE(std::fabs(out.surfaces_rad(i)), stack.surfaceLimitRad());
 	}
+
 	EXPECT_EQ(stack.status().time_s, 0.f);
 #if FTPPC_BASELINES
 	// The literal form starts with Int(s) = 0: a large e(0) and a saturated first command.

@@ -1,7 +1,42 @@
+/****************************************************************************
+ *
+ *   Copyright (c) 2026 The PIDFTPPC project authors. All rights reserved.
+ *
+ * Redistribution and use in source and binary forms, with or without
+ * modification, are permitted provided that the following conditions
+ * are met:
+ *
+ * 1. Redistributions of source code must retain the above copyright
+ *    notice, this list of conditions and the following disclaimer.
+ * 2. Redistributions in binary form must reproduce the above copyright
+ *    notice, this list of conditions and the following disclaimer in
+ *    the documentation and/or other materials provided with the
+ *    distribution.
+ * 3. Neither the name of the copyright holder nor the names of its
+ *    contributors may be used to endorse or promote products derived
+ *    from this software without specific prior written permission.
+ *
+ * THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ * "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ * LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ * FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ * COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ * INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ * BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES; LOSS
+ * OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER CAUSED
+ * AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ * LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ * ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ * POSSIBILITY OF SUCH DAMAGE.
+ *
+ ****************************************************************************/
+
 #include "prescribed_performance.hpp"
 
-namespace ftppc {
-namespace {
+namespace ftppc
+{
+namespace
+{
 
 // A non-positive envelope cannot be divided by: treat it as the smallest float scale.
 float safeEps(float eps) { return eps > 1e-9f ? eps : 1e-9f; }
@@ -12,8 +47,11 @@ bool clampedV(float error, float eps_safe, float kl, float ku, float delta, floa
 	const float v_raw = error / eps_safe;
 	const float v_lo = -kl * (1.f - delta);
 	const float v_hi = ku * (1.f - delta);
+
 	if (!(v_raw > v_lo)) { v = v_lo; return true; }  // also catches NaN
+
 	if (!(v_raw < v_hi)) { v = v_hi; return true; }
+
 	v = v_raw;
 	return false;
 }
@@ -34,6 +72,7 @@ void PrescribedPerformance::fill(int i, float decay, PpfEnvelope &out) const
 void PrescribedPerformance::envelope(float t_s, PpfEnvelope &out) const
 {
 	const float t = t_s > 0.f ? t_s : 0.f;
+
 	for (int i = 0; i < 3; i++) { fill(i, std::exp(-_c.eta_per_s(i) * t), out); }
 }
 
@@ -43,8 +82,10 @@ void PrescribedPerformance::advanceDecay(float dt_s)
 {
 	if (std::fabs(dt_s - _step_dt) > 1e-9f) {
 		_step_dt = dt_s;
+
 		for (int i = 0; i < 3; i++) { _step_factor(i) = std::exp(-_c.eta_per_s(i) * dt_s); }
 	}
+
 	_decay = _decay.emult(_step_factor);
 }
 

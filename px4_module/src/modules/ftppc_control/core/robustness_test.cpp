@@ -1,3 +1,36 @@
+/****************************************************************************
+ *
+ *   Copyright (c) 2026 The PIDFTPPC project authors. All rights reserved.
+ *
+ * Redistribution and use in source and binary forms, with or without
+ * modification, are permitted provided that the following conditions
+ * are met:
+ *
+ * 1. Redistributions of source code must retain the above copyright
+ *    notice, this list of conditions and the following disclaimer.
+ * 2. Redistributions in binary form must reproduce the above copyright
+ *    notice, this list of conditions and the following disclaimer in
+ *    the documentation and/or other materials provided with the
+ *    distribution.
+ * 3. Neither the name of the copyright holder nor the names of its
+ *    contributors may be used to endorse or promote products derived
+ *    from this software without specific prior written permission.
+ *
+ * THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ * "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ * LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ * FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ * COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ * INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ * BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES; LOSS
+ * OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER CAUSED
+ * AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ * LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ * ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ * POSSIBILITY OF SUCH DAMAGE.
+ *
+ ****************************************************************************/
+
 // Property test of ControlStack::update: whatever a sender, an estimator or a parameter write
 // hands the core (set points, state, dt, parameters; finite, extreme or non-finite), every
 // output is finite and in range, and once the inputs are sane again control returns within
@@ -17,7 +50,8 @@
 
 using namespace ftppc;
 
-namespace {
+namespace
+{
 
 constexpr uint32_t kSeed = 20261217u;
 constexpr int kEpisodes = 150;
@@ -42,6 +76,7 @@ struct Plant {
 	void step(const Vec3f &u_rad, float dt_s)
 	{
 		const float h = dt_s / static_cast<float>(kPlantSubSteps);
+
 		for (int i = 0; i < kPlantSubSteps; i++) {
 			FlightState fs;
 			fs.x1_rad = x1;
@@ -55,7 +90,8 @@ struct Plant {
 	}
 };
 
-class Garbage {
+class Garbage
+{
 public:
 	explicit Garbage(uint32_t seed) : _rng(seed) {}
 
@@ -63,15 +99,24 @@ public:
 	float value(float typical)
 	{
 		const float sign = unit() < 0.5f ? -1.f : 1.f;
+
 		switch (pick(9)) {
 		case 0: return typical * (2.f * unit() - 1.f);
+
 		case 1: return sign * std::pow(10.f, 3.f + 27.f * unit());              // 1e3 .. 1e30
+
 		case 2: return sign * std::numeric_limits<float>::max() * (0.1f + 0.9f * unit());  // up to 3.4e38
+
 		case 3: return sign * std::numeric_limits<float>::denorm_min();
+
 		case 4: return 0.f;
+
 		case 5: return std::numeric_limits<float>::quiet_NaN();
+
 		case 6: return sign * std::numeric_limits<float>::infinity();
+
 		case 7: return sign * std::pow(10.f, 20.f + 17.f * unit());             // the 1e20 .. 1e37
+
 		default: return typical * (2.f * unit() - 1.f);
 		}
 	}
@@ -100,19 +145,24 @@ Measurement sane(const Vec3f &x1_rad, const Vec3f &x2_radps = Vec3f{})
 void flyAndExpectControl(ControlStack &stack, const Vec3f &command, const char *what, int episode)
 {
 	if (stack.controller() == ControllerType::PidftppcLiteral) { return; }
+
 	Plant plant;
 	StackOutput out{};
 	int last_bad = -1;
 	const Setpoint sp{command.x, command.y, command.z, 25.f};
+
 	for (int k = 0; k < kRecoverySteps + kHoldSteps; k++) {
 		stack.update(sane(plant.x1, plant.x2), sp, kSaneDt, out);
 		plant.step(out.surfaces_rad, kSaneDt);
 		bool ok = true;
+
 		for (int i = 0; i < 3; i++) {
 			ok = ok && std::fabs(plant.x1(i) - command(i)) <= kRecoveredDeg * kDegToRad && !out.saturated[i];
 		}
+
 		if (!ok) { last_bad = k; }
 	}
+
 	EXPECT_LT(last_bad, kRecoverySteps) << what << " " << controllerName(stack.controller()) << " episode " << episode
 					    << ": off the command or saturated at step " << last_bad;
 }
@@ -120,13 +170,21 @@ void flyAndExpectControl(ControlStack &stack, const Vec3f &command, const char *
 Measurement arbitrary(Garbage &g)
 {
 	Measurement m = sane(Vec3f{0.f, kAlphaTrimRad, 0.f});
+
 	if (g.pick(2) == 0) { m.q_body_to_ned = Quatf{g.value(1.f), g.value(1.f), g.value(1.f), g.value(1.f)}; }
+
 	if (g.pick(2) == 0) { m.rates_body_radps = g.vec(2.f); }
+
 	if (g.pick(2) == 0) { m.vel_ned_mps = g.vec(40.f); }
+
 	if (g.pick(3) == 0) { m.accel_ned_mps2 = g.vec(20.f); }
+
 	if (g.pick(3) == 0) { m.wind_ned_mps = g.vec(10.f); }
+
 	if (g.pick(2) == 0) { m.airspeed_mps = g.value(40.f); }
+
 	if (g.pick(3) == 0) { m.air_density_kgpm3 = g.value(1.3f); }
+
 	return m;
 }
 
@@ -136,11 +194,13 @@ void writeParam(Garbage &g, StackParams &p)
 {
 	const size_t row = static_cast<size_t>(g.pick(static_cast<int>(paramCount())));
 	const ParamInfo &info = paramInfo(row);
+
 	if (g.pick(2) == 0) {
 		const float in_range = info.min_value + (info.max_value - info.min_value) * g.unit();
 		const float edge = g.pick(2) == 0 ? info.min_value : info.max_value;
 		const float v = g.pick(3) == 0 ? g.value(info.max_value) : (g.pick(2) == 0 ? edge : in_range);
 		(void)setParam(p, row, info.type == ParamType::Int32 ? std::round(v) : v);
+
 	} else {
 		static_assert(sizeof(StackParams) % 4 == 0, "StackParams is 4-byte fields");
 		const size_t field = static_cast<size_t>(g.pick(static_cast<int>(sizeof(StackParams) / 4)));
@@ -153,23 +213,29 @@ void expectBounded(const ControlStack &stack, const StackOutput &out, const char
 {
 	const float lim = stack.surfaceLimitRad();
 	ASSERT_TRUE(std::isfinite(lim) && lim > 0.f) << what << " episode " << episode << " step " << step;
+
 	for (int i = 0; i < 3; i++) {
 		ASSERT_TRUE(std::isfinite(out.surfaces_rad(i)) && std::fabs(out.surfaces_rad(i)) <= lim)
-			<< what << " episode " << episode << " step " << step << " surface " << i << " = " << out.surfaces_rad(i);
+				<< what << " episode " << episode << " step " << step << " surface " << i << " = " << out.surfaces_rad(i);
 		ASSERT_TRUE(std::isfinite(out.surfaces_norm(i)) && std::fabs(out.surfaces_norm(i)) <= 1.f)
-			<< what << " episode " << episode << " step " << step;
+				<< what << " episode " << episode << " step " << step;
 	}
+
 	ASSERT_TRUE(out.throttle >= 0.f && out.throttle <= 1.f) << what << " episode " << episode << " step " << step;
 	const ControllerStatus &st = stack.status();
 	const Vec3f fields[] = {st.x1_rad, st.x1d_rad, st.error_rad, st.bound_lower_rad, st.bound_upper_rad, st.s,
-				st.e, st.d_hat, st.nn_out, st.u_unclipped_rad};
+				st.e, st.d_hat, st.nn_out, st.u_unclipped_rad
+			       };
+
 	for (const Vec3f &f : fields) {
 		ASSERT_TRUE(f.isFinite()) << what << " episode " << episode << " step " << step;
 	}
+
 	ASSERT_TRUE(std::isfinite(st.w_norm) && std::isfinite(st.time_s) && std::isfinite(st.chi_dot_radps)
 		    && std::isfinite(st.gamma_dot_radps))
-		<< what << " episode " << episode << " step " << step;
+			<< what << " episode " << episode << " step " << step;
 	const Vec3f range{kSetpointMaxMuRad, kSetpointMaxAlphaRad, kSetpointMaxBetaRad};
+
 	for (int i = 0; i < 3; i++) {
 		ASSERT_LE(std::fabs(st.x1d_rad(i)), range(i)) << what << " episode " << episode << " step " << step;
 	}
@@ -182,6 +248,7 @@ TEST(ControlStackProperty, ArbitraryInputsGiveBoundedOutputsAndControlReturns)
 	Garbage g(kSeed);
 	const Vec3f command{0.05f, kAlphaTrimRad, 0.f};
 	const Setpoint sp{command.x, command.y, command.z, 25.f};
+
 	for (int episode = 0; episode < kEpisodes; episode++) {
 		const int controller = episode % static_cast<int>(ControllerType::Count);
 		StackParams defaults;
@@ -191,21 +258,25 @@ TEST(ControlStackProperty, ArbitraryInputsGiveBoundedOutputsAndControlReturns)
 		StackParams p = defaults;
 		StackOutput out;
 		const int garbage_steps = 1 + g.pick(kMaxGarbageSteps);
+
 		for (int k = 0; k < garbage_steps; k++) {
 			if (g.pick(20) == 0) {
 				writeParam(g, p);
 				stack.setParams(p);
 			}
+
 			const Measurement m = g.pick(4) == 0 ? sane(command) : arbitrary(g);
 			const Setpoint bad{g.value(1.f), g.value(0.3f), g.value(0.2f), g.value(30.f)};
 			const float dt = g.pick(3) == 0 ? g.value(0.05f) : kSaneDt;
 			stack.update(m, g.pick(4) == 0 ? sp : bad, dt, out);
 			expectBounded(stack, out, "garbage", episode, k);
+
 			if (::testing::Test::HasFatalFailure()) { return; }
 		}
 
 		stack.setParams(defaults);
 		flyAndExpectControl(stack, command, "after garbage", episode);
+
 		if (::testing::Test::HasFailure()) { return; }  // the first failing episode is enough
 	}
 }
@@ -250,11 +321,13 @@ TEST(ControlStackProperty, ShaperFollowsTheHighestOmegaAtTheSlowestLoopRate)
 	StackOutput out;
 	const Measurement m = sane(Vec3f{0.f, kAlphaTrimRad, 0.f});
 	stack.update(m, Setpoint{0.f, kAlphaTrimRad, 0.f, 25.f}, 0.1f, out);
+
 	for (int k = 0; k < 100; k++) {
 		stack.update(m, Setpoint{0.5f, kAlphaTrimRad, 0.f, 25.f}, 0.1f, out);  // 10 Hz: omega dt = 5
 		ASSERT_TRUE(stack.status().x1d_rad.isFinite()) << k;
 		ASSERT_LE(stack.status().x1d_rad.x, 0.5f + 1e-4f) << k;  // critically damped: no overshoot
 	}
+
 	EXPECT_NEAR(stack.status().x1d_rad.x, 0.5f, 1e-4f);
 }
 

@@ -1,3 +1,36 @@
+/****************************************************************************
+ *
+ *   Copyright (c) 2026 The PIDFTPPC project authors. All rights reserved.
+ *
+ * Redistribution and use in source and binary forms, with or without
+ * modification, are permitted provided that the following conditions
+ * are met:
+ *
+ * 1. Redistributions of source code must retain the above copyright
+ *    notice, this list of conditions and the following disclaimer.
+ * 2. Redistributions in binary form must reproduce the above copyright
+ *    notice, this list of conditions and the following disclaimer in
+ *    the documentation and/or other materials provided with the
+ *    distribution.
+ * 3. Neither the name of the copyright holder nor the names of its
+ *    contributors may be used to endorse or promote products derived
+ *    from this software without specific prior written permission.
+ *
+ * THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ * "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ * LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ * FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ * COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ * INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ * BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES; LOSS
+ * OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER CAUSED
+ * AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ * LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ * ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ * POSSIBILITY OF SUCH DAMAGE.
+ *
+ ****************************************************************************/
+
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -13,6 +46,7 @@ TEST(StackParams, TableNamesAreUniqueShortAndDescribed)
 {
 	std::set<std::string> names;
 	ASSERT_GT(paramCount(), 50u);
+
 	for (size_t i = 0; i < paramCount(); i++) {
 		const ParamInfo &p = paramInfo(i);
 		const std::string n = p.name;
@@ -25,12 +59,17 @@ TEST(StackParams, TableNamesAreUniqueShortAndDescribed)
 		EXPECT_GE(p.max_value, p.default_value) << n;
 		EXPECT_EQ(paramIndex(p.name), static_cast<int>(i));
 	}
+
 	EXPECT_EQ(paramIndex("FTC_NOPE"), -1);
 	EXPECT_EQ(paramIndex(nullptr), -1);
-	for (const char *n : {"FTC_FF_EN", "FTC_K1", "FTC_K8_BE", "FTC_EPS0_AL", "FTC_SURF_LIM", "FTC_SPD_P",
-			      "FTC_AF_CLLDR"}) {
+
+	for (const char *n : {
+		     "FTC_FF_EN", "FTC_K1", "FTC_K8_BE", "FTC_EPS0_AL", "FTC_SURF_LIM", "FTC_SPD_P",
+		     "FTC_AF_CLLDR"
+	     }) {
 		EXPECT_GE(paramIndex(n), 0) << n;
 	}
+
 	for (const char *n : {"FTC_CTRL", "FTC_BSC_K1", "FTC_CAS_P_P", "FTC_TRIM_E"}) {
 		EXPECT_EQ(paramIndex(n) >= 0, FTPPC_BASELINES == 1) << n;  // a flight build carries none
 	}
@@ -81,9 +120,10 @@ TEST(StackParams, EveryRowWritesOnlyItsOwnField)
 		ASSERT_NE(value, info.default_value) << info.name;
 		StackParams p;
 		ASSERT_TRUE(setParam(p, i, value)) << info.name;
+
 		for (size_t j = 0; j < paramCount(); j++) {
 			EXPECT_FLOAT_EQ(getParam(p, j), j == i ? value : paramInfo(j).default_value)
-				<< "writing " << info.name << " changed " << paramInfo(j).name;
+					<< "writing " << info.name << " changed " << paramInfo(j).name;
 		}
 	}
 }
@@ -95,6 +135,7 @@ TEST(StackParams, ControllerNamesRoundTrip)
 		ASSERT_TRUE(controllerFromName(controllerName(static_cast<ControllerType>(i)), t));
 		EXPECT_EQ(static_cast<int>(t), i);
 	}
+
 	ControllerType t;
 	EXPECT_FALSE(controllerFromName("pid", t));
 	EXPECT_FALSE(controllerFromName(nullptr, t));

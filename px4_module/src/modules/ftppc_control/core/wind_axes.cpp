@@ -1,6 +1,40 @@
+/****************************************************************************
+ *
+ *   Copyright (c) 2026 The PIDFTPPC project authors. All rights reserved.
+ *
+ * Redistribution and use in source and binary forms, with or without
+ * modification, are permitted provided that the following conditions
+ * are met:
+ *
+ * 1. Redistributions of source code must retain the above copyright
+ *    notice, this list of conditions and the following disclaimer.
+ * 2. Redistributions in binary form must reproduce the above copyright
+ *    notice, this list of conditions and the following disclaimer in
+ *    the documentation and/or other materials provided with the
+ *    distribution.
+ * 3. Neither the name of the copyright holder nor the names of its
+ *    contributors may be used to endorse or promote products derived
+ *    from this software without specific prior written permission.
+ *
+ * THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ * "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ * LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ * FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ * COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ * INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ * BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES; LOSS
+ * OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER CAUSED
+ * AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ * LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ * ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ * POSSIBILITY OF SUCH DAMAGE.
+ *
+ ****************************************************************************/
+
 #include "wind_axes.hpp"
 
-namespace ftppc {
+namespace ftppc
+{
 
 Mat3f bodyFromWind(float alpha_rad, float beta_rad)
 {
@@ -15,9 +49,11 @@ bool windAxesFromState(const Quatf &q_body_to_ned, const Vec3f &vel_ned_mps, con
 	const Vec3f v_air = vel_ned_mps - wind_ned_mps;
 	const float speed = v_air.norm();
 	const float qn = q_body_to_ned.norm();
+
 	if (!std::isfinite(speed) || speed < kMinAirspeedForAnglesMps || !(qn > 0.5f) || !std::isfinite(qn)) {
 		return false;
 	}
+
 	const Mat3f r_nb = q_body_to_ned.toDcm();
 	const Vec3f vb = r_nb.transpose() * v_air;
 	const float alpha = std::atan2(vb.z, vb.x);
@@ -46,11 +82,13 @@ bool flightPathRates(const Vec3f &v, const Vec3f &a, float &chi_dot_radps, float
 {
 	const float vh2 = v.x * v.x + v.y * v.y;
 	const float vh = std::sqrt(vh2);
+
 	if (!(vh > 0.5f) || !a.isFinite()) {
 		chi_dot_radps = 0.f;
 		gamma_dot_radps = 0.f;
 		return false;
 	}
+
 	chi_dot_radps = (v.x * a.y - v.y * a.x) / vh2;
 	gamma_dot_radps = (-a.z * vh + v.z * (v.x * a.x + v.y * a.y) / vh) / (vh2 + v.z * v.z);
 	return true;

@@ -1,3 +1,36 @@
+/****************************************************************************
+ *
+ *   Copyright (c) 2026 The PIDFTPPC project authors. All rights reserved.
+ *
+ * Redistribution and use in source and binary forms, with or without
+ * modification, are permitted provided that the following conditions
+ * are met:
+ *
+ * 1. Redistributions of source code must retain the above copyright
+ *    notice, this list of conditions and the following disclaimer.
+ * 2. Redistributions in binary form must reproduce the above copyright
+ *    notice, this list of conditions and the following disclaimer in
+ *    the documentation and/or other materials provided with the
+ *    distribution.
+ * 3. Neither the name of the copyright holder nor the names of its
+ *    contributors may be used to endorse or promote products derived
+ *    from this software without specific prior written permission.
+ *
+ * THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS
+ * "AS IS" AND ANY EXPRESS OR IMPLIED WARRANTIES, INCLUDING, BUT NOT
+ * LIMITED TO, THE IMPLIED WARRANTIES OF MERCHANTABILITY AND FITNESS
+ * FOR A PARTICULAR PURPOSE ARE DISCLAIMED. IN NO EVENT SHALL THE
+ * COPYRIGHT OWNER OR CONTRIBUTORS BE LIABLE FOR ANY DIRECT, INDIRECT,
+ * INCIDENTAL, SPECIAL, EXEMPLARY, OR CONSEQUENTIAL DAMAGES (INCLUDING,
+ * BUT NOT LIMITED TO, PROCUREMENT OF SUBSTITUTE GOODS OR SERVICES; LOSS
+ * OF USE, DATA, OR PROFITS; OR BUSINESS INTERRUPTION) HOWEVER CAUSED
+ * AND ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT
+ * LIABILITY, OR TORT (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN
+ * ANY WAY OUT OF THE USE OF THIS SOFTWARE, EVEN IF ADVISED OF THE
+ * POSSIBILITY OF SUCH DAMAGE.
+ *
+ ****************************************************************************/
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -7,7 +40,8 @@
 
 using namespace ftppc;
 
-namespace {
+namespace
+{
 Quatf axisQuat(int axis, float angle)
 {
 	const float c = std::cos(0.5f * angle), s = std::sin(0.5f * angle);
@@ -21,6 +55,7 @@ TEST(WindAxes, MatchHandBuiltRotationsOverRandomStates)
 {
 	std::mt19937 rng(42);
 	std::uniform_real_distribution<float> u(-1.f, 1.f);
+
 	for (int k = 0; k < 2000; k++) {
 		const float chi = 3.1f * u(rng), gamma = 1.2f * u(rng), mu = 3.f * u(rng);
 		const float alpha = 0.5f * u(rng), beta = 0.6f * u(rng), speed = 20.f + 10.f * u(rng);
@@ -51,7 +86,7 @@ TEST(WindAxes, BodyAirVelocityGivesAlphaBetaAndLevelBankIsRoll)
 	// Straight and level along the body x axis (alpha = beta = 0): mu equals the roll angle.
 	for (float roll : {-1.f, -0.3f, 0.f, 0.4f, 1.2f}) {
 		const Quatf q = Quatf::fromEuler(roll, 0.f, 0.7f);
-		const Vec3f v_ned{25.f * std::cos(0.7f), 25.f * std::sin(0.7f), 0.f};
+		const Vec3f v_ned{25.f *std::cos(0.7f), 25.f *std::sin(0.7f), 0.f};
 		WindAxesAttitude wa;
 		ASSERT_TRUE(windAxesFromState(q, v_ned, Vec3f{}, wa));
 		EXPECT_NEAR(wa.mu_rad, roll, 1e-5f);
@@ -59,10 +94,11 @@ TEST(WindAxes, BodyAirVelocityGivesAlphaBetaAndLevelBankIsRoll)
 		EXPECT_NEAR(wa.beta_rad, 0.f, 1e-5f);
 		EXPECT_NEAR(wa.chi_rad, 0.7f, 1e-5f);
 	}
+
 	// Wings level, nose up by theta, horizontal velocity: alpha equals pitch, mu is zero.
 	for (float pitch : {-0.1f, 0.05f, 0.2f}) {
 		const Quatf q = Quatf::fromEuler(0.f, pitch, -2.f);
-		const Vec3f v_ned{25.f * std::cos(-2.f), 25.f * std::sin(-2.f), 0.f};
+		const Vec3f v_ned{25.f *std::cos(-2.f), 25.f *std::sin(-2.f), 0.f};
 		WindAxesAttitude wa;
 		ASSERT_TRUE(windAxesFromState(q, v_ned, Vec3f{}, wa));
 		EXPECT_NEAR(wa.alpha_rad, pitch, 1e-5f);
