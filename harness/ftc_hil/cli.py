@@ -24,7 +24,7 @@ from ftc_hil.run.out_dir import check as check_out_dir  # noqa: E402
 from ftc_hil.link.sim_link import BAUD_RATES  # noqa: E402
 from ftc_hil.scenario.spec import AXES, CONTROLLERS, Scenario, ScenarioError, clip, load  # noqa: E402
 
-EXIT_PASSED, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_NOT_RUN = 0, 1, 2, 3
+from ftc_hil.exit_status import EXIT_BAD_INPUT, EXIT_FAILED, EXIT_NOT_RUN, EXIT_PASSED  # noqa: E402,F401
 
 
 AUTOPILOTS = ("ftppc_sitl", "px4")
