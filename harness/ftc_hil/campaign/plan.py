@@ -17,7 +17,7 @@ from ftc_hil.campaign.envelope import RaySearch
 from ftc_hil.campaign.spec import Campaign
 from ftc_hil.campaign.store import RunLabel
 from ftc_hil.campaign.task import RunTask, run_key, scenario_ref
-from ftc_hil.scenario.spec import Scenario, ScenarioError, _Ctx, apply_overrides, load
+from ftc_hil.scenario.spec import Scenario, ScenarioError, _Source, apply_overrides, load
 
 ParamTable = dict[str, dict[str, Any]]
 
@@ -54,7 +54,7 @@ class Planner:
 
     def _raw_base(self) -> dict[str, Any]:
         raw = tomllib.loads(self.campaign.scenario.read_text(encoding="utf-8"))
-        apply_overrides(_Ctx(str(self.campaign.scenario)), raw, self.campaign.overrides)
+        apply_overrides(_Source(str(self.campaign.scenario)), raw, self.campaign.overrides)
         return raw
 
     def base_value(self, key: str) -> float:
