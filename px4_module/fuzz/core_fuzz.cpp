@@ -54,6 +54,7 @@
 #include <cstring>
 
 #include "control_stack.hpp"
+#include "fuzz_checks.hpp"
 #include "param_table.hpp"
 #include "stack_params.hpp"
 
@@ -91,18 +92,9 @@ const float kTrim[kFieldCount] = {
 // Steps of good input after which every status value must be finite again.
 constexpr int kRecoverySteps = 10;
 
-[[noreturn]] void violation(const char *what, double value)
-{
-	std::fprintf(stderr, "core_fuzz: %s (%g)\n", what, value);
-	std::abort();
-}
+[[noreturn]] void violation(const char *what, double value) { ftppc_fuzz::violation("core_fuzz", what, value); }
 
-void checkRange(const char *what, float v, float lo, float hi)
-{
-	if (!std::isfinite(v) || v < lo || v > hi) {
-		violation(what, static_cast<double>(v));
-	}
-}
+void checkRange(const char *what, float v, float lo, float hi) { ftppc_fuzz::checkRange("core_fuzz", what, v, lo, hi); }
 
 void checkFinite(const char *what, const Vec3f &v)
 {

@@ -56,6 +56,7 @@
 #include <cstring>
 
 #include "control_stack.hpp"
+#include "fuzz_checks.hpp"
 #include "gcs_server.hpp"
 #include "gcs_signing.hpp"
 #include "links.hpp"
@@ -82,18 +83,9 @@ constexpr uint8_t kKey[kSigningKeyBytes] = {0x46, 0x55, 0x5a, 0x5a, 1, 2, 3, 4, 
 // SitlLoop's kParamValuesPerPoll: PARAM_VALUEs of a requested list streamed per loop iteration.
 constexpr size_t kParamValuesPerChunk = 8;
 
-[[noreturn]] void violation(const char *what, double value)
-{
-	std::fprintf(stderr, "mavlink_fuzz: %s (%g)\n", what, value);
-	std::abort();
-}
+[[noreturn]] void violation(const char *what, double value) { ftppc_fuzz::violation("mavlink_fuzz", what, value); }
 
-void checkUnit(const char *what, float v, float lo, float hi)
-{
-	if (!std::isfinite(v) || v < lo || v > hi) {
-		violation(what, static_cast<double>(v));
-	}
-}
+void checkUnit(const char *what, float v, float lo, float hi) { ftppc_fuzz::checkRange("mavlink_fuzz", what, v, lo, hi); }
 
 // The replies of one simulator chunk, as the simulator would parse them.
 void checkReplies(const TxBuffer &tx, float limit_rad)
