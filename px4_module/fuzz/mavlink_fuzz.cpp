@@ -80,8 +80,6 @@ constexpr uint8_t kSigningBit = 0x80;
 constexpr uint8_t kKey[kSigningKeyBytes] = {0x46, 0x55, 0x5a, 0x5a, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12,
 					    13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28
 					   };
-// SitlLoop's kParamValuesPerPoll: PARAM_VALUEs of a requested list streamed per loop iteration.
-constexpr size_t kParamValuesPerChunk = 8;
 
 [[noreturn]] void violation(const char *what, double value) { ftppc_fuzz::violation("mavlink_fuzz", what, value); }
 
@@ -179,7 +177,7 @@ struct Autopilot {
 			}
 		}
 
-		(void)gcs.streamParams(kParamValuesPerChunk);
+		(void)gcs.streamParams(ftppc_sitl::kParamValuesPerPoll);
 	}
 
 	// A signed link takes a write only with a valid signature, which no mutation forges.

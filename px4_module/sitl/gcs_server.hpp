@@ -51,6 +51,10 @@
 namespace ftppc_sitl
 {
 
+// PARAM_VALUEs of a requested parameter list sent per loop iteration, so that streaming a list
+// never holds up a lockstep step for long; the rest follow in later iterations.
+constexpr size_t kParamValuesPerPoll = 8;
+
 class GcsServer
 {
 public:

@@ -50,11 +50,10 @@ constexpr double kAttitudePeriod_s = 0.2;
 constexpr double kConnectRetry_s = 0.1;
 // GCS work of one loop iteration, so that no GCS traffic holds up a lockstep step by more than
 // this much: at most kGcsDatagramsPerPoll datagrams read, kGcsMessagesPerPoll messages
-// handled (each answered by one or two messages), kParamValuesPerPoll values of a parameter
-// list streamed. The rest waits for the next iteration, after the simulator's turn.
+// handled (each answered by one or two messages), kParamValuesPerPoll (gcs_server.hpp) values
+// of a parameter list streamed. The rest waits for the next iteration, after the simulator's turn.
 constexpr int kGcsDatagramsPerPoll = 8;
 constexpr int kGcsMessagesPerPoll = 32;
-constexpr size_t kParamValuesPerPoll = 8;
 
 double monotonicSeconds()
 {

@@ -62,7 +62,7 @@ ControlStack::ControlStack()
 namespace
 {
 template <typename T>
-bool same(const T &a, const T &b) { return std::memcmp(&a, &b, sizeof(T)) == 0; }  // plain 4-byte fields
+bool bytesEqual(const T &a, const T &b) { return std::memcmp(&a, &b, sizeof(T)) == 0; }  // plain 4-byte fields
 }  // namespace
 
 void ControlStack::setParams(const StackParams &requested)
@@ -87,12 +87,12 @@ void ControlStack::setParams(const StackParams &requested)
 	// Re-initialise only what a change touches: the airspeed hold and the shaper keep
 	// their state, a controller restarts (its learning, integrators, filters) only when
 	// one of its own inputs changed.
-	const bool shared = !same(p.airframe, old.airframe) || !same(p.ppf, old.ppf)
-			    || !same(p.surface_limit_deg, old.surface_limit_deg);
-	const bool pid_changed = shared || !same(p.pid, old.pid);
+	const bool shared = !bytesEqual(p.airframe, old.airframe) || !bytesEqual(p.ppf, old.ppf)
+			    || !bytesEqual(p.surface_limit_deg, old.surface_limit_deg);
+	const bool pid_changed = shared || !bytesEqual(p.pid, old.pid);
 #if FTPPC_BASELINES
-	const bool bsc_changed = shared || !same(p.bsc, old.bsc);
-	const bool cascade_changed = shared || !same(p.cascade, old.cascade);
+	const bool bsc_changed = shared || !bytesEqual(p.bsc, old.bsc);
+	const bool cascade_changed = shared || !bytesEqual(p.cascade, old.cascade);
 #else
 	const bool bsc_changed = false, cascade_changed = false;
 #endif
