@@ -8,7 +8,7 @@ STAMP   := $(VENV)/.installed
 OUT     := out
 APT_PKGS := cmake ninja-build g++ libgtest-dev valgrind astyle chromium
 
-.PHONY: all deps venv cpp test test-cpp test-py run docs open-loop bench campaigns envelope experiments format format-check clean fuzz-deps fuzz-build fuzz-ci fuzz fuzz-seeds
+.PHONY: all deps venv cpp test test-cpp test-py run docs open-loop bench bench-docs campaigns envelope experiments format format-check clean fuzz-deps fuzz-build fuzz-ci fuzz fuzz-seeds
 
 all: cpp
 
@@ -121,6 +121,12 @@ experiments: cpp
 
 bench: cpp
 	$(PY) -m ftc_hil.bench --build $(CPPDIR)
+
+# README's Speed table and DESIGN.md's cost table: `make bench`'s figures kept in docs/results/bench.json.
+bench-docs: bench
+	mkdir -p docs/results
+	cp $(BUILD)/bench/all.json docs/results/bench.json
+	$(PY) -m ftc_hil.report.doc_tables
 
 # C++ formatted as PX4 formats it: PX4's astylerc (px4_module/tools/astylerc) with the
 # Artistic Style version PX4 checks with (3.1, Debian's astyle package).

@@ -7,6 +7,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import json
+import os
 import sys
 from pathlib import Path
 
@@ -27,6 +28,8 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     paths.BENCH_DIR.mkdir(parents=True, exist_ok=True)
     everything: dict[str, dict[str, float | str]] = {}
+    # The machine is shared: the load around the run says how far its wall-clock figures can be read.
+    everything["load_average_1min_start"] = {"value": os.getloadavg()[0], "unit": "runnable"}
     for part in args.only or PARTS:
         rows = _run_part(part, args.build)
         for name, value, unit in rows:
@@ -34,6 +37,7 @@ def main(argv: list[str] | None = None) -> int:
             everything[name] = {"value": value, "unit": unit}
         (paths.BENCH_DIR / f"{part}.json").write_text(
             json.dumps({n: {"value": v, "unit": u} for n, v, u in rows}, indent=2) + "\n")
+    everything["load_average_1min_end"] = {"value": os.getloadavg()[0], "unit": "runnable"}
     (paths.BENCH_DIR / "all.json").write_text(json.dumps(everything, indent=2) + "\n")
     return 0
 

@@ -1,9 +1,10 @@
-"""The result tables of README.md and scenarios/README.md, generated from the runs' JSON.
+"""The result tables of README.md, scenarios/README.md and the core's DESIGN.md, generated from JSON.
 
 `make docs` runs the paper comparison and the scenario matrix, copies their JSON into docs/
 (docs/paper/comparison.json, docs/results/matrix.json), then writes each table between its
-markers here. tests/test_doc_tables.py renders the tables again from the checked-in JSON and
-fails if a README differs, so a table is never edited by hand.
+markers here; `make bench-docs` does the same with `make bench`'s figures (docs/results/bench.json).
+tests/test_doc_tables.py renders the tables again from the checked-in JSON and fails if a
+Markdown file differs, so a table is never edited by hand.
 
     python -m ftc_hil.report.doc_tables [--check]
 """
@@ -25,6 +26,8 @@ from ftc_hil.scenario.spec import AXES
 
 PAPER_JSON = paths.REPO_ROOT / "docs" / "paper" / "comparison.json"
 MATRIX_JSON = paths.REPO_ROOT / "docs" / "results" / "matrix.json"
+BENCH_JSON = paths.REPO_ROOT / "docs" / "results" / "bench.json"
+CORE_DESIGN = paths.REPO_ROOT / "px4_module" / "src" / "modules" / "ftppc_control" / "core" / "DESIGN.md"
 
 
 def paper_table(comparison: dict[str, Any]) -> str:
@@ -46,6 +49,30 @@ def scenario_matrix_table(matrix: dict[str, Any]) -> str:
     """scenarios/README.md's table: `ftc-hil matrix`'s verdict per scenario and controller."""
     results = [(s["scenario"], s["runs"]) for s in matrix["scenarios"]]
     return matrix_table(results, matrix["controllers"])
+
+
+def _fmt_figure(value: float) -> str:
+    if abs(value) >= 100:
+        return f"{value:,.0f}"
+    if abs(value) >= 10:
+        return f"{value:.1f}"
+    return f"{value:.3g}"
+
+
+def _figure_table(bench: dict[str, Any], keep: Callable[[str], bool]) -> str:
+    lines = ["| figure | value | unit |", "|---|---|---|"]
+    lines += [f"| `{name}` | {_fmt_figure(f['value'])} | {f['unit']} |" for name, f in bench.items() if keep(name)]
+    return "\n".join(lines) + "\n"
+
+
+def speed_table(bench: dict[str, Any]) -> str:
+    """README's Speed table: every figure of the last `make bench-docs`, in the order measured."""
+    return _figure_table(bench, lambda name: True)
+
+
+def core_cost_table(bench: dict[str, Any]) -> str:
+    """DESIGN.md section 6: the core's cost per update, instructions (callgrind) and native ns."""
+    return _figure_table(bench, lambda name: name.endswith(("_step_instructions", "_step_ns")))
 
 
 @dataclass(frozen=True)
@@ -72,6 +99,8 @@ class Block:
 BLOCKS = (
     Block(paths.REPO_ROOT / "README.md", "paper table", PAPER_JSON, paper_table),
     Block(paths.SCENARIO_DIR / "README.md", "matrix table", MATRIX_JSON, scenario_matrix_table),
+    Block(paths.REPO_ROOT / "README.md", "speed table", BENCH_JSON, speed_table),
+    Block(CORE_DESIGN, "core cost table", BENCH_JSON, core_cost_table),
 )
 
 
