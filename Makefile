@@ -8,7 +8,7 @@ STAMP   := $(VENV)/.installed
 OUT     := out
 APT_PKGS := cmake ninja-build g++ libgtest-dev valgrind astyle chromium
 
-.PHONY: all deps venv cpp test test-cpp test-py run docs open-loop bench bench-docs campaigns envelope experiments format format-check clean fuzz-deps fuzz-build fuzz-ci fuzz fuzz-seeds
+.PHONY: all deps venv cpp lint test test-cpp test-py run docs open-loop bench bench-docs campaigns envelope experiments format format-check clean fuzz-deps fuzz-build fuzz-ci fuzz fuzz-seeds
 
 all: cpp
 
@@ -48,7 +48,13 @@ test-cpp: cpp
 test-py: cpp
 	$(PY) -m pytest -q tests
 
-test: format-check test-cpp test-py fuzz-ci
+# ruff on every Python file (harness, tests, px4_module's tools), mypy --strict on the harness
+# package; both configured in harness/pyproject.toml, caches under build/.
+lint: $(STAMP)
+	$(VENV)/bin/ruff check --config harness/pyproject.toml harness tests px4_module
+	cd harness && $(abspath $(VENV))/bin/mypy
+
+test: format-check lint test-cpp test-py fuzz-ci
 
 # Coverage-guided fuzzing (px4_module/fuzz/README.md): libFuzzer with ASan + UBSan, built by
 # clang in its own build dir. fuzz-ci: a fixed budget (runs, seed) per target, part of

@@ -6,7 +6,7 @@ import pytest
 
 os.environ.setdefault("MAVLINK20", "1")
 
-from ftc_hil import paths  # noqa: E402
+from ftc_hil import paths
 
 
 @pytest.fixture(scope="session")

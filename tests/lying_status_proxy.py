@@ -45,7 +45,7 @@ def main() -> int:
     listener.bind(("127.0.0.1", 0))
     listener.listen(1)
     args[i] = str(listener.getsockname()[1])
-    child = subprocess.Popen([real, *args], preexec_fn=_die_with_parent)  # noqa: PLW1509 (no threads)
+    child = subprocess.Popen([real, *args], preexec_fn=_die_with_parent)  # safe: no threads
     signal.signal(signal.SIGTERM, lambda *_: (child.terminate(), sys.exit(0)))
     listener.settimeout(30.0)
     autopilot, _ = listener.accept()

@@ -12,11 +12,11 @@ import sys
 from dataclasses import fields
 
 import pytest
+from test_sitl_support import sitl_binary
 
 from ftc_hil.plant.airframe import AEROSONDE
 from ftc_hil.plant.jsbsim_plant import JsbsimPlant, PlantConfig, PlantError
 from ftc_hil.plant.units import FT_M, SLUG_KG
-from test_sitl_support import sitl_binary
 
 # printed in docs/airframe.md (6 decimals)
 DOC_INERTIA_TERMS = {"gamma": 1.435623, "c1": -0.774655, "c2": 0.121472, "c3": 1.225252, "c4": 0.083866,

@@ -4,9 +4,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ftc_hil.campaign.cluster import dask_processes
 from test_campaign_local import campaign_file, rows
 from test_hil_support import build_dir, ftc_hil
+
+from ftc_hil.campaign.cluster import dask_processes
 
 
 def test_a_campaign_runs_through_a_dask_scheduler_and_two_workers(cpp_build_dir: Path, tmp_path: Path) -> None:

@@ -15,8 +15,9 @@ from pathlib import Path
 
 import pyarrow.dataset as ds
 import pytest
-from ftc_hil import paths
 from test_hil_support import FTC_HIL, alive, build_dir, children, command_line, ftc_hil
+
+from ftc_hil import paths
 
 SHORT = ["scenario.duration_s=5", "fault[0].time_s=1", "fault[1].time_s=2", "fault[2].time_s=3"]
 

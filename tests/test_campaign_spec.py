@@ -6,10 +6,11 @@ import math
 from pathlib import Path
 
 import pytest
+from test_hil_support import build_dir, ftc_hil
+
 from ftc_hil import cli, paths
 from ftc_hil.campaign import axes, envelope, spec
 from ftc_hil.campaign.spec import Dim, Sample
-from test_hil_support import build_dir, ftc_hil
 
 GOOD = f"""
 [campaign]

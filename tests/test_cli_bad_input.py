@@ -6,9 +6,9 @@ import time
 from pathlib import Path
 
 import pytest
+from test_hil_support import build_dir, ftc_hil
 
 from ftc_hil import paths
-from test_hil_support import build_dir, ftc_hil
 
 PAPER_PATH = str(paths.SCENARIO_DIR / "paper.toml")
 PAPER = Path(PAPER_PATH).read_text()

@@ -17,12 +17,24 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
+from test_hil_support import FTC_HIL, build_dir
 
 from ftc_hil import cli, paths
 from ftc_hil.autopilot.process import parameter_ranges
-from ftc_hil.scenario.spec import (PARAMS, SCHEMA, Flag, Integer, Key, NameList, Number, RunTime, Section, Text,
-                                   Triple, load)
-from test_hil_support import FTC_HIL, build_dir
+from ftc_hil.scenario.spec import (
+    PARAMS,
+    SCHEMA,
+    Flag,
+    Integer,
+    Key,
+    NameList,
+    Number,
+    RunTime,
+    Section,
+    Text,
+    Triple,
+    load,
+)
 
 PAPER = (paths.SCENARIO_DIR / "paper.toml").read_text()
 # paper.toml plus one reference point, so that [[reference]] keys have an entry to set.
@@ -224,7 +236,7 @@ def _argv(command: str, scenario: Path, tmp_path: Path, build: Path, option: str
         argv += ["--no-spawn"]
     if option == "--px4-build":
         argv += ["--autopilot", "px4"]
-    return argv + ["--no-progress"]
+    return [*argv, "--no-progress"]
 
 
 @pytest.mark.parametrize("command, option, value, needle", list(_option_cases()))
@@ -245,9 +257,9 @@ def test_every_option_with_a_value_has_cases() -> None:
     missing = []
     for command, parser in _subcommands().items():
         for action in parser._actions:
-            if action.option_strings and not isinstance(action, _FLAG_ACTIONS):
-                if not _typed_cases(action) and action.option_strings[0] not in OPTION_CASES:
-                    missing.append(f"{command} {action.option_strings[0]}")
+            if (action.option_strings and not isinstance(action, _FLAG_ACTIONS)
+                    and not _typed_cases(action) and action.option_strings[0] not in OPTION_CASES):
+                missing.append(f"{command} {action.option_strings[0]}")
     assert not missing, missing
 
 

@@ -4,9 +4,10 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+from test_hil_support import build_dir, ftc_hil
+
 from ftc_hil import paths
 from ftc_hil.report.doc_tables import scenario_matrix_table
-from test_hil_support import build_dir, ftc_hil
 
 PAPER = str(paths.SCENARIO_DIR / "paper.toml")
 TURN = str(paths.SCENARIO_DIR / "turn_faults.toml")

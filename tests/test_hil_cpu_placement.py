@@ -7,9 +7,9 @@ import sys
 import time
 
 import pytest
+from test_hil_support import cpu_ticks as _cpu_ticks
 
 from ftc_hil.autopilot.cpu_placement import SLOW_STEP_US, CpuPlacement, idlest_cpu
-from test_hil_support import cpu_ticks as _cpu_ticks
 
 ALLOWED = os.sched_getaffinity(0)
 pytestmark = pytest.mark.skipif(len(ALLOWED) < 2, reason="needs at least two CPUs")

@@ -11,9 +11,9 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import pytest
+from test_hil_support import build_dir, ftc_hil
 
 from ftc_hil import paths
-from test_hil_support import build_dir, ftc_hil
 
 PAPER = str(paths.SCENARIO_DIR / "paper.toml")
 # The paper run cut to 20 s, keeping its aileron fault at 15 s.
@@ -81,7 +81,7 @@ def test_paper_outputs_follow_the_contract(paper_runs: dict) -> None:
         assert {"rms_error_deg", "max_abs_error_deg", "max_bound_ratio", "time_outside_bounds_s"} <= set(s[a])
     with (r.out_dir / "log.csv").open() as f:
         rows = list(csv.DictReader(f))
-    assert len(rows) == 15000 and LOG_COLUMNS_REQUIRED <= set(rows[0])
+    assert len(rows) == 15000 and set(rows[0]) >= LOG_COLUMNS_REQUIRED
     # the paper's initial errors, as the judge measured them on the plant
     assert math.degrees(float(rows[0]["mu_err_rad"])) == pytest.approx(0.57, abs=0.01)
     assert math.degrees(float(rows[0]["alpha_err_rad"])) == pytest.approx(-1.43, abs=0.01)
@@ -133,7 +133,7 @@ def _column(out_dir: Path, name: str) -> list[float]:
 
 
 def _at(values: list[float], t_s: float) -> float:
-    return values[int(round(t_s * 250))]
+    return values[round(t_s * 250)]
 
 
 # pidftppc's verdict on each scenario, as scenarios/README.md reports it (exit 0 = every bound held).
@@ -158,7 +158,7 @@ def test_every_other_scenario_flies_and_is_judged(build: Path, tmp_path: Path, s
         commanded = _column(tmp_path, "dr_cmd_rad")
         held = applied[int(10.0 * 250):]
         assert max(held) - min(held) < 1e-7                       # the rudder stays where it stuck
-        assert max(abs(c - a) for c, a in zip(commanded[int(10.0 * 250):], held)) > math.radians(0.5)
+        assert max(abs(c - a) for c, a in zip(commanded[int(10.0 * 250):], held, strict=True)) > math.radians(0.5)
     elif scenario == "turbulence":
         wind_e = _column(tmp_path, "wind_e_mps")
         assert max(wind_e) - min(wind_e) > 0.5                     # gusts around the steady 3 m/s

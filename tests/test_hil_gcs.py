@@ -5,11 +5,11 @@ import socket
 from pathlib import Path
 
 import pytest
+from test_hil_support import build_dir
 
 from ftc_hil.autopilot.process import AutopilotProcess, find_binary, free_udp_port
 from ftc_hil.link.gcs import Gcs, GcsConfig, GcsError, UnknownParamError
 from ftc_hil.scenario.spec import Fault
-from test_hil_support import build_dir
 
 
 @pytest.fixture()
@@ -43,7 +43,7 @@ def test_params_by_type_and_unknown_names(gcs: Gcs) -> None:
 def test_injection_refused_until_sys_failure_en(gcs: Gcs) -> None:
     fault = Fault(time_s=1.0, surface="elevator", type="wrong", effectiveness=0.3, bias_deg=-1.5)
     gcs.set_param("SYS_FAILURE_EN", 0.0)
-    with pytest.raises(GcsError, match="DENIED|denied|refused"):
+    with pytest.raises(GcsError, match=r"DENIED|denied|refused"):
         gcs.inject(fault)
     gcs.set_param("SYS_FAILURE_EN", 1.0)
     gcs.inject(fault)                               # accepted: returns after the COMMAND_ACK

@@ -9,9 +9,8 @@ import pytest
 
 os.environ.setdefault("MAVLINK20", "1")
 
-from ftc_hil.link import mavlink_dialect  # noqa: E402
-from ftc_hil.link.sim_link import (Decoder, Encoder, LinkError, SerialTransport, SimLink, Specs,  # noqa: E402
-                              TcpServerTransport)
+from ftc_hil.link import mavlink_dialect
+from ftc_hil.link.sim_link import Decoder, Encoder, LinkError, SerialTransport, SimLink, Specs, TcpServerTransport
 
 
 @pytest.fixture(scope="module")
@@ -90,7 +89,7 @@ def test_tcp_lockstep_exchange_and_lost_link(dialect) -> None:
         values = specs.actuator_controls.payload.unpack(act)
         assert status is None and values[0] == 4000 * (k + 1) and values[2] == float(k)
     th.join(5)
-    with pytest.raises(LinkError, match="closed|lost"):
+    with pytest.raises(LinkError, match=r"closed|lost"):
         link.exchange(enc.frame(specs.hil_sensor, 16000, *([0.0] * 13), 0, 0))
     link.close()
 
@@ -105,7 +104,7 @@ def test_offer_tolerates_silence_but_not_a_closed_link(dialect) -> None:
     frame = Encoder(1, 51).frame(specs.reference, 4000, 0.1, 0.2, 0.3, 25.0)
     assert link.offer(frame, 4000, 0.05) == (None, None)
     peer.close()
-    with pytest.raises(LinkError, match="closed|lost"):
+    with pytest.raises(LinkError, match=r"closed|lost"):
         link.offer(frame, 8000, 1.0)
     link.close()
 

@@ -7,9 +7,10 @@ import subprocess
 import time
 from pathlib import Path
 
+from test_hil_support import FTC_HIL, LONG_RUN, alive, build_dir, children, command_line, cpu_ticks, ftc_hil
+
 from ftc_hil import paths
 from ftc_hil.autopilot.process import free_udp_port
-from test_hil_support import FTC_HIL, LONG_RUN, alive, build_dir, children, command_line, cpu_ticks, ftc_hil
 
 PAPER = str(paths.SCENARIO_DIR / "paper.toml")
 

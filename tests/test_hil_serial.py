@@ -12,9 +12,10 @@ import subprocess
 import threading
 from pathlib import Path
 
+from test_hil_support import build_dir, ftc_hil
+
 from ftc_hil import paths
 from ftc_hil.autopilot.process import find_binary, free_udp_port
-from test_hil_support import build_dir, ftc_hil
 
 
 def _relay(master_fd: int, server: socket.socket, stop: threading.Event) -> None:
@@ -50,7 +51,8 @@ def test_run_over_a_serial_port(cpp_build_dir: Path, tmp_path: Path) -> None:
                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
         r = ftc_hil(["run", str(paths.SCENARIO_DIR / "paper.toml"), "--no-spawn", "--serial", os.ttyname(slave),
-                     "--gcs-port", str(gcs_port), "--no-figures", "--set", "scenario.duration_s=4", "--set", "fault=[]"],
+                     "--gcs-port", str(gcs_port), "--no-figures", "--set", "scenario.duration_s=4",
+                     "--set", "fault=[]"],
                     tmp_path / "out", build_dir(cpp_build_dir), timeout_s=60)
         # Carried out and judged. Not asserted to pass: an external autopilot's controller already
         # runs while the plant is held during set-up (held_steps_before_run, a wall-time-dependent

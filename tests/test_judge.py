@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from ftc_hil import paths
-from ftc_hil.report import junit
 from ftc_hil.judge.verdict import bound_ratio, evaluate, prescribed_bounds, summary
+from ftc_hil.report import junit
 from ftc_hil.run.run_log import PLANT_COLUMNS
 from ftc_hil.scenario.spec import load
 
@@ -60,7 +60,7 @@ def test_evaluate_pass_then_fail_at_the_right_time() -> None:
     np.testing.assert_allclose(ok.derived["mu_rad"], 0.0, atol=1e-12)
 
     k = int(2.0 / dt)
-    lo, hi = prescribed_bounds(log["time_s"], sc.performance)
+    lo, _hi = prescribed_bounds(log["time_s"], sc.performance)
     log["alpha_rad"] = log["alpha_rad"].copy()
     log["alpha_rad"][k:k + 10] = 0.09 + lo[k:k + 10, 1] * 1.2     # 10 samples 20 % below alpha's lower bound
     log["saturated_bits"][:25] = 2

@@ -9,6 +9,7 @@ import time
 from pathlib import Path
 
 import pytest
+from test_hil_support import build_dir, ftc_hil
 
 from ftc_hil import paths
 from ftc_hil.plant.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig
@@ -21,7 +22,6 @@ from ftc_hil.scenario.spec import (
     flyable_duration_s,
     load,
 )
-from test_hil_support import build_dir, ftc_hil
 
 PAPER = paths.SCENARIO_DIR / "paper.toml"
 

@@ -16,6 +16,7 @@ import subprocess
 import pytest
 import yaml
 from mavsdk.plugins.failure import FailureType
+from test_sitl_support import sitl_binary
 
 from ftc_hil import paths
 from ftc_hil.link import mavlink_dialect
@@ -26,7 +27,6 @@ from ftc_hil.scenario.spec import (
     PerformanceSection,
     performance_params,
 )
-from test_sitl_support import sitl_binary
 
 MODULE_DIR = paths.REPO_ROOT / "px4_module" / "src" / "modules" / "ftppc_control"
 
@@ -49,7 +49,7 @@ def _yaml_parameters() -> dict[str, dict]:
 
 def test_controller_names_are_module_yaml_ftc_ctrl_values(table) -> None:
     values = _yaml_parameters()["FTC_CTRL"]["values"]
-    assert CONTROLLERS == tuple(values[i] for i in range(len(values)))
+    assert tuple(values[i] for i in range(len(values))) == CONTROLLERS
     assert (table["FTC_CTRL"]["min"], table["FTC_CTRL"]["max"]) == (0, len(CONTROLLERS) - 1)
 
 

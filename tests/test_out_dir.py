@@ -15,11 +15,11 @@ import time
 from pathlib import Path
 
 import pytest
+from test_hil_support import FTC_HIL, LONG_RUN, build_dir, ftc_hil
 
 from ftc_hil import paths
 from ftc_hil.run.out_dir import OutDirError, StagedOutDir, check
 from ftc_hil.scenario.spec import CONTROLLERS
-from test_hil_support import FTC_HIL, LONG_RUN, build_dir, ftc_hil
 
 PAPER = str(paths.SCENARIO_DIR / "paper.toml")
 SHORT = ["--set", "scenario.duration_s=2", "--set", "fault=[]"]
@@ -57,9 +57,9 @@ def _controller_in_log(out: Path) -> str:
 
 def test_a_second_writer_is_refused_while_the_first_holds_the_lock(tmp_path: Path) -> None:
     out = tmp_path / "out"
-    with StagedOutDir(out), pytest.raises(OutDirError, match=r"in use by another ftc-hil run \(pid \d+"):
-        with StagedOutDir(out):
-            pass
+    with (StagedOutDir(out), pytest.raises(OutDirError, match=r"in use by another ftc-hil run \(pid \d+"),
+          StagedOutDir(out)):
+        pass
     with StagedOutDir(out) as staged:     # released: usable again
         staged.commit()
     assert out.is_dir() and sorted(p.name for p in tmp_path.iterdir()) == ["out"]

@@ -26,9 +26,9 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
+from ftc_hil.bench.plant import CONFORMANCE_SAMPLES, conformance_errors, conformance_samples
 from ftc_hil.plant import plant_model
 from ftc_hil.plant.airframe import AEROSONDE
-from ftc_hil.bench.plant import CONFORMANCE_SAMPLES, conformance_errors, conformance_samples
 
 LIM = AEROSONDE.surface_limit_rad
 
@@ -44,7 +44,7 @@ def errors(samples):
 
 
 def test_enough_samples(samples) -> None:
-    s, j = samples
+    _s, j = samples
     assert CONFORMANCE_SAMPLES >= 1000 and len(j["V"]) == CONFORMANCE_SAMPLES
 
 

@@ -21,7 +21,6 @@ from pathlib import Path
 
 import pytest
 import yaml
-
 from test_sitl_support import sitl_binary
 
 MODULE_DIR = Path("px4_module/src/modules/ftppc_control")
@@ -96,9 +95,9 @@ def px4_limit_problems(defs: dict[str, dict]) -> list[str]:
             for key in ("min", "max"):
                 if not isinstance(d.get(key), (int, float)) or isinstance(d.get(key), bool):
                     problems.append(f"{name}: {key} missing or not a number")
-            if isinstance(d.get("min"), (int, float)) and isinstance(d.get("max"), (int, float)):
-                if not d["min"] <= default <= d["max"]:
-                    problems.append(f"{name}: default {default} outside [{d['min']}, {d['max']}]")
+            if (isinstance(d.get("min"), (int, float)) and isinstance(d.get("max"), (int, float))
+                    and not d["min"] <= default <= d["max"]):
+                problems.append(f"{name}: default {default} outside [{d['min']}, {d['max']}]")
         if ptype == "int32" and not isinstance(default, int):
             problems.append(f"{name}: int32 default {default!r} is not an integer")
         if ptype == "enum" and default not in (d.get("values") or {}):
@@ -199,7 +198,8 @@ def test_checks_catch_bad_entries(definitions: dict[str, dict], core_table: list
     assert "FTC_A_NAME_TOO_LONG: name" in problems
     assert f"{name}: description.short" in problems
     assert f"{name}: unit 'furlong'" in problems
-    assert "FTC_A_NAME_TOO_LONG: in module.yaml, not in the core's table" in "\n".join(core_match_problems(bad, core_table))
+    problems = "\n".join(core_match_problems(bad, core_table))
+    assert "FTC_A_NAME_TOO_LONG: in module.yaml, not in the core's table" in problems
 
     shifted = {k: dict(v) for k, v in definitions.items()}
     shifted["FTC_K1"] = dict(shifted["FTC_K1"], default=shifted["FTC_K1"]["default"] + 1)

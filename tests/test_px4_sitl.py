@@ -22,6 +22,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+
 from ftc_hil import paths
 
 PX4_BUILD = os.environ.get("FTPPC_PX4_BUILD", "")

@@ -17,6 +17,7 @@ import sys
 from pathlib import Path
 
 import pytest
+
 from ftc_hil import paths
 
 FTC_HIL = Path(sys.executable).with_name("ftc-hil")

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+
 from ftc_hil.autopilot import px4_ulog
 from ftc_hil.run.runner import angle_errors_deg
 

@@ -17,10 +17,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from ftc_hil import paths
-from ftc_hil.scenario import reference, spec as scenario
 from test_hil_support import CliResult, build_dir, ftc_hil
 from test_sitl_support import sitl_binary
+
+from ftc_hil import paths
+from ftc_hil.scenario import reference
+from ftc_hil.scenario import spec as scenario
 
 BANKS = str(paths.SCENARIO_DIR / "bank_manoeuvres_faults.toml")
 # The first bank (3 s ramp from 5 s), a step to the other side at 13 s, the aileron fault at 12 s.

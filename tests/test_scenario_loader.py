@@ -42,7 +42,8 @@ def test_paper_scenario_is_the_papers_experiment() -> None:
     assert sc.run.duration_s == 60.0
     assert (sc.initial.mu_offset_deg, sc.initial.alpha_offset_deg, sc.initial.beta_offset_deg) == (0.57, -1.43, 0.57)
     assert [(f.time_s, f.surface, f.type, f.effectiveness, f.bias_deg) for f in sc.faults] == [
-        (15.0, "aileron", "wrong", 0.5, 2.0), (30.0, "elevator", "wrong", 0.5, 2.0), (45.0, "rudder", "wrong", 0.5, 2.0)]
+        (15.0, "aileron", "wrong", 0.5, 2.0), (30.0, "elevator", "wrong", 0.5, 2.0),
+        (45.0, "rudder", "wrong", 0.5, 2.0)]
     assert sc.performance.eps0_deg == (1.72, 4.58, 1.72)
     assert sc.performance.epsinf_deg == (0.57, 2.29, 0.29)
     assert sc.performance.eta_per_s == (0.2, 0.2, 0.2)
@@ -63,7 +64,8 @@ def test_paper_scenario_is_the_papers_experiment() -> None:
     (MINIMAL + "[[fault]]\ntime_s = 5.0\nsurface = \"flap\"\ntype = \"stuck\"\n", "fault[0].surface"),
     (MINIMAL + "[[fault]]\ntime_s = 12.0\nsurface = \"rudder\"\ntype = \"stuck\"\n", "fault[0].time_s"),
     (MINIMAL + "[[fault]]\ntime_s = -1.0\nsurface = \"rudder\"\ntype = \"stuck\"\n", "fault[0].time_s"),
-    (MINIMAL + "[[fault]]\ntime_s = 1.0\nsurface = \"rudder\"\ntype = \"stuck\"\nbias_deg = 2.0\n", "fault[0].bias_deg"),
+    (MINIMAL + "[[fault]]\ntime_s = 1.0\nsurface = \"rudder\"\ntype = \"stuck\"\nbias_deg = 2.0\n",
+     "fault[0].bias_deg"),
     (MINIMAL + "[[fault]]\ntime_s = 1.0\nsurface = \"rudder\"\ntype = \"broken\"\n", "fault[0].type"),
     (MINIMAL + "[[reference]]\ntime_s = 11.0\n", "reference[0].time_s"),
     (MINIMAL + "[performance]\neps0_deg = [1.0, 2.0]\n", "performance.eps0_deg"),
@@ -106,7 +108,7 @@ def test_reference_commands_step_and_ramp(tmp_path: Path) -> None:
     sc = load(path)
     cmd = reference_commands(sc, trim_alpha_rad=0.1)
     dt = 1.0 / sc.run.controller_rate_hz
-    at = lambda t: cmd[int(round(t / dt))]  # noqa: E731
+    at = lambda t: cmd[round(t / dt)]  # noqa: E731
     assert at(1.0) == (0.0, 0.1, 0.0, 25.0)
     assert at(3.0)[0] == pytest.approx(math.radians(10.0))      # half-way through the smooth ramp
     assert at(5.0)[0] == pytest.approx(math.radians(20.0))

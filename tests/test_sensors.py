@@ -8,10 +8,10 @@ import pytest
 
 os.environ.setdefault("MAVLINK20", "1")
 
-from pymavlink.dialects.v20 import common as mavlink  # noqa: E402
+from pymavlink.dialects.v20 import common as mavlink
 
-from ftc_hil.plant import sensors  # noqa: E402
-from ftc_hil.plant.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig  # noqa: E402
+from ftc_hil.plant import sensors
+from ftc_hil.plant.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig
 
 G = sensors.G0_MPS2
 EARTH_RADIUS_GEOPOTENTIAL_M = 6356766.0  # ISA's radius for geopotential altitude
@@ -62,7 +62,7 @@ def test_accelerometer_is_kinematic_acceleration_minus_gravity(manoeuvre: list) 
     for st in manoeuvre:
         f = sensors.hil_sensor_fields(st)[0:3]
         expected = _body_minus_gravity(st)
-        worst = max(worst, max(abs(a - b) for a, b in zip(f, expected)))
+        worst = max(worst, max(abs(a - b) for a, b in zip(f, expected, strict=True)))
     assert worst < 0.05  # m/s^2; JSBSim's Earth-rate and transport terms are ~1e-3
     spread = max(abs(sensors.hil_sensor_fields(st)[2] + G) for st in manoeuvre)
     assert spread > 0.5  # the manoeuvre really loaded the airframe
@@ -116,7 +116,8 @@ def test_magnetometer_is_the_earth_field_in_body_axes(manoeuvre: list) -> None:
         assert math.sqrt(sum(x * x for x in m)) == pytest.approx(b_norm, rel=1e-9)
         # The dip seen between the field and the local vertical does not depend on attitude.
         down_body = sensors.ned_to_body(st.q_body_to_ned, (0.0, 0.0, 1.0))
-        assert math.asin(sum(x * y for x, y in zip(m, down_body)) / b_norm) == pytest.approx(inclination, abs=1e-9)
+        dip = math.asin(sum(x * y for x, y in zip(m, down_body, strict=True)) / b_norm)
+        assert dip == pytest.approx(inclination, abs=1e-9)
 
 
 @pytest.mark.parametrize("heading_deg", [0.0, 90.0, 225.0])
@@ -163,7 +164,7 @@ def test_fields_decode_by_name_through_pymavlink(name: str, fields) -> None:
     cls = getattr(mavlink, f"MAVLink_{name.lower()}_message")
     values = list(fields(st))
     kwargs: dict = {"time_usec": 4000}
-    for fname, length in zip(cls.ordered_fieldnames[1:], cls.array_lengths[1:]):
+    for fname, length in zip(cls.ordered_fieldnames[1:], cls.array_lengths[1:], strict=True):
         kwargs[fname] = values[:length] if length else values[0]
         values = values[length or 1:]
     assert values == []
@@ -217,7 +218,7 @@ def test_noise_keeps_steady_flight_readings_from_repeating() -> None:
         s = sensors.hil_sensor_fields(plant.state(), rng=rng)
         packed = tuple(f32.pack(v) for v in (s[9], s[10], s[6]))  # as float32 on the wire
         if previous is not None:
-            for i, (a, b) in enumerate(zip(packed, previous)):
+            for i, (a, b) in enumerate(zip(packed, previous, strict=True)):
                 run[i] = run[i] + 1 if a == b else 0
                 longest_run[i] = max(longest_run[i], run[i])
         previous = packed

@@ -5,7 +5,6 @@ import json
 import subprocess
 
 import pytest
-
 from test_sitl_support import sitl_binary
 
 
@@ -23,12 +22,12 @@ def test_list_params_tsv_and_json_agree(binary):
     assert tsv.returncode == 0 and tsv.stderr == ""
     header, *lines = tsv.stdout.strip().splitlines()
     assert header.split("\t") == ["name", "type", "default", "min", "max", "unit", "description"]
-    rows = [dict(zip(header.split("\t"), line.split("\t"))) for line in lines]
+    rows = [dict(zip(header.split("\t"), line.split("\t"), strict=True)) for line in lines]
     listing = run(binary, "--list-params=json")
     assert listing.returncode == 0
     as_json = json.loads(listing.stdout)
     assert [r["name"] for r in rows] == [r["name"] for r in as_json]
-    for tsv_row, json_row in zip(rows, as_json):
+    for tsv_row, json_row in zip(rows, as_json, strict=True):
         assert json_row["type"] == tsv_row["type"] in ("float", "int32")
         assert json_row["default"] == pytest.approx(float(tsv_row["default"]))
         assert json_row["min"] <= json_row["default"] <= json_row["max"], json_row

@@ -2,6 +2,7 @@
 failure injection, with MAVSDK (4.x native) as the client, as the harness uses it."""
 from __future__ import annotations
 
+import itertools
 import os
 import socket
 import subprocess
@@ -11,13 +12,13 @@ import pytest
 
 os.environ.setdefault("MAVLINK20", "1")
 
-from mavsdk import ComponentType, Configuration, Mavsdk  # noqa: E402
-from mavsdk.plugins.failure import Failure, FailureError, FailureResult, FailureType, FailureUnit  # noqa: E402
-from mavsdk.plugins.param import Param, ParamError  # noqa: E402
+from mavsdk import ComponentType, Configuration, Mavsdk
+from mavsdk.plugins.failure import Failure, FailureError, FailureResult, FailureType, FailureUnit
+from mavsdk.plugins.param import Param, ParamError
+from test_sitl_support import pick_ports, sitl_binary, start_sitl, stop
 
-from ftc_hil.link import mavlink_dialect  # noqa: E402
-from ftc_hil.link.gcs import GcsConfig  # noqa: E402
-from test_sitl_support import pick_ports, sitl_binary, start_sitl, stop  # noqa: E402
+from ftc_hil.link import mavlink_dialect
+from ftc_hil.link.gcs import GcsConfig
 
 DISCOVERY_TIMEOUT_S = GcsConfig.connect_timeout_s  # what the harness allows (5 s failed once on a loaded machine)
 
@@ -26,7 +27,7 @@ def list_params(binary) -> list[dict]:
     out = subprocess.run([str(binary), "--list-params"], capture_output=True, text=True, timeout=10, check=True)
     header, *rows = out.stdout.strip().splitlines()
     keys = header.split("\t")
-    return [dict(zip(keys, row.split("\t"))) for row in rows]
+    return [dict(zip(keys, row.split("\t"), strict=True)) for row in rows]
 
 
 @pytest.fixture()
@@ -68,7 +69,7 @@ def test_heartbeat_as_fixed_wing_at_1hz(autopilot):
     _, hb = beats[0]
     assert hb.type == dialect.MAV_TYPE_FIXED_WING
     assert hb.get_srcSystem() == 1 and hb.get_srcComponent() == dialect.MAV_COMP_ID_AUTOPILOT1
-    periods = [b[0] - a[0] for a, b in zip(beats, beats[1:])]
+    periods = [b[0] - a[0] for a, b in itertools.pairwise(beats)]
     assert all(0.6 < p < 1.4 for p in periods), periods  # 1 Hz; slack for a loaded CI machine
 
 

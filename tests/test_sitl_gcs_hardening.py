@@ -16,10 +16,10 @@ from types import ModuleType
 from typing import Any
 
 import pytest
-
-from ftc_hil.link import mavlink_dialect
 from test_sitl_lockstep import Session
 from test_sitl_support import SitlPorts, pick_ports, sitl_binary, start_sitl, stop
+
+from ftc_hil.link import mavlink_dialect
 
 # The worst delay a step may see under GCS traffic. ftppc_sitl does a bounded amount of GCS
 # work per loop iteration (px4_module/sitl/README.md), a few milliseconds at most; the bound

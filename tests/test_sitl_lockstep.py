@@ -8,12 +8,9 @@ import time
 from dataclasses import replace
 
 import pytest
-
 from mavsdk import ComponentType, Configuration, Mavsdk
 from mavsdk.plugins.failure import Failure, FailureType, FailureUnit
 from mavsdk.plugins.param import Param
-
-from ftc_hil.scenario.spec import CONTROLLERS as SCENARIO_CONTROLLERS
 from test_sitl_support import (
     FlightState,
     SimServer,
@@ -24,6 +21,8 @@ from test_sitl_support import (
     step_messages,
     stop,
 )
+
+from ftc_hil.scenario.spec import CONTROLLERS as SCENARIO_CONTROLLERS
 
 DT_USEC = 4000  # 250 Hz
 LIMIT_RAD = math.radians(25.0)  # FTC_SURF_LIM default
@@ -45,7 +44,8 @@ class Session:
 
     def step(self, state: FlightState = DISTURBED, reference=None):
         self.time_usec += DT_USEC
-        self.sim.send(*step_messages(self.sim.dialect, self.time_usec, state, reference or reference_for(FlightState())))
+        reference = reference or reference_for(FlightState())
+        self.sim.send(*step_messages(self.sim.dialect, self.time_usec, state, reference))
         replies = self.sim.receive(2)
         assert [m.get_type() for m in replies] == ["FTPPC_STATUS", "HIL_ACTUATOR_CONTROLS"], replies
         return replies
@@ -73,13 +73,13 @@ def assert_finite(values) -> None:
 
 def test_exactly_one_answer_per_hil_sensor(session):
     previous_time_s = None
-    for k in range(200):
+    for _k in range(200):
         status, act = session.step()
         assert status.time_usec == act.time_usec == session.time_usec
         for field in ("x1_rad", "x1d_rad", "error_rad", "bound_lower_rad", "bound_upper_rad", "s", "e", "d_hat",
                       "nn_out", "u_cmd_rad", "u_applied_rad"):
             assert_finite(getattr(status, field))
-        assert_finite([status.w_norm, status.throttle, status.bound_time_s] + list(act.controls))
+        assert_finite([status.w_norm, status.throttle, status.bound_time_s, *act.controls])
         assert all(-1.0 <= c <= 1.0 for c in act.controls[:3])
         assert 0.0 <= act.controls[3] <= 1.0 and act.controls[4:] == [0.0] * 12
         # Channel map: controls[0..2] = applied surface / limit, controls[3] = throttle.
@@ -197,7 +197,7 @@ def wait_exit(proc, timeout_s: float) -> tuple[int | None, float]:
     start = time.monotonic()
     try:
         proc.wait(timeout_s)
-    except Exception:  # noqa: BLE001 - TimeoutExpired: report None, the caller asserts
+    except Exception:  # TimeoutExpired: report None, the caller asserts
         return None, time.monotonic() - start
     return proc.returncode, time.monotonic() - start
 
@@ -271,8 +271,8 @@ def test_wind_estimate_is_used(session):
     # Wind (0, -5, 0) NED: air velocity = ground - wind = (25, 5, 0), along a heading of +crab.
     state_msg.attitude_quaternion = [math.cos(crab_rad / 2), 0.0, 0.0, math.sin(crab_rad / 2)]
     airspeed = math.hypot(25.0, 5.0)
-    state_msg.vx, state_msg.vy = int(round(25.0 * 100)), 0
-    state_msg.true_airspeed = int(round(airspeed * 100))
+    state_msg.vx, state_msg.vy = round(25.0 * 100), 0
+    state_msg.true_airspeed = round(airspeed * 100)
     wind = dialect.MAVLink_wind_cov_message(0, 0.0, -5.0, 0.0, 0.0, 0.0, 100.0, 0.0, 0.0)
     session.time_usec += DT_USEC
     session.sim.send(state_msg, wind, ref, sensor)

@@ -18,11 +18,11 @@ from pathlib import Path
 from types import ModuleType
 
 import pytest
+from test_hil_support import build_dir
 
+from ftc_hil.autopilot.process import _die_with_parent
 from ftc_hil.link import mavlink_dialect
 from ftc_hil.plant.airframe import STANDARD_GRAVITY_MPS2
-from ftc_hil.autopilot.process import _die_with_parent
-from test_hil_support import build_dir
 
 GRAVITY_MPS2 = STANDARD_GRAVITY_MPS2
 SENSOR_TIMEOUT_S = 5.0
@@ -139,7 +139,8 @@ class FlightState:
     rates_radps: tuple[float, float, float] = (0.0, 0.0, 0.0)
 
 
-def step_messages(dialect: ModuleType, time_usec: int, state: FlightState, reference: tuple[float, float, float, float]):
+def step_messages(dialect: ModuleType, time_usec: int, state: FlightState,
+                  reference: tuple[float, float, float, float]):
     """HIL_STATE_QUATERNION, WIND_COV, FTPPC_REFERENCE, then HIL_SENSOR of one step."""
     theta = state.alpha_rad  # level flight: pitch = alpha, body x tilted up
     q = [math.cos(theta / 2), 0.0, math.sin(theta / 2), 0.0]
@@ -148,8 +149,8 @@ def step_messages(dialect: ModuleType, time_usec: int, state: FlightState, refer
     # Specific force in steady level flight: lift cancels gravity, f = -R^T g.
     f_body = (GRAVITY_MPS2 * math.sin(theta), 0.0, -GRAVITY_MPS2 * math.cos(theta))
     hil_state = dialect.MAVLink_hil_state_quaternion_message(
-        time_usec, q, p, qr, r, 0, 0, 100_000, int(round(v * 100)), 0, 0,
-        int(round(v * 100)), int(round(v * 100)), 0, 0, -1000)
+        time_usec, q, p, qr, r, 0, 0, 100_000, round(v * 100), 0, 0,
+        round(v * 100), round(v * 100), 0, 0, -1000)
     wind = dialect.MAVLink_wind_cov_message(time_usec, 0.0, 0.0, 0.0, 0.0, 0.0, 100.0, 0.0, 0.0)
     ref = dialect.MAVLink_ftppc_reference_message(time_usec, *reference)
     sensor = dialect.MAVLink_hil_sensor_message(

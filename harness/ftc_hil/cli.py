@@ -13,19 +13,17 @@ import os
 import signal
 import sys
 from pathlib import Path
-from typing import NoReturn
+from typing import Any, NoReturn
 
 os.environ.setdefault("MAVLINK20", "1")
 
-from ftc_hil import cli_checks, paths  # noqa: E402
-from ftc_hil.cli_checks import OptionError, controller_names  # noqa: E402
-from ftc_hil.run.out_dir import OutDirError, StagedOutDir  # noqa: E402
-from ftc_hil.run.out_dir import check as check_out_dir  # noqa: E402
-from ftc_hil.link.sim_link import BAUD_RATES  # noqa: E402
-from ftc_hil.scenario.spec import AXES, CONTROLLERS, Scenario, ScenarioError, clip, load  # noqa: E402
-
-from ftc_hil.exit_status import EXIT_BAD_INPUT, EXIT_FAILED, EXIT_NOT_RUN, EXIT_PASSED  # noqa: E402,F401
-
+from ftc_hil import cli_checks, paths
+from ftc_hil.cli_checks import OptionError, controller_names
+from ftc_hil.exit_status import EXIT_BAD_INPUT, EXIT_FAILED, EXIT_NOT_RUN, EXIT_PASSED  # noqa: F401
+from ftc_hil.link.sim_link import BAUD_RATES
+from ftc_hil.run.out_dir import OutDirError, StagedOutDir
+from ftc_hil.run.out_dir import check as check_out_dir
+from ftc_hil.scenario.spec import AXES, CONTROLLERS, Scenario, ScenarioError, clip, load
 
 AUTOPILOTS = ("ftppc_sitl", "px4")
 
@@ -125,7 +123,7 @@ def _load(args: argparse.Namespace, controller: str | None, path: Path | None = 
     return load(path or args.scenario, tuple(overrides))
 
 
-def _options(args: argparse.Namespace, out_dir: Path, progress: bool) -> "object":
+def _options(args: argparse.Namespace, out_dir: Path, progress: bool) -> object:
     from ftc_hil.run.runner import RunOptions
 
     spawn = not args.no_spawn
@@ -144,7 +142,7 @@ def _preflight(args: argparse.Namespace, scenarios: list[Scenario]) -> None:
         cli_checks.check_parameter_ranges(scenarios, args.build)
 
 
-def _print_result(summary: dict) -> None:
+def _print_result(summary: dict[str, Any]) -> None:
     """One line on stdout: verdict, worst bound ratio per axis, failed criteria, speed."""
     from ftc_hil.report.compare import fmt_value as _fmt
 
@@ -169,7 +167,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
     return result.exit_code
 
 
-def _compare_runs(args: argparse.Namespace, scenarios: list[Scenario], out_dir: Path) -> list[dict]:
+def _compare_runs(args: argparse.Namespace, scenarios: list[Scenario], out_dir: Path) -> list[dict[str, Any]]:
     """Each controller's run into out_dir/<controller>/, then the overlaid figures and tables."""
     from ftc_hil.report import compare
     from ftc_hil.run.runner import run

@@ -28,7 +28,7 @@ INCLUDE_RE = re.compile(r"<include>\s*([^<\s]+)\s*</include>")
 
 
 def pymavlink_dialect_dir() -> Path:
-    import pymavlink  # noqa: PLC0415 - the generator is the only user
+    import pymavlink  # the generator is the only user
 
     return Path(pymavlink.__file__).resolve().parent / "dialects" / "v20"
 
@@ -52,7 +52,7 @@ def stage_xmls(dialect_xml: Path, stage_dir: Path) -> Path:
 
 
 def run_mavgen(xml: Path, language: str, output: Path) -> bool:
-    from pymavlink.generator import mavgen  # noqa: PLC0415
+    from pymavlink.generator import mavgen
 
     opts = mavgen.Opts(str(output), wire_protocol="2.0", language=language, validate=False)
     # mavgen narrates every file it writes; keep build logs to errors (stderr).

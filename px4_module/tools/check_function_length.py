@@ -90,7 +90,8 @@ def _sources(paths: list[Path]) -> list[Path]:
 def _self_test() -> None:
     """The check finds a long function and measures a short one exactly."""
     body = "\n".join(f"\tx += {k};" for k in range(70))
-    text = f"namespace a {{\nint f(int x)\n{{\n{body}\n\treturn x;\n}}\nstruct S {{ int g() const {{ return 1; }} }};\n}}\n"
+    text = (f"namespace a {{\nint f(int x)\n{{\n{body}\n\treturn x;\n}}\n"
+            "struct S { int g() const { return 1; } };\n}\n")
     with tempfile.TemporaryDirectory() as tmp:
         src = Path(tmp) / "t.cpp"
         src.write_text(text, encoding="utf-8")

@@ -79,7 +79,7 @@ class AutopilotProcess:
 
     def start(self) -> None:
         # stderr goes to a file, not a pipe: a pipe nobody drains could fill and stall the autopilot.
-        self._stderr = tempfile.TemporaryFile()
+        self._stderr = tempfile.TemporaryFile()  # noqa: SIM115 - read after the process exits
         try:
             self._proc = subprocess.Popen(self._cmd, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
                                           stderr=self._stderr, preexec_fn=_die_with_parent,

@@ -176,7 +176,7 @@ class Px4Process:
                 self._proc = subprocess.Popen([str(self.exe), "-d", "-i", str(self.instance), str(etc)],
                                               cwd=self.work_dir, env=env, stdin=subprocess.DEVNULL, stdout=log,
                                               stderr=subprocess.STDOUT, start_new_session=True,
-                                              preexec_fn=_die_with_parent)  # noqa: PLW1509 (no threads yet)
+                                              preexec_fn=_die_with_parent)  # safe: no threads yet
             except OSError as err:
                 raise Px4Error(f"cannot start {self.exe}: {err.strerror}") from None
 

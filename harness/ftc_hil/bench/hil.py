@@ -14,6 +14,7 @@ import statistics
 import subprocess
 import tempfile
 from pathlib import Path
+from typing import Any
 
 from ftc_hil import paths
 from ftc_hil.bench.plant import bare_plant_s
@@ -25,7 +26,7 @@ TARGET_REAL_TIME_FACTOR = 50.0
 TARGET_HIL_VS_BARE = 0.5   # the lockstep loop at half the speed of the bare airframe or better
 
 
-def run_paper(build_dir: Path, controller: str, out_dir: Path) -> dict:
+def run_paper(build_dir: Path, controller: str, out_dir: Path) -> dict[str, Any]:
     scenario = load(paths.SCENARIO_DIR / "paper.toml", (f'scenario.controller="{controller}"',))
     options = runner.RunOptions(out_dir=out_dir, build_dir=build_dir, progress=False, write_figures=False)
     return runner.run(scenario, options).summary
@@ -63,7 +64,8 @@ def run_bench(build_dir: Path) -> list[tuple[str, float, str]]:
         ("paper_pidftppc_real_time_factor_median", statistics.median(factors), "x"),
         ("paper_pidftppc_wall_s", walls[best], "s"),
         ("paper_pidftppc_step_us", walls[best] / steps[best] * 1e6, "us"),
-        ("paper_pidftppc_setup_and_judge_wall_s", statistics.median(su + af for su, af in zip(setups, after)), "s"),
+        ("paper_pidftppc_setup_and_judge_wall_s",
+         statistics.median(su + af for su, af in zip(setups, after, strict=True)), "s"),
         ("paper_real_time_factor_target", TARGET_REAL_TIME_FACTOR, "x"),
         ("hil_vs_bare_jsbsim", statistics.median(ratios), "1"),
         ("hil_vs_bare_jsbsim_best", max(ratios), "1"),
@@ -73,7 +75,8 @@ def run_bench(build_dir: Path) -> list[tuple[str, float, str]]:
         # spawn ftppc_sitl, connect, MAVSDK discovery, parameters), and judging plus writing outputs.
         ("run_setup_wall_s", statistics.median(setups), "s"),
         ("run_setup_plant_wall_s", statistics.median(plant_setups), "s"),
-        ("run_setup_autopilot_wall_s", statistics.median(su - pl for su, pl in zip(setups, plant_setups)), "s"),
+        ("run_setup_autopilot_wall_s",
+         statistics.median(su - pl for su, pl in zip(setups, plant_setups, strict=True)), "s"),
         ("run_judge_and_outputs_wall_s", statistics.median(after), "s"),
     ]
 

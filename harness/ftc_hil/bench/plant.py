@@ -11,6 +11,7 @@ import statistics
 import time
 from pathlib import Path
 
+import jsbsim
 import numpy as np
 
 from ftc_hil.plant import plant_model
@@ -42,7 +43,7 @@ def random_states(rng: np.random.Generator, n: int) -> dict[str, np.ndarray]:
     }
 
 
-def jsbsim_at(fdm, s: dict[str, np.ndarray], i: int) -> dict[str, object]:
+def jsbsim_at(fdm: jsbsim.FGFDMExec, s: dict[str, np.ndarray], i: int) -> dict[str, object]:
     """Put JSBSim at sample i (run_ic, no time passes) and read what it computes, in SI."""
     v, a, b = s["V"][i], s["alpha"][i], s["beta"][i]
     fdm["ic/h-sl-ft"] = s["alt"][i] / FT_M
@@ -51,7 +52,7 @@ def jsbsim_at(fdm, s: dict[str, np.ndarray], i: int) -> dict[str, object]:
     fdm["ic/v-fps"] = v * math.sin(b) / FT_M
     fdm["ic/w-fps"] = v * math.sin(a) * math.cos(b) / FT_M
     fdm["ic/p-rad_sec"], fdm["ic/q-rad_sec"], fdm["ic/r-rad_sec"] = s["rates"][i]
-    for name, c in zip(("aileron", "elevator", "rudder"), s["cmd_norm"][i]):
+    for name, c in zip(("aileron", "elevator", "rudder"), s["cmd_norm"][i], strict=True):
         fdm[f"fcs/{name}-cmd-norm"] = c
     fdm["fcs/throttle-cmd-norm"] = s["throttle"][i]
     if not fdm.run_ic():
@@ -113,7 +114,7 @@ def bare_plant_s(rate_hz: float = 1000.0, sim_s: float = SIM_MINUTE_S) -> tuple[
     """(wall, process CPU) seconds for sim_s simulated seconds of the bare plant at rate_hz."""
     plant, _ = _started_plant(rate_hz)
     t0, c0 = time.perf_counter(), time.process_time()
-    plant.step(int(round(sim_s * rate_hz)))
+    plant.step(round(sim_s * rate_hz))
     return time.perf_counter() - t0, time.process_time() - c0
 
 

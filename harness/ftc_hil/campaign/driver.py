@@ -25,7 +25,6 @@ from ftc_hil.campaign.engine import DaskEngine, Engine, EngineError, LocalEngine
 from ftc_hil.campaign.plan import ParamTable, PlannedRun, Planner
 from ftc_hil.campaign.store import Store, make_row
 from ftc_hil.campaign.task import RunOutcome
-from ftc_hil.scenario.spec import ScenarioError
 
 EXIT_DONE, EXIT_BAD_INPUT, EXIT_NOT_RUN = 0, 2, 3
 MAX_ATTEMPTS = 2                     # a run whose worker died, or whose autopilot did not answer, is tried once more

@@ -185,6 +185,6 @@ def area_share(rays: list[RaySearch], survive: bool) -> float:
     """Share of the unit square inside the region (shoelace over the fan of rays)."""
     pts = polygon(rays, survive)
     a = 0.0
-    for (x0, y0), (x1, y1) in zip(pts, pts[1:] + pts[:1]):
+    for (x0, y0), (x1, y1) in zip(pts, pts[1:] + pts[:1], strict=True):
         a += x0 * y1 - x1 * y0
     return abs(a) / 2.0

@@ -98,10 +98,10 @@ class Planner:
 
     def _planned(self, point: axes.Point, controller: str, where: str, **label: Any) -> PlannedRun:
         sets = self.campaign.overrides + axes.set_lines(point)
-        scenario = self._resolve(sets + (controller_line(controller),), where)
+        scenario = self._resolve((*sets, controller_line(controller)), where)
         key = run_key(scenario, self.build_hash)
         task = RunTask(key=key, scenario=self.scenario_ref,
-                       overrides=sets + (controller_line(controller),),
+                       overrides=(*sets, controller_line(controller)),
                        build_dir=str(self.build_dir) if self.build_dir else None, files=self.files)
         values = {k: v for k, v in point}
         run_label = RunLabel(key=key, campaign=self.campaign.name, controller=controller,

@@ -106,7 +106,7 @@ def _verdict_figure(counts: dict[str, dict[str, int]]) -> bytes:
     for v in VERDICTS:
         widths = [counts[c][v] for c in names]
         ax.barh(names, widths, left=left, color=VERDICT_COLOUR[v], label=v)
-        left = [a + b for a, b in zip(left, widths)]
+        left = [a + b for a, b in zip(left, widths, strict=True)]
     ax.invert_yaxis()
     ax.set_xlabel("runs")
     ax.legend(ncol=4, fontsize=7, loc="lower center", bbox_to_anchor=(0.5, 1.0), frameon=False)
@@ -268,7 +268,7 @@ def spread_figure(rows: list[dict[str, Any]], controllers: tuple[str, ...]) -> b
     fig, axs = plt.subplots(nrow, ncol, figsize=(3.3 * ncol, 2.4 * nrow), squeeze=False)
     for ax in axs.flat[len(keys):]:
         ax.set_visible(False)
-    for ax, key in zip(axs.flat, keys):
+    for ax, key in zip(axs.flat, keys, strict=False):
         for c in controllers:
             pts = [(x, min(y, 1e3)) for x, y, cc in values[key] if cc == c]
             ax.plot([p[0] for p in pts], [p[1] for p in pts], ".", ms=3, label=c)

@@ -17,9 +17,10 @@ import socket
 import struct
 import termios
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from types import ModuleType
-from typing import Callable, Protocol
+from typing import Protocol
 
 from pymavlink.generator import mavcrc
 
@@ -46,7 +47,8 @@ def _crc16_slow(data: bytes, crc: int = 0xFFFF) -> int:
     x = mavcrc.x25crc_slow()
     x.crc = crc
     x.accumulate(data)
-    return x.crc
+    crc_out: int = x.crc
+    return crc_out
 
 
 # CRC-16/MCRF4XX(data, initial value): pymavlink's native fastcrc when installed.
@@ -313,7 +315,8 @@ _STAMP = struct.Struct("<Q")
 
 def _stamp(payload: bytes) -> int:
     """time_usec of a HIL_ACTUATOR_CONTROLS payload (its first field)."""
-    return _STAMP.unpack_from(payload)[0]
+    stamp: int = _STAMP.unpack_from(payload)[0]
+    return stamp
 
 
 @dataclass(frozen=True)
@@ -329,7 +332,7 @@ class Specs:
     heartbeat: MessageSpec
 
     @staticmethod
-    def from_dialect(dialect: ModuleType) -> "Specs":
+    def from_dialect(dialect: ModuleType) -> Specs:
         return Specs(*(message_spec(dialect, n) for n in (
             "HIL_SENSOR", "HIL_GPS", "HIL_STATE_QUATERNION", "WIND_COV", "FTPPC_REFERENCE",
             "FTPPC_STATUS", "HIL_ACTUATOR_CONTROLS", "HEARTBEAT")))

@@ -133,17 +133,27 @@ def _check_surface(surface: str) -> None:
         raise ValueError(f"unknown surface {surface!r}: expected one of {', '.join(SURFACES)}")
 
 
+def _node(pm: jsbsim.FGPropertyManager, path: str) -> jsbsim.FGPropertyNode:
+    """The property node at path; the airframe defines every one the plant reads or sets."""
+    node = pm.get_node(path)
+    if node is None:
+        raise PlantError(f"JSBSim property {path} does not exist in the airframe")
+    return node
+
+
 class JsbsimPlant:
     def __init__(self, config: PlantConfig) -> None:
         if not (config.rate_hz > 0 and math.isfinite(config.rate_hz)):
             raise ValueError(f"PlantConfig.rate_hz = {config.rate_hz!r}: must be a positive number")
-        if not 0 <= int(config.turbulence_severity) <= 7 or int(config.turbulence_severity) != config.turbulence_severity:
-            raise ValueError(f"PlantConfig.turbulence_severity = {config.turbulence_severity!r}: must be an integer 0..7")
+        severity = config.turbulence_severity
+        if not 0 <= int(severity) <= 7 or int(severity) != severity:
+            raise ValueError(f"PlantConfig.turbulence_severity = {severity!r}: must be an integer 0..7")
         model = Path(config.jsbsim_root) / "aircraft" / config.aircraft / f"{config.aircraft}.xml"
         if not model.is_file():
             raise PlantError(f"JSBSim airframe not found: {model}")
         self._config = config
-        jsbsim.FGJSBBase().debug_lvl = 0  # keep JSBSim quiet
+        # keep JSBSim quiet; its stub leaves FGJSBBase.__init__ unannotated
+        jsbsim.FGJSBBase().debug_lvl = 0  # type: ignore[no-untyped-call]
         self._fdm = jsbsim.FGFDMExec(str(config.jsbsim_root), None)
         self._fdm.set_debug_level(0)
         self._fdm.disable_output()  # no output directives: nothing written to the cwd
@@ -158,10 +168,10 @@ class JsbsimPlant:
         self._fdm["simulation/integrator/rate/rotational"] = INTEGRATOR_AB2
         self._fdm["simulation/integrator/position/rotational"] = INTEGRATOR_AB2
         pm = self._fdm.get_property_manager()
-        self._get = tuple(pm.get_node(p).get_double_value for p in _STATE_PROPS)
-        self._set_controls = tuple(pm.get_node(p).set_double_value for p in _CONTROL_PROPS)
+        self._get = tuple(_node(pm, p).get_double_value for p in _STATE_PROPS)
+        self._set_controls = tuple(_node(pm, p).set_double_value for p in _CONTROL_PROPS)
         self._run = self._fdm.run
-        self._vt_node = pm.get_node("velocities/vt-fps")
+        self._vt_node = _node(pm, "velocities/vt-fps")
         self._started = False
 
     @property

@@ -17,11 +17,11 @@ from pathlib import Path
 
 import numpy as np
 
-from ftc_hil.run import log_csv
 from ftc_hil.plant.airframe import AEROSONDE
 from ftc_hil.plant.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig, PlantError, PlantState
 from ftc_hil.plant.trim import TrimError, TrimResult
 from ftc_hil.plant.wind_axes import wind_axes_angles
+from ftc_hil.run import log_csv
 
 LOCKSTEP_HZ = 250
 PLANT_HZ = 1000.0
@@ -46,13 +46,14 @@ def _fly(cfg: JobConfig) -> tuple[TrimResult, dict[str, np.ndarray]]:
     plant = JsbsimPlant(PlantConfig(rate_hz=PLANT_HZ))
     trim = plant.start(cfg.initial)
     controls = trim.norm_controls(AEROSONDE.surface_limit_rad)
-    steps_per_tick = int(round(PLANT_HZ / LOCKSTEP_HZ))
+    steps_per_tick = round(PLANT_HZ / LOCKSTEP_HZ)
     states = [plant.state()]
-    for _ in range(int(round(cfg.duration_s * LOCKSTEP_HZ))):
+    for _ in range(round(cfg.duration_s * LOCKSTEP_HZ)):
         plant.set_controls(*controls)
         plant.step(steps_per_tick)
         states.append(plant.state())
-    return trim, _columns(states, tuple(c * AEROSONDE.surface_limit_rad for c in controls[:3]))
+    lim = AEROSONDE.surface_limit_rad
+    return trim, _columns(states, (controls[0] * lim, controls[1] * lim, controls[2] * lim))
 
 
 def _columns(states: list[PlantState], cmd_rad: tuple[float, float, float]) -> dict[str, np.ndarray]:

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ftc_hil.plant.airframe import AirframeParams, STANDARD_GRAVITY_MPS2
+from ftc_hil.plant.airframe import STANDARD_GRAVITY_MPS2, AirframeParams
 
 FloatArray = NDArray[np.float64]
 
@@ -132,8 +132,9 @@ def g2(ap: AirframeParams, rho_kgpm3: ArrayLike, airspeed_mps: ArrayLike) -> Flo
 def rate_derivative(ap: AirframeParams, rho_kgpm3: ArrayLike, airspeed_mps: ArrayLike, alpha_rad: ArrayLike,
                     beta_rad: ArrayLike, rates_radps: ArrayLike, surfaces_rad: ArrayLike) -> FloatArray:
     """Eq. 7: x2' = f2 + g2 u."""
-    return (f2(ap, rho_kgpm3, airspeed_mps, alpha_rad, beta_rad, rates_radps)
-            + np.einsum("...ij,...j->...i", g2(ap, rho_kgpm3, airspeed_mps), _a(surfaces_rad)))
+    x2_dot: FloatArray = (f2(ap, rho_kgpm3, airspeed_mps, alpha_rad, beta_rad, rates_radps)
+                          + np.einsum("...ij,...j->...i", g2(ap, rho_kgpm3, airspeed_mps), _a(surfaces_rad)))
+    return x2_dot
 
 
 def path_rates(ap: AirframeParams, rho_kgpm3: ArrayLike, airspeed_mps: ArrayLike, mu_rad: ArrayLike,

@@ -108,7 +108,8 @@ def ned_to_body(q: tuple[float, float, float, float], v: tuple[float, float, flo
 
 def isa_pressure_altitude_m(pressure_pa: float) -> float:
     """Altitude of the ISA troposphere at this static pressure."""
-    return ISA_T0_K / ISA_LAPSE_KPM * (1.0 - (pressure_pa / ISA_P0_PA) ** ISA_EXPONENT)
+    ratio: float = (pressure_pa / ISA_P0_PA) ** ISA_EXPONENT  # a positive base: a float, not complex
+    return ISA_T0_K / ISA_LAPSE_KPM * (1.0 - ratio)
 
 
 def indicated_airspeed_mps(true_airspeed_mps: float, density_kgpm3: float) -> float:
@@ -129,7 +130,7 @@ def _u16(v: float) -> int:
 
 
 def hil_sensor_fields(st: PlantState, cfg: SensorConfig = DEFAULT_CONFIG, rng: random.Random | None = None,
-                      noise: NoiseConfig = DEFAULT_NOISE) -> tuple:
+                      noise: NoiseConfig = DEFAULT_NOISE) -> tuple[float | int, ...]:
     """HIL_SENSOR after time_usec: xacc yacc zacc xgyro ygyro zgyro xmag ymag zmag
     abs_pressure diff_pressure pressure_alt temperature fields_updated id.
     With rng, white noise of `noise` is added (pressure altitude follows the noisy pressure)."""
@@ -150,7 +151,7 @@ def hil_sensor_fields(st: PlantState, cfg: SensorConfig = DEFAULT_CONFIG, rng: r
             t_k - 273.15, FIELDS_ALL, cfg.sensor_id)
 
 
-def hil_gps_fields(st: PlantState, cfg: SensorConfig = DEFAULT_CONFIG) -> tuple:
+def hil_gps_fields(st: PlantState, cfg: SensorConfig = DEFAULT_CONFIG) -> tuple[int, ...]:
     """HIL_GPS after time_usec: lat lon alt eph epv vel vn ve vd cog fix_type
     satellites_visible id yaw (yaw 0: not available)."""
     (_t, _q, _w, (vn, ve, vd), _f, lat_deg, lon_deg, alt_m, _vt, _a, _b, _g, _e, _s, _thr,
@@ -162,7 +163,7 @@ def hil_gps_fields(st: PlantState, cfg: SensorConfig = DEFAULT_CONFIG) -> tuple:
             _u16(cog_cdeg) % 36000, GPS_FIX_3D, cfg.satellites, cfg.sensor_id, 0)
 
 
-def hil_state_quaternion_fields(st: PlantState, cfg: SensorConfig = DEFAULT_CONFIG) -> tuple:
+def hil_state_quaternion_fields(st: PlantState, cfg: SensorConfig = DEFAULT_CONFIG) -> tuple[float | int, ...]:
     """HIL_STATE_QUATERNION after time_usec: q[4] rollspeed pitchspeed yawspeed lat lon alt
     vx vy vz ind_airspeed true_airspeed xacc yacc zacc (acceleration = specific force, mG)."""
     (_t, q, w, v, f, lat_deg, lon_deg, alt_m, vt, _a, _b, _g, _e, _s, _thr,

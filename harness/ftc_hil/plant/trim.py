@@ -16,12 +16,14 @@ Two answers, kept apart because they use different densities:
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 
+import jsbsim
 import numpy as np
 
 from ftc_hil.plant import plant_model
-from ftc_hil.plant.airframe import AirframeParams, STANDARD_GRAVITY_MPS2
+from ftc_hil.plant.airframe import STANDARD_GRAVITY_MPS2, AirframeParams
 from ftc_hil.plant.units import FT_M, SLUGFT3_KGPM3
 from ftc_hil.plant.wind_axes import body_euler_from_wind_axes, rot_x, rot_y, rot_z
 
@@ -73,7 +75,8 @@ class TrimResult:
                 self.rudder_rad / surface_limit_rad, self.throttle)
 
 
-def _newton(residual_fn, x0: np.ndarray, steps: np.ndarray, tol: float) -> tuple[np.ndarray, int, float]:
+def _newton(residual_fn: Callable[[np.ndarray], np.ndarray], x0: np.ndarray, steps: np.ndarray,
+            tol: float) -> tuple[np.ndarray, int, float]:
     """Newton with a forward-difference Jacobian; returns (x, iterations, max |residual|)."""
     x = np.array(x0, dtype=float)
     r = residual_fn(x)
@@ -88,7 +91,8 @@ def _newton(residual_fn, x0: np.ndarray, steps: np.ndarray, tol: float) -> tuple
         try:
             x = x - np.linalg.solve(jac, r)
         except np.linalg.LinAlgError:
-            raise TrimError(f"trim failed: singular Jacobian at iteration {it} (x = {np.round(x, 4).tolist()})") from None
+            raise TrimError(f"trim failed: singular Jacobian at iteration {it} "
+                            f"(x = {np.round(x, 4).tolist()})") from None
         r = residual_fn(x)
         if not np.all(np.isfinite(r)):
             raise TrimError(f"trim failed: non-finite residual at iteration {it}")
@@ -115,16 +119,17 @@ def trim_eq5(ap: AirframeParams, airspeed_mps: float, gamma_rad: float, density_
     try:
         x, its, res = _newton(residual, x0, np.full(5, 1e-6), 1e-10)
     except TrimError as e:
-        raise TrimError(f"eq. 5 model: no trim at {airspeed_mps} m/s, gamma {math.degrees(gamma_rad):.3g} deg ({e})") from None
+        raise TrimError(f"eq. 5 model: no trim at {airspeed_mps} m/s, "
+                        f"gamma {math.degrees(gamma_rad):.3g} deg ({e})") from None
     return TrimResult(airspeed_mps=airspeed_mps, altitude_m=altitude_m, gamma_rad=gamma_rad, alpha_rad=float(x[0]),
                       beta_rad=0.0, aileron_rad=float(x[3]), elevator_rad=float(x[1]), rudder_rad=float(x[4]),
                       throttle=float(x[2]), density_kgpm3=density_kgpm3, method="eq5", iterations=its, residual=res)
 
 
-def set_flight_condition(fdm, fc: FlightCondition) -> None:
+def set_flight_condition(fdm: jsbsim.FGFDMExec, fc: FlightCondition) -> None:
     """Write `fc` into JSBSim's initial conditions and run_ic (no time passes)."""
-    phi, theta, psi = body_euler_from_wind_axes(fc.mu_rad, fc.alpha_rad, fc.beta_rad, fc.heading_rad, fc.gamma_rad)
-    phi, theta, psi = float(phi), float(theta), float(psi)
+    euler = body_euler_from_wind_axes(fc.mu_rad, fc.alpha_rad, fc.beta_rad, fc.heading_rad, fc.gamma_rad)
+    phi, theta, psi = float(euler[0]), float(euler[1]), float(euler[2])
     ca, sa, cb, sb = math.cos(fc.alpha_rad), math.sin(fc.alpha_rad), math.cos(fc.beta_rad), math.sin(fc.beta_rad)
     v_air_body = np.array([ca * cb, sb, sa * cb]) * fc.airspeed_mps
     # ground velocity in body axes = air velocity + wind (rotated into body)
@@ -156,8 +161,8 @@ def set_flight_condition(fdm, fc: FlightCondition) -> None:
     fdm.resume_integration()
 
 
-def set_surfaces_rad(fdm, ap: AirframeParams, aileron_rad: float, elevator_rad: float, rudder_rad: float,
-                     throttle: float) -> None:
+def set_surfaces_rad(fdm: jsbsim.FGFDMExec, ap: AirframeParams, aileron_rad: float, elevator_rad: float,
+                     rudder_rad: float, throttle: float) -> None:
     lim = ap.surface_limit_rad
     fdm["fcs/aileron-cmd-norm"] = aileron_rad / lim
     fdm["fcs/elevator-cmd-norm"] = elevator_rad / lim
@@ -165,7 +170,7 @@ def set_surfaces_rad(fdm, ap: AirframeParams, aileron_rad: float, elevator_rad: 
     fdm["fcs/throttle-cmd-norm"] = throttle
 
 
-def trim_jsbsim(fdm, ap: AirframeParams, airspeed_mps: float, altitude_m: float, gamma_rad: float,
+def trim_jsbsim(fdm: jsbsim.FGFDMExec, ap: AirframeParams, airspeed_mps: float, altitude_m: float, gamma_rad: float,
                 lat_deg: float, lon_deg: float, heading_rad: float,
                 wind_ned_mps: tuple[float, float, float] = (0.0, 0.0, 0.0)) -> TrimResult:
     """Trim the loaded JSBSim airframe (mu = beta = 0, p = q = r = 0) and leave it there."""
@@ -198,7 +203,8 @@ def trim_jsbsim(fdm, ap: AirframeParams, airspeed_mps: float, altitude_m: float,
     try:
         x, its, res = _newton(residual, x0, np.full(5, 1e-6), 1e-9)
     except TrimError as e:
-        raise TrimError(f"JSBSim: no trim at {airspeed_mps} m/s, gamma {math.degrees(gamma_rad):.3g} deg ({e})") from None
+        raise TrimError(f"JSBSim: no trim at {airspeed_mps} m/s, "
+                        f"gamma {math.degrees(gamma_rad):.3g} deg ({e})") from None
     alpha, de, thr, da, dr = (float(v) for v in x)
     if not (abs(de) <= ap.surface_limit_rad and abs(da) <= ap.surface_limit_rad
             and abs(dr) <= ap.surface_limit_rad and 0.0 <= thr <= 1.0):
@@ -211,11 +217,9 @@ def trim_jsbsim(fdm, ap: AirframeParams, airspeed_mps: float, altitude_m: float,
                       iterations=its, residual=res, jsbsim_trimmer=trimmer)
 
 
-def _jsbsim_trimmer(fdm, ap: AirframeParams) -> tuple[float, float, float] | None:
+def _jsbsim_trimmer(fdm: jsbsim.FGFDMExec, ap: AirframeParams) -> tuple[float, float, float] | None:
     """JSBSim's own longitudinal trim from the present state: (alpha, elevator rad, throttle),
     or None if it does not converge. Pitch trim is folded back into the elevator command."""
-    import jsbsim
-
     fdm["fcs/pitch-trim-cmd-norm"] = 0.0
     try:
         fdm["simulation/do_simple_trim"] = 0

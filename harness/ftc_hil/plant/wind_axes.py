@@ -32,7 +32,7 @@ def quat_to_dcm_nb(q_wxyz: ArrayLike) -> FloatArray:
     q = np.asarray(q_wxyz, dtype=float)
     q = q / np.linalg.norm(q, axis=-1, keepdims=True)
     w, x, y, z = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
-    r = np.empty(q.shape[:-1] + (3, 3))
+    r = np.empty((*q.shape[:-1], 3, 3))
     r[..., 0, 0] = 1 - 2 * (y * y + z * z)
     r[..., 0, 1] = 2 * (x * y - w * z)
     r[..., 0, 2] = 2 * (x * z + w * y)

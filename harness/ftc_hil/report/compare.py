@@ -74,7 +74,7 @@ def write(out_dir: Path, scenario: Scenario, summaries: list[dict[str, Any]],
 def verdict_cell(row: dict[str, Any]) -> str:
     """One controller on one scenario: pass and its worst ratio, or the first bound left."""
     if row["passed"]:
-        return "pass (%s)" % fmt_value(max(row[f"{a}_max_bound_ratio"] for a in AXES))
+        return f"pass ({fmt_value(max(row[f'{a}_max_bound_ratio'] for a in AXES))})"
     exits = sorted((row[f"{a}_first_exit_s"], a) for a in AXES if row[f"{a}_first_exit_s"] is not None)
     crash = " crash" if "run_completed" in row["failed_criteria"] else ""
     if not exits:

@@ -11,24 +11,26 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
 
-from ftc_hil.scenario.spec import AXES, Scenario  # noqa: E402
+from ftc_hil.scenario.spec import AXES, Scenario
 
 AXIS_LABEL = {"mu": r"$\mu$ (deg)", "alpha": r"$\alpha$ (deg)", "beta": r"$\beta$ (deg)"}
 SURFACE_LABEL = (("da", "aileron (deg)"), ("de", "elevator (deg)"), ("dr", "rudder (deg)"))
 FIGURE_NAMES = ("angles.png", "errors.png", "deflections.png")
 
 
-def _mark_faults(ax: plt.Axes, scenario: Scenario) -> None:
+def _mark_faults(ax: Axes, scenario: Scenario) -> None:
     for f in scenario.faults:
         ax.axvline(f.time_s, color="0.4", lw=0.8, ls=":")
         ax.text(f.time_s, 1.0, f" {f.surface} {f.type}", transform=ax.get_xaxis_transform(),
                 fontsize=6, va="top", ha="left", color="0.3")
 
 
-def _save(fig: plt.Figure, path: Path) -> None:
+def _save(fig: Figure, path: Path) -> None:
     fig.tight_layout()
     # Fixed metadata: the PNG does not carry the matplotlib version or a date.
     fig.savefig(path, dpi=110, metadata={"Software": None})
@@ -41,7 +43,7 @@ def plot(out_dir: Path, scenario: Scenario, runs: list[tuple[str, dict[str, np.n
     paths = [out_dir / n for n in FIGURE_NAMES]
 
     fig, axs = plt.subplots(3, 1, figsize=(7, 7), sharex=True)
-    for ax, a in zip(axs, AXES):
+    for ax, a in zip(axs, AXES, strict=True):
         for k, (label, c) in enumerate(runs):
             ax.plot(c["time_s"], np.degrees(c[f"{a}_rad"]), color=colours[k % 10], lw=1.0, label=label)
         t0 = runs[0][1]["time_s"]
@@ -54,7 +56,7 @@ def plot(out_dir: Path, scenario: Scenario, runs: list[tuple[str, dict[str, np.n
     _save(fig, paths[0])
 
     fig, axs = plt.subplots(3, 1, figsize=(7, 7), sharex=True)
-    for ax, a in zip(axs, AXES):
+    for ax, a in zip(axs, AXES, strict=True):
         c0 = runs[0][1]
         ax.fill_between(c0["time_s"], np.degrees(c0[f"{a}_lower_rad"]), np.degrees(c0[f"{a}_upper_rad"]),
                         color="tab:green", alpha=0.15, lw=0, label="prescribed bounds")
@@ -70,7 +72,7 @@ def plot(out_dir: Path, scenario: Scenario, runs: list[tuple[str, dict[str, np.n
     _save(fig, paths[1])
 
     fig, axs = plt.subplots(3, 1, figsize=(7, 7), sharex=True)
-    for ax, (key, ylabel) in zip(axs, SURFACE_LABEL):
+    for ax, (key, ylabel) in zip(axs, SURFACE_LABEL, strict=True):
         for k, (label, c) in enumerate(runs):
             ax.plot(c["time_s"], np.degrees(c[f"{key}_cmd_rad"]), color=colours[k % 10], lw=0.9,
                     label=f"{label} commanded")

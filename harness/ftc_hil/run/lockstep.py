@@ -11,8 +11,9 @@ import struct
 import sys
 import threading
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Callable
+from typing import Any
 
 from ftc_hil.run.run_log import plant_row
 from ftc_hil.scenario.spec import Scenario, step_at
@@ -30,8 +31,8 @@ class StepFrames:
     """Packs one step's frames from a plant state, pre-resolved (no per-step lookups or numpy)."""
 
     def __init__(self, dialect: Any, scenario: Scenario) -> None:
-        from ftc_hil.plant import sensors
         from ftc_hil.link.sim_link import Encoder, Specs
+        from ftc_hil.plant import sensors
 
         self.specs = Specs.from_dialect(dialect)
         self.enc = Encoder(MAV_SYS_ID, MAV_COMP_ID)
@@ -41,8 +42,8 @@ class StepFrames:
         env = scenario.environment
         self.true_wind = env.wind_estimate == "true" and env.turbulence_severity > 0
         dt_s = 1.0 / scenario.run.controller_rate_hz
-        self.dt_us = int(round(dt_s * 1e6))
-        self.gps_every = max(1, int(round(scenario.run.controller_rate_hz / scenario.run.gps_rate_hz)))
+        self.dt_us = round(dt_s * 1e6)
+        self.gps_every = max(1, round(scenario.run.controller_rate_hz / scenario.run.gps_rate_hz))
         self.sent_steps = 0
         # Seeded: a noisy run repeats exactly too (PX4 rejects exactly repeating baro/pitot samples).
         self.rng = random.Random(scenario.sensors.seed) if scenario.sensors.noise else None
@@ -134,8 +135,8 @@ def fly(scenario: Scenario, plant: Any, link: Any, inject: Callable[[Any, Any, A
     on_step(k, state), if given, after each step's exchange (a ground station on simulated time).
     """
     from ftc_hil.link.gcs import GcsError
-    from ftc_hil.plant.jsbsim_plant import PlantError
     from ftc_hil.link.sim_link import LinkError
+    from ftc_hil.plant.jsbsim_plant import PlantError
 
     n = scenario.n_steps
     sub = scenario.plant_steps_per_control
@@ -241,7 +242,7 @@ class HoldFeeder:
         except BaseException as err:  # handed to the main thread in __exit__
             self._error = err
 
-    def __enter__(self) -> "HoldFeeder":
+    def __enter__(self) -> HoldFeeder:
         self._thread.start()
         return self
 

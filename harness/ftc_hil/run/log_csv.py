@@ -21,12 +21,12 @@ def write(path: Path, columns: dict[str, np.ndarray], order: list[str]) -> None:
     data = [np.asarray(columns[name]).astype(np.int64 if name in INT_COLUMNS else np.float64).tolist()
             for name in order]
     # Checked before anything is written: zip() would silently cut every column to the shortest.
-    lengths = {name: len(d) for name, d in zip(order, data)}
+    lengths = {name: len(d) for name, d in zip(order, data, strict=True)}
     if len(set(lengths.values())) > 1:
         raise ValueError(f"log columns differ in length: {lengths}")
     tmp = path.with_suffix(".csv.tmp")
     with tmp.open("w", encoding="ascii", newline="") as f:
         f.write(",".join(order) + "\n")
-        f.writelines(fmt % row for row in zip(*data))
+        f.writelines(fmt % row for row in zip(*data, strict=True))
     os.replace(tmp, path)
 

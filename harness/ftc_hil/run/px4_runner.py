@@ -82,7 +82,7 @@ def attitude_setpoint(command: tuple[float, float, float, float], st: Any) -> tu
     """The body attitude that has the commanded (mu, alpha, beta) about the present air velocity."""
     from ftc_hil.plant.wind_axes import body_euler_from_wind_axes
 
-    vn, ve, vd = (v - w for v, w in zip(st.vel_ned_mps, st.wind_ned_mps))
+    vn, ve, vd = (v - w for v, w in zip(st.vel_ned_mps, st.wind_ned_mps, strict=True))
     chi, gamma = math.atan2(ve, vn), math.atan2(-vd, math.hypot(vn, ve))
     phi, theta, psi = body_euler_from_wind_axes(command[0], command[1], command[2], chi, gamma)
     return _quat_from_euler(float(phi), float(theta), float(psi))

@@ -60,7 +60,7 @@ def status_columns(dialect: Any, payloads: list[bytes | None]) -> dict[str, np.n
         if payload is not None:
             rows[k] = unpack(payload)
     col, out = 0, {}
-    for name, n in zip(cls.ordered_fieldnames, cls.array_lengths):
+    for name, n in zip(cls.ordered_fieldnames, cls.array_lengths, strict=True):
         out[name] = rows[:, col:col + max(1, n)]
         col += max(1, n)
     return out

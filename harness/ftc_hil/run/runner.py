@@ -24,10 +24,17 @@ from ftc_hil.autopilot.cpu_placement import CpuPlacement
 from ftc_hil.run.lockstep import HoldFeeder, RunNotPossible, Silence, StepFrames, fly
 from ftc_hil.run.run_log import LOG_ORDER, assemble, status_columns
 from ftc_hil.scenario import reference
-from ftc_hil.scenario.spec import (AXES, CONTROLLERS, Scenario, ScenarioError, check_flyable, performance_params,
-                                   reference_commands)
+from ftc_hil.scenario.spec import (
+    AXES,
+    CONTROLLERS,
+    Scenario,
+    ScenarioError,
+    check_flyable,
+    performance_params,
+    reference_commands,
+)
 
-__all__ = ["RunNotPossible", "RunOptions", "RunResult", "run", "EXIT_PASSED", "EXIT_FAILED"]
+__all__ = ["EXIT_FAILED", "EXIT_PASSED", "RunNotPossible", "RunOptions", "RunResult", "run"]
 
 EXIT_PASSED, EXIT_FAILED = 0, 1
 
@@ -115,8 +122,13 @@ class _Session:
 
     def __init__(self, scenario: Scenario, options: RunOptions, step_frames: StepFrames, initial_state: Any,
                  initial_command: tuple[float, float, float, float]) -> None:
-        from ftc_hil.autopilot.process import (AutopilotError, AutopilotProcess, find_binary, free_udp_port,
-                                               parameter_ranges)
+        from ftc_hil.autopilot.process import (
+            AutopilotError,
+            AutopilotProcess,
+            find_binary,
+            free_udp_port,
+            parameter_ranges,
+        )
         from ftc_hil.link.gcs import Gcs, GcsConfig, GcsError
         from ftc_hil.link.sim_link import LinkError, SerialTransport, SimLink, TcpServerTransport
 
@@ -324,8 +336,9 @@ def _run_px4(scenario: Scenario, options: RunOptions) -> RunResult:
 
     t_start = time.perf_counter()
     if options.serial_device is not None or not options.spawn:
-        raise ScenarioError("--autopilot px4", "--serial/--no-spawn", "--autopilot px4 starts PX4 SITL itself; a Pixhawk "
-                            "in HITL runs with --no-spawn --serial (px4_module/README.md)")
+        raise ScenarioError("--autopilot px4", "--serial/--no-spawn",
+                            "--autopilot px4 starts PX4 SITL itself; a Pixhawk in HITL runs with --no-spawn --serial "
+                            "(px4_module/README.md)")
     if options.px4_build is None:
         raise ScenarioError("--px4-build", "(missing)", f"--autopilot px4 needs a PX4 SITL build dir "
                                                         f"(--px4-build DIR or {px4.BUILD_ENV})")

@@ -139,11 +139,11 @@ class Scenario:
 
     @property
     def n_steps(self) -> int:
-        return int(round(self.run.duration_s * self.run.controller_rate_hz))
+        return round(self.run.duration_s * self.run.controller_rate_hz)
 
     @property
     def plant_steps_per_control(self) -> int:
-        return int(round(self.run.plant_rate_hz / self.run.controller_rate_hz))
+        return round(self.run.plant_rate_hz / self.run.controller_rate_hz)
 
 
 # ---------------------------------------------------------------- the schema: every key, its kind and range
@@ -347,7 +347,7 @@ def _number(src: _Source, key: str, value: object, kind: Number | None = None) -
 
 def _run_time(src: _Source, key: str, value: object) -> float:
     v = _number(src, key, value)
-    if not (0.0 <= v and step_at(v, src.rate_hz) <= src.last_step):
+    if not (v >= 0.0 and step_at(v, src.rate_hz) <= src.last_step):
         raise src.fail(key, f"{show(value)} is outside the run (0 <= t <= {src.last_step / src.rate_hz:g} s, "
                             "the last controller step)")
     return v
@@ -603,7 +603,7 @@ def apply_overrides(src: _Source, raw: Table, overrides: tuple[str, ...]) -> Non
 
 # ---------------------------------------------------------------- entry point
 
-TOP_LEVEL = tuple(s.name for s in SCHEMA[:5]) + ("reference", "fault", PARAMS, "criteria")
+TOP_LEVEL = (*(s.name for s in SCHEMA[:5]), "reference", "fault", PARAMS, "criteria")
 
 
 def _read(src: _Source, path: Path) -> str:
@@ -697,7 +697,7 @@ def reference_commands(scenario: Scenario, trim_alpha_rad: float) -> list[tuple[
             continue
         t0, ramp_s, a, b = targets[seg]
         w = 1.0 if ramp_s <= 0.0 else _smooth01((t - t0) / ramp_s)
-        out.append(tuple(ai + w * (bi - ai) for ai, bi in zip(a, b)))  # type: ignore[arg-type]
+        out.append(tuple(ai + w * (bi - ai) for ai, bi in zip(a, b, strict=True)))  # type: ignore[arg-type]
     return out
 
 

@@ -151,7 +151,8 @@ def _table(kind: str, rows: list[Row]) -> str:
 def header(stack: list[Row], fault: list[Row], source: str) -> str:
     return (f"// GENERATED from {source} by generate_params.py at build time: edit the yaml.\n"
             "#pragma once\n\n#include <cstddef>\n#include <cstdint>\n\n#include \"param_info.hpp\"\n\n"
-            "namespace ftppc {\n\nnamespace param_default {\n" + _defaults(stack + fault) + "\n}  // namespace param_default\n\n"
+            "namespace ftppc {\n\nnamespace param_default {\n"
+            + _defaults(stack + fault) + "\n}  // namespace param_default\n\n"
             + _table("Stack", stack) + ("\n" + _table("Fault", fault) if fault else "") + "\n}  // namespace ftppc\n")
 
 
