@@ -15,10 +15,13 @@ from pathlib import Path
 
 import pyarrow.dataset as ds
 import pytest
-from test_hil_support import FTC_HIL, alive, build_dir, children, command_line, ftc_hil
+from test_hil_support import FTC_HIL, CliResult, alive, build_dir, children, command_line, ftc_hil
 
 from ftc_hil import paths
+from ftc_hil.campaign.task import LOG_FILE, RunTask, build_hash, execute, run_key, scenario_ref
+from ftc_hil.scenario.spec import load
 
+CLOCK_KEYS = ("wall", "cpu", "real_time_factor")   # summary entries that depend on the machine, not the run
 SHORT = ["scenario.duration_s=5", "fault[0].time_s=1", "fault[1].time_s=2", "fault[2].time_s=3"]
 
 
@@ -79,17 +82,53 @@ def test_campaign_stores_one_row_per_run_and_writes_the_report(small: tuple[Path
     assert len(worst) == 1 and (worst[0] / "errors.png").is_file()
 
 
+def _alone(row: dict, build: Path, out: Path) -> CliResult:
+    args = ["run", str(paths.REPO_ROOT / row["scenario"]), "--controller", row["controller"], "--no-figures"]
+    for o in row["overrides"]:
+        args += ["--set", o]
+    alone = ftc_hil(args, out, build, timeout_s=180)
+    assert alone.code == (0 if row["passed"] else 1), alone.stderr
+    return alone
+
+
 @pytest.mark.parametrize("group", ["grid", "envelope"])
 def test_a_campaign_run_gives_the_same_log_as_the_run_alone(small: tuple[Path, Path], build: Path, tmp_path: Path,
                                                             group: str) -> None:
     _, out = small
     row = next(r for r in rows(out) if r["group"] == group and r["ray_s"] in (None, 1.0))
-    args = ["run", str(paths.REPO_ROOT / row["scenario"]), "--controller", row["controller"], "--no-figures"]
-    for o in row["overrides"]:
-        args += ["--set", o]
-    alone = ftc_hil(args, tmp_path / "alone", build, timeout_s=180)
-    assert alone.code == (0 if row["passed"] else 1), alone.stderr
+    _alone(row, build, tmp_path / "alone")
     assert (tmp_path / "alone" / "log.csv").read_bytes() == (out / "runs" / row["key"] / "log.csv").read_bytes()
+
+
+def test_every_run_of_a_warm_worker_gives_the_same_log_as_alone(small: tuple[Path, Path], build: Path,
+                                                                 tmp_path: Path) -> None:
+    """A worker keeps its process (imports, the dialect, the parameter table, the judge's shaped
+    references) from run to run: every run of the worker that flew most, all but its first flown
+    warm, gives the log of the same run in a fresh process."""
+    _, out = small
+    got = rows(out)
+    busiest = max({r["worker"] for r in got}, key=lambda w: sum(r["worker"] == w for r in got))
+    flown = [r for r in got if r["worker"] == busiest]
+    assert len(flown) >= 2, flown
+    for i, row in enumerate(flown):
+        _alone(row, build, tmp_path / str(i))
+        assert (tmp_path / str(i) / "log.csv").read_bytes() == (out / "runs" / row["key"] / "log.csv").read_bytes(), \
+            row["overrides"]
+
+
+def test_a_run_whose_log_is_not_kept_is_judged_the_same(build: Path, tmp_path: Path) -> None:
+    """A campaign that keeps no logs writes none (log.csv, junit.xml): its run's summary is the
+    one of the same run with its log, but for the wall times."""
+    scenario = paths.SCENARIO_DIR / "paper.toml"
+    overrides = (*SHORT, 'scenario.controller="bsc"')
+    key = run_key(load(scenario, overrides), build_hash(build))
+    summaries = []
+    for files in ((), (LOG_FILE, "summary.json")):
+        outcome = execute(RunTask(key, scenario_ref(scenario), overrides, str(build), files))
+        assert outcome.summary is not None, outcome.reason
+        assert set(outcome.files) == set(files)
+        summaries.append({k: v for k, v in outcome.summary.items() if not any(w in k for w in CLOCK_KEYS)})
+    assert summaries[0] == summaries[1]
 
 
 def test_resume_skips_every_stored_run(small: tuple[Path, Path], build: Path) -> None:

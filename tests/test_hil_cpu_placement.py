@@ -31,6 +31,30 @@ def test_pin_adapt_restore() -> None:
     assert os.sched_getaffinity(0) == ALLOWED
 
 
+@pytest.mark.parametrize("cpu", sorted(ALLOWED))
+def test_a_preferred_cpu_is_the_first_pin(cpu: int) -> None:
+    """A campaign worker's pair starts on the worker's own CPU, whatever is idlest; after a slow
+    window it is placed as any other pair."""
+    placement = CpuPlacement(preferred=cpu)
+    try:
+        placement.pin()
+        assert placement.pinned and os.sched_getaffinity(0) == {cpu}
+        placement.adapt(SLOW_STEP_US * 4)
+        assert not placement.pinned and os.sched_getaffinity(0) == ALLOWED
+    finally:
+        placement.restore()
+    assert os.sched_getaffinity(0) == ALLOWED
+
+
+def test_a_preferred_cpu_outside_the_allowed_is_ignored() -> None:
+    placement = CpuPlacement(preferred=max(ALLOWED) + 1)
+    try:
+        placement.pin()
+        assert placement.pinned and len(os.sched_getaffinity(0)) == 1
+    finally:
+        placement.restore()
+
+
 def test_idlest_cpu_avoids_a_busy_cpu() -> None:
     """A CPU kept busy by a spinning process shows no idle ticks, so it is never the idlest:
     the highest allowed CPU is made busy, and on a tie (the other CPUs busy too) idlest_cpu

@@ -5,6 +5,9 @@ shared CPU costs nothing and saves the cross-CPU wake-up of every exchange: on t
 the paper run goes 62-76x real time on one CPU, 35-60x spread. But when another job holds that
 CPU, the shared one drops to ~1.2 ms per step (3x real time), where spread keeps going. So the
 harness starts on the idlest CPU and changes placement whenever a window of steps is slow.
+Several lockstep pairs at once (a campaign's workers) each start on a CPU of their own
+instead: started together, they would all find the same CPU idlest, and two pairs sharing
+one run at half speed each, too little to count as a slow window.
 Scheduling only: the simulated results do not depend on it.
 """
 from __future__ import annotations
@@ -47,13 +50,17 @@ def idlest_cpu(allowed: set[int], window_s: float = IDLE_WINDOW_S) -> int:
 
 
 class CpuPlacement:
-    """Affinity of this process and of one child; every change is undone by restore()."""
+    """Affinity of this process and of one child; every change is undone by restore().
 
-    def __init__(self) -> None:
+    preferred: the CPU the first pin() takes (when allowed) without comparing idle times; later
+    pins, after a slow window, take the idlest as usual."""
+
+    def __init__(self, preferred: int | None = None) -> None:
         try:
             self._allowed: set[int] | None = os.sched_getaffinity(0)
         except (AttributeError, OSError):
             self._allowed = None
+        self._preferred = preferred if self._allowed is not None and preferred in self._allowed else None
         self._child: int | None = None
         self.pinned = False
         self.changes = 0
@@ -62,8 +69,15 @@ class CpuPlacement:
         self._ticks, self._ticks_at_s = _sample(), time.monotonic()
 
     def pin(self) -> None:
-        """This process (and the child, if set) on the allowed CPU idlest since the last sample."""
+        """This process (and the child, if set) on the preferred CPU the first time, else on the
+        allowed CPU idlest since the last sample."""
         if self._allowed is None or len(self._allowed) < 2:
+            return
+        if self._preferred is not None:
+            self._set({self._preferred})
+            self._preferred = None
+            self._ticks, self._ticks_at_s = _sample(), time.monotonic()
+            self.pinned = True
             return
         short_s = IDLE_WINDOW_S - (time.monotonic() - self._ticks_at_s)
         if short_s > 0:

@@ -13,7 +13,7 @@ from pathlib import Path
 
 from ftc_hil import paths
 
-PARTS = ("plant", "core", "hil", "campaign")
+PARTS = ("plant", "core", "hil", "setup", "campaign")
 
 
 def _run_part(part: str, build_dir: Path) -> list[tuple[str, float, str]]:

@@ -4,7 +4,9 @@ campaign_runs_per_min: a 40-run campaign of 60 s paper runs (the paper's faults,
 effectiveness swept so every run is its own) with 2 local workers, from the command's start to
 its end (worker start-up, runs, store, report). The scaling figures fly one smaller campaign
 three ways in the same bench run and give ratios of runs per minute: 2 local workers over 1,
-and Dask (a real scheduler and 2 worker processes on this machine) over 1 local worker.
+and Dask (a real scheduler and 2 worker processes on this machine) over 2 local workers.
+Each figure comes with the 1-minute load average at its end (`*_loadavg_1min`): the machine is
+shared, and a campaign's own 2 workers and their autopilots count about 2 of it.
 Run alone: `.venv/bin/python -m ftc_hil.bench --only campaign`.
 """
 from __future__ import annotations
@@ -12,6 +14,7 @@ from __future__ import annotations
 import contextlib
 import io
 import json
+import os
 import tempfile
 import time
 from pathlib import Path
@@ -55,19 +58,33 @@ def _runs_per_min(path: Path, out: Path, build_dir: Path, workers: int | None = 
     return n / wall_s * 60.0
 
 
+def _load_1min() -> float:
+    return os.getloadavg()[0]
+
+
 def run(build_dir: Path) -> list[tuple[str, float, str]]:
     with tempfile.TemporaryDirectory(prefix="ftc_hil_bench_campaign_") as tmp:
         folder = Path(tmp)
         rate = _runs_per_min(_campaign_file(folder, "bench40", RUNS), folder / "c40", build_dir, workers=2)
+        rate_load = _load_1min()
         small = _campaign_file(folder, "bench_scaling", SCALING_RUNS)
         one = _runs_per_min(small, folder / "local1", build_dir, workers=1)
+        one_load = _load_1min()
         two = _runs_per_min(small, folder / "local2", build_dir, workers=2)
+        two_load = _load_1min()
         with dask_processes(2) as address:
             dask2 = _runs_per_min(small, folder / "dask2", build_dir, scheduler=address)
+        dask2_load = _load_1min()
     return [
         ("campaign_runs_per_min", rate, "runs/min"),
+        ("campaign_runs_per_min_loadavg_1min", rate_load, "1"),
         ("campaign_runs_per_min_target", TARGET_RUNS_PER_MIN, "runs/min"),
         ("campaign_local_1_worker_runs_per_min", one, "runs/min"),
+        ("campaign_local_1_worker_loadavg_1min", one_load, "1"),
+        ("campaign_local_2_workers_runs_per_min", two, "runs/min"),
+        ("campaign_local_2_workers_loadavg_1min", two_load, "1"),
+        ("campaign_dask_2_workers_runs_per_min", dask2, "runs/min"),
+        ("campaign_dask_2_workers_loadavg_1min", dask2_load, "1"),
         ("campaign_scaling_local_2_vs_1", two / one, "x"),
-        ("campaign_scaling_dask_2_vs_local_1", dask2 / one, "x"),
+        ("campaign_scaling_dask_2_vs_local_2", dask2 / two, "x"),
     ]

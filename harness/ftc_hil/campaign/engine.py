@@ -3,8 +3,11 @@
 Both take RunTasks (submit) and hand back RunOutcomes as runs finish (next_done). A worker that
 dies loses only the run it held: its outcome says so (retryable), the engine starts another
 worker, and the driver decides on the retry. Local workers keep their Python process (imports,
-JSBSim, the MAVLink dialect) from run to run; each run still spawns its own autopilot, so its
-log is the one the same run alone gives.
+the MAVLink dialect, the autopilot's parameter table, the judge's shaped references) from run
+to run, start as the engine is made (their imports overlap the campaign's planning), and each
+has a CPU of its own for its runs' lockstep pairs. Each run still builds its own JSBSim and
+spawns its own autopilot, so its log is the one the same run alone gives; in a warm worker
+those cost milliseconds (`make bench`: run_setup_warm_*).
 """
 from __future__ import annotations
 
@@ -50,7 +53,7 @@ def _error_outcome(task: RunTask, why: str) -> RunOutcome:
                       attempt=task.attempt)
 
 
-def _worker_main(conn: multiprocessing.connection.Connection) -> None:
+def _worker_main(conn: multiprocessing.connection.Connection, cpu: int | None) -> None:
     """A local worker: runs tasks until told to stop (None) or its parent goes away."""
     from ftc_hil.autopilot.process import _die_with_parent
 
@@ -67,7 +70,7 @@ def _worker_main(conn: multiprocessing.connection.Connection) -> None:
         if task is None:
             return
         try:
-            outcome = execute(task)
+            outcome = execute(task, cpu)
         except Exception as err:  # a harness bug must not take the worker's later runs along
             outcome = _error_outcome(task, f"worker error: {type(err).__name__}: {err}")
         conn.send(outcome)
@@ -77,7 +80,17 @@ def _worker_main(conn: multiprocessing.connection.Connection) -> None:
 class _Slot:
     process: Any
     conn: multiprocessing.connection.Connection
+    cpu: int | None
     task: RunTask | None = None
+
+
+def worker_cpus(workers: int) -> list[int | None]:
+    """Worker i's CPU: the allowed CPUs in turn while there are at least as many as workers;
+    with more workers than CPUs each run's pair is placed on the idlest (None)."""
+    allowed = sorted(os.sched_getaffinity(0))
+    if workers > len(allowed):
+        return [None] * workers
+    return [allowed[i] for i in range(workers)]
 
 
 class LocalEngine:
@@ -86,16 +99,16 @@ class LocalEngine:
     def __init__(self, workers: int) -> None:
         self._ctx = multiprocessing.get_context("spawn")
         self._n = workers
-        self._slots: list[_Slot] = []
         self._queue: deque[RunTask] = deque()
         self._done: deque[RunOutcome] = deque()
+        self._slots: list[_Slot] = [self._start(cpu) for cpu in worker_cpus(workers)]
 
-    def _start(self) -> _Slot:
+    def _start(self, cpu: int | None) -> _Slot:
         parent, child = self._ctx.Pipe()
-        proc = self._ctx.Process(target=_worker_main, args=(child,), daemon=True, name="ftc-campaign-worker")
+        proc = self._ctx.Process(target=_worker_main, args=(child, cpu), daemon=True, name="ftc-campaign-worker")
         proc.start()
         child.close()
-        return _Slot(proc, parent)
+        return _Slot(proc, parent, cpu)
 
     @property
     def worker_pids(self) -> list[int]:
@@ -110,13 +123,11 @@ class LocalEngine:
         return len(self._queue) + len(self._done) + sum(s.task is not None for s in self._slots)
 
     def _dispatch(self) -> None:
-        while len(self._slots) < self._n and self._queue:
-            self._slots.append(self._start())
         for i, slot in enumerate(self._slots):
             if slot.task is None and self._queue:
                 if not slot.process.is_alive():      # died while idle: nothing was lost, start another
                     slot.conn.close()
-                    slot = self._slots[i] = self._start()
+                    slot = self._slots[i] = self._start(slot.cpu)
                 slot.task = self._queue.popleft()
                 try:
                     slot.conn.send(slot.task)
@@ -130,7 +141,7 @@ class LocalEngine:
         assert task is not None
         how = f"signal {-code}" if code is not None and code < 0 else f"status {code}"
         self._done.append(_error_outcome(task, f"worker {slot.process.pid} died ({how})"))
-        self._slots[self._slots.index(slot)] = self._start()
+        self._slots[self._slots.index(slot)] = self._start(slot.cpu)
 
     def next_done(self) -> RunOutcome:
         while not self._done:

@@ -16,7 +16,7 @@ from ftc_hil.campaign import axes
 from ftc_hil.campaign.envelope import RaySearch
 from ftc_hil.campaign.spec import Campaign
 from ftc_hil.campaign.store import RunLabel
-from ftc_hil.campaign.task import RunTask, run_key, scenario_ref
+from ftc_hil.campaign.task import LOG_FILE, RunTask, run_key, scenario_ref
 from ftc_hil.scenario.spec import Scenario, ScenarioError, _Source, apply_overrides, load
 
 ParamTable = dict[str, dict[str, Any]]
@@ -50,7 +50,7 @@ class Planner:
         self.build_dir = build_dir
         self.scenario_ref = scenario_ref(campaign.scenario)
         self._raw = self._raw_base()
-        self.files: tuple[str, ...] = ("log.csv", "summary.json", "junit.xml") if campaign.keep_logs else ()
+        self.files: tuple[str, ...] = (LOG_FILE, "summary.json", "junit.xml") if campaign.keep_logs else ()
 
     def _raw_base(self) -> dict[str, Any]:
         raw = tomllib.loads(self.campaign.scenario.read_text(encoding="utf-8"))

@@ -21,6 +21,8 @@ from typing import Any
 from ftc_hil import paths
 from ftc_hil.scenario.spec import Scenario
 
+LOG_FILE = "log.csv"
+
 
 @dataclass(frozen=True)
 class RunTask:
@@ -94,8 +96,11 @@ def worker_name() -> str:
     return f"{socket.gethostname()}:{os.getpid()}"
 
 
-def execute(task: RunTask) -> RunOutcome:
-    """Fly one run; never raises for a run that could not be carried out (the outcome says why)."""
+def execute(task: RunTask, cpu: int | None = None) -> RunOutcome:
+    """Fly one run; never raises for a run that could not be carried out (the outcome says why).
+
+    cpu: the CPU the run's lockstep pair starts on (a local worker's own), None for the idlest.
+    log.csv and junit.xml are written only when the task sends log.csv back."""
     from ftc_hil.autopilot.process import AutopilotError
     from ftc_hil.run import runner
     from ftc_hil.scenario.spec import ScenarioError, load
@@ -112,7 +117,7 @@ def execute(task: RunTask) -> RunOutcome:
         with tempfile.TemporaryDirectory(prefix="ftc_campaign_") as tmp:
             out = Path(tmp) / "run"
             options = runner.RunOptions(out_dir=out, build_dir=build or paths.CPP_BUILD_DIR, progress=False,
-                                        write_figures=task.figures)
+                                        write_figures=task.figures, write_log=LOG_FILE in task.files, cpu=cpu)
             result = runner.run(scenario, options)
             files = {n: (out / n).read_bytes() for n in task.files if (out / n).is_file()}
     except ScenarioError as err:

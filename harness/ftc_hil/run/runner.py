@@ -55,6 +55,8 @@ class RunOptions:
     write_figures: bool = True
     autopilot: str = "ftppc_sitl"       # or "px4": PX4 SITL from px4_build (ftc_hil.run.px4_runner)
     px4_build: Path | None = None
+    write_log: bool = True              # log.csv and junit.xml (a campaign run whose log is not kept needs neither)
+    cpu: int | None = None              # the CPU the lockstep pair starts on (a campaign worker's own); None: the idlest
 
 
 @dataclass(frozen=True)
@@ -100,15 +102,16 @@ def _configure_autopilot(scenario: Scenario, gcs: Any) -> None:
 
 
 def _write_outputs(out_dir: Path, scenario: Scenario, columns: dict[str, np.ndarray], summary: dict[str, Any],
-                   judgement: Any, figures: bool) -> None:
+                   judgement: Any, figures: bool, log: bool = True) -> None:
     from ftc_hil.report import figures as fig
     from ftc_hil.report import junit
     from ftc_hil.run import log_csv
 
     out_dir.mkdir(parents=True, exist_ok=True)
-    log_csv.write(out_dir / "log.csv", columns, LOG_ORDER)
-    junit.write(out_dir / "junit.xml", f"ftc_hil.{scenario.run.name}.{scenario.run.controller}",
-                judgement, summary["sim_time_s"])
+    if log:
+        log_csv.write(out_dir / "log.csv", columns, LOG_ORDER)
+        junit.write(out_dir / "junit.xml", f"ftc_hil.{scenario.run.name}.{scenario.run.controller}",
+                    judgement, summary["sim_time_s"])
     if figures:
         fig.plot(out_dir, scenario, [(scenario.run.controller, columns)])
     # summary.json last: its presence means the run's outputs are complete.
@@ -117,11 +120,25 @@ def _write_outputs(out_dir: Path, scenario: Scenario, columns: dict[str, np.ndar
     os.replace(tmp, out_dir / "summary.json")
 
 
+class PhaseClock:
+    """Wall time of each phase of a run's set-up, on its own (summary `setup_phases_wall_s`, `make bench`)."""
+
+    def __init__(self) -> None:
+        self.phases_s: dict[str, float] = {}
+        self._last = time.perf_counter()
+
+    def lap(self, phase: str) -> None:
+        """The time since the previous lap is phase's."""
+        now = time.perf_counter()
+        self.phases_s[phase] = self.phases_s.get(phase, 0.0) + now - self._last
+        self._last = now
+
+
 class _Session:
     """The links and the autopilot for one run; close() releases all of them, on every exit path."""
 
     def __init__(self, scenario: Scenario, options: RunOptions, step_frames: StepFrames, initial_state: Any,
-                 initial_command: tuple[float, float, float, float]) -> None:
+                 initial_command: tuple[float, float, float, float], clock: PhaseClock | None = None) -> None:
         from ftc_hil.autopilot.process import (
             AutopilotError,
             AutopilotProcess,
@@ -137,7 +154,8 @@ class _Session:
         self.gcs: Gcs | None = None
         self._step_frames = step_frames
         self.spawned = options.spawn
-        self.placement = CpuPlacement()
+        self.placement = CpuPlacement(options.cpu)
+        clock = clock or PhaseClock()
         try:
             if options.serial_device is not None:
                 if options.spawn:
@@ -149,6 +167,7 @@ class _Session:
             gcs_port = options.gcs_port or free_udp_port()
             url = options.gcs_url or f"udpin://{'127.0.0.1' if options.spawn else '0.0.0.0'}:{gcs_port}"
             self.gcs = Gcs(GcsConfig(url, options.connect_timeout_s))
+            clock.lap("links")
             if options.spawn:
                 # The autopilot's own link timeout is generous: simulated time is held (no HIL_SENSOR)
                 # while faults are injected; a harness that dies takes it along anyway (PDEATHSIG).
@@ -159,11 +178,16 @@ class _Session:
                 self.autopilot.start()
                 if self.autopilot.pid is not None:
                     self.placement.attach(self.autopilot.pid)
+                clock.lap("autopilot_spawn")
                 self.gcs.wait_autopilot()
+                clock.lap("autopilot_discovery")
                 _configure_autopilot(scenario, self.gcs)
+                clock.lap("autopilot_parameters")
                 self.transport.accept(options.connect_timeout_s, self.alive)
+                clock.lap("sim_connect")
                 # Pinned once set-up is done: the CPU idle over set-up wins, with no wait of its own.
                 self.placement.pin()
+                clock.lap("cpu_pin")
             else:
                 # An external autopilot (PX4 SITL) connects first and boots on simulated time.
                 if isinstance(self.transport, TcpServerTransport):
@@ -222,16 +246,18 @@ def _reference_diff(columns: dict[str, np.ndarray]) -> float | None:
     return float(finite.max()) if finite.size else None
 
 
-def _start_plant(scenario: Scenario) -> tuple[Any, Any]:
+def _start_plant(scenario: Scenario, clock: PhaseClock | None = None) -> tuple[Any, Any]:
     """JSBSim trimmed at the scenario's initial condition, then set off trim by its offsets.
     A condition the airframe cannot be trimmed at is bad input in [initial] (exit 2)."""
     from ftc_hil.plant.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig
     from ftc_hil.plant.trim import TrimError
 
+    clock = clock or PhaseClock()
     plant = JsbsimPlant(PlantConfig(rate_hz=scenario.run.plant_rate_hz,
                                     turbulence_severity=scenario.environment.turbulence_severity,
                                     turbulence_seed=scenario.environment.turbulence_seed,
                                     wind_ned_mps=scenario.environment.wind_ned_mps))
+    clock.lap("jsbsim_load")
     ini = scenario.initial
     try:
         trim = plant.start(InitialCondition(
@@ -241,6 +267,7 @@ def _start_plant(scenario: Scenario) -> tuple[Any, Any]:
             beta_offset_rad=math.radians(ini.beta_offset_deg)))
     except TrimError as err:
         raise ScenarioError(str(scenario.path), "initial", str(err)) from None
+    clock.lap("trim")
     return plant, trim
 
 
@@ -252,7 +279,7 @@ def _judged(scenario: Scenario, flight: Any, status: dict[str, np.ndarray],
 
     if not flight.raw_plant:
         raise RunNotPossible(f"no step was flown ({flight.end_reason})")
-    x1d = reference.scenario_reference(scenario, commands[:len(flight.raw_plant)], dt_us)
+    x1d = reference.scenario_reference(scenario, commands, dt_us, len(flight.raw_plant))
     columns = assemble(flight.raw_plant, status, commands, 1.0 / scenario.run.controller_rate_hz,
                        flight.surfaces_after_rad, x1d)
     judgement = verdict.evaluate(scenario, columns, flight.sim_time_s)
@@ -287,20 +314,41 @@ def _reference_summary(scenario: Scenario, columns: dict[str, np.ndarray], summa
     summary["controller_angle_error_deg"] = angle_errors_deg(columns)
 
 
-def run(scenario: Scenario, options: RunOptions) -> RunResult:
-    """Fly the scenario; raises ScenarioError (exit 2) or RunNotPossible (exit 3)."""
+@dataclass
+class SetUp:
+    """A run ready for its first step: plant trimmed, commands, autopilot connected and configured."""
+    dialect: Any
+    step_frames: StepFrames
+    plant: Any
+    trim: Any
+    commands: list[tuple[float, float, float, float]]
+    session: _Session
+    clock: PhaseClock
+
+
+def set_up(scenario: Scenario, options: RunOptions) -> SetUp:
+    """Everything before the first step, each phase timed (PhaseClock); the caller closes the session."""
     from ftc_hil.link import mavlink_dialect
 
+    clock = PhaseClock()
+    dialect = mavlink_dialect.load()
+    step_frames = StepFrames(dialect, scenario)
+    clock.lap("dialect")
+    plant, trim = _start_plant(scenario, clock)
+    check_flyable(scenario, trim.alpha_rad)
+    commands = reference_commands(scenario, trim.alpha_rad)
+    clock.lap("commands")
+    session = _Session(scenario, options, step_frames, plant.state(), commands[0], clock)
+    return SetUp(dialect, step_frames, plant, trim, commands, session, clock)
+
+
+def run(scenario: Scenario, options: RunOptions) -> RunResult:
+    """Fly the scenario; raises ScenarioError (exit 2) or RunNotPossible (exit 3)."""
     if options.autopilot == "px4":
         return _run_px4(scenario, options)
     t_start = time.perf_counter()
-    dialect = mavlink_dialect.load()
-    step_frames = StepFrames(dialect, scenario)
-    plant, trim = _start_plant(scenario)
-    t_plant = time.perf_counter()
-    check_flyable(scenario, trim.alpha_rad)
-    commands = reference_commands(scenario, trim.alpha_rad)
-    session = _Session(scenario, options, step_frames, plant.state(), commands[0])
+    ready = set_up(scenario, options)
+    step_frames, plant, commands, session = ready.step_frames, ready.plant, ready.commands, ready.session
     t_setup = time.perf_counter()
     try:
         held_steps = step_frames.sent_steps
@@ -312,8 +360,8 @@ def run(scenario: Scenario, options: RunOptions) -> RunResult:
     finally:
         session.close()
 
-    columns, judgement, summary = _judged(scenario, flight, status_columns(dialect, flight.status), commands,
-                                          step_frames.dt_us, trim)
+    columns, judgement, summary = _judged(scenario, flight, status_columns(ready.dialect, flight.status), commands,
+                                          step_frames.dt_us, ready.trim)
     summary["held_steps_before_run"] = held_steps   # external autopilots only (see HoldFeeder)
     summary["held_steps_total"] = step_frames.sent_steps - len(flight.raw_plant)
     summary["unanswered_steps"] = silence.unanswered   # external autopilots only
@@ -322,9 +370,11 @@ def run(scenario: Scenario, options: RunOptions) -> RunResult:
     summary["setup_and_judge_wall_time_s"] = time.perf_counter() - t_start - flight.wall_time_s
     # Set-up on its own: the plant (JSBSim, trim) and the autopilot (spawn, connect, discovery, parameters).
     summary["setup_wall_time_s"] = t_setup - t_start
+    summary["setup_phases_wall_s"] = ready.clock.phases_s
     summary["loop_cpu_time_s"] = flight.cpu_time_s   # the harness's share of the loop (the autopilot's is its own)
-    summary["setup_plant_wall_time_s"] = t_plant - t_start
-    _write_outputs(options.out_dir, scenario, columns, summary, judgement, options.write_figures)
+    plant_phases = ("dialect", "jsbsim_load", "trim")
+    summary["setup_plant_wall_time_s"] = sum(ready.clock.phases_s.get(p, 0.0) for p in plant_phases)
+    _write_outputs(options.out_dir, scenario, columns, summary, judgement, options.write_figures, options.write_log)
     return RunResult(EXIT_PASSED if judgement.passed else EXIT_FAILED, summary, columns)
 
 

@@ -9,6 +9,12 @@ update. The arithmetic is single precision in the core's order, so for an autopi
 the core on the same commands (ftppc_sitl) the two agree to float precision
 (tests/test_reference.py checks it against a real ftppc_sitl).
 
+Shaping is a sequential float32 recursion (a tenth of a second for a 60 s run), and the runs
+of a campaign mostly share their commands: a process keeps the last few results, keyed by the
+exact commands, w and step, and hands out copies. x1d at a step depends only on the commands
+up to it, so the judge shapes a run's whole command schedule and cuts it to the steps flown:
+a run that ends early reuses the schedule's result.
+
 The natural frequency w is the scenario's `params.FTC_REF_OMEGA` when it sets one, else the
 default of the module's parameter file, which the PX4 module is built from and which
 tests/test_px4_params.py keeps equal to the core's table. The runner sends w to every
@@ -16,6 +22,7 @@ autopilot, so the controller under test is asked to shape the same way.
 """
 from __future__ import annotations
 
+from collections import OrderedDict
 from functools import cache
 from pathlib import Path
 
@@ -29,6 +36,8 @@ OMEGA_PARAM = "FTC_REF_OMEGA"
 MODULE_YAML = paths.REPO_ROOT / "px4_module" / "src" / "modules" / "ftppc_control" / "module.yaml"
 # The core limits its step to this range (ControlStack::update) before the shaper sees it.
 DT_MIN_S, DT_MAX_S = 1e-4, 0.1
+SHAPED_KEPT = 4                        # shaped schedules a process keeps (about 0.5 MB each for 60 s)
+_shaped: OrderedDict[tuple[bytes, float, int], np.ndarray] = OrderedDict()
 
 
 @cache
@@ -59,6 +68,18 @@ def step_dt_s(dt_us: int) -> np.float32:
 def shape(commands_rad: np.ndarray, omega: float, dt_us: int) -> np.ndarray:
     """x1d (N, 3) rad for commands (N, 3) rad given at every step, in the core's float arithmetic."""
     cmd = np.asarray(commands_rad, dtype=np.float32).reshape(-1, 3)
+    key = (cmd.tobytes(), float(omega), int(dt_us))
+    kept = _shaped.get(key)
+    if kept is None:
+        kept = _shaped[key] = _shape(cmd, omega, dt_us)
+        while len(_shaped) > SHAPED_KEPT:
+            _shaped.popitem(last=False)
+    else:
+        _shaped.move_to_end(key)
+    return kept.copy()
+
+
+def _shape(cmd: np.ndarray, omega: float, dt_us: int) -> np.ndarray:
     out = np.empty(cmd.shape, dtype=np.float64)
     if cmd.shape[0] == 0:
         return out
@@ -76,7 +97,8 @@ def shape(commands_rad: np.ndarray, omega: float, dt_us: int) -> np.ndarray:
 
 
 def scenario_reference(scenario: Scenario, commands: list[tuple[float, float, float, float]],
-                       dt_us: int) -> np.ndarray:
-    """The reference the judge holds the run to: (N, 3) rad, from the scenario alone."""
+                       dt_us: int, steps: int | None = None) -> np.ndarray:
+    """The reference the judge holds the run to: (steps, 3) rad (every command's step when steps
+    is None), from the scenario alone."""
     cmd = np.asarray(commands, dtype=float).reshape(-1, 4)[:, :3]
-    return shape(cmd, omega_radps(scenario), dt_us)
+    return shape(cmd, omega_radps(scenario), dt_us)[:steps]
