@@ -55,8 +55,8 @@ class RunOptions:
     write_figures: bool = True
     autopilot: str = "ftppc_sitl"       # or "px4": PX4 SITL from px4_build (ftc_hil.run.px4_runner)
     px4_build: Path | None = None
-    write_log: bool = True              # log.csv and junit.xml (a campaign run whose log is not kept needs neither)
-    cpu: int | None = None              # the CPU the lockstep pair starts on (a campaign worker's own); None: the idlest
+    write_log: bool = True              # log.csv and junit.xml (a campaign run whose log is not kept: neither)
+    cpu: int | None = None              # the CPU the lockstep pair starts on (a campaign worker's); None: the idlest
 
 
 @dataclass(frozen=True)
@@ -374,7 +374,8 @@ def run(scenario: Scenario, options: RunOptions) -> RunResult:
     summary["loop_cpu_time_s"] = flight.cpu_time_s   # the harness's share of the loop (the autopilot's is its own)
     plant_phases = ("dialect", "jsbsim_load", "trim")
     summary["setup_plant_wall_time_s"] = sum(ready.clock.phases_s.get(p, 0.0) for p in plant_phases)
-    _write_outputs(options.out_dir, scenario, columns, summary, judgement, options.write_figures, options.write_log)
+    _write_outputs(options.out_dir, scenario, columns, summary, judgement, options.write_figures,
+                   options.write_log)
     return RunResult(EXIT_PASSED if judgement.passed else EXIT_FAILED, summary, columns)
 
 
