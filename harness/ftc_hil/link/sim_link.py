@@ -11,6 +11,7 @@ by hand and checked with pymavlink's CRC-16/MCRF4XX (native fastcrc when install
 from __future__ import annotations
 
 import errno
+import math
 import os
 import select
 import socket
@@ -27,12 +28,17 @@ from pymavlink.generator import mavcrc
 MAGIC_V2 = 0xFD
 MAGIC_V1 = 0xFE
 SIGNATURE_LEN = 13
-# Non-blocking recv attempts, each followed by sched_yield(), before sleeping in select(). The
-# answer comes within ~15 us; select()'s wake-up would add 5-70 us on this 2-core VM (measured
-# round trip 19-32 us without spinning, 14-15 us with). The yield lets the autopilot run when it
-# shares our CPU (see cpu_placement.py).
-SPIN_POLLS = 200
+# The TCP link's socket blocks, bounded by the kernel's own timeouts (SO_RCVTIMEO, SO_SNDTIMEO):
+# one recv() per answer, no polling. A harness that shares its CPU with the autopilot (see
+# cpu_placement.py) sleeps there and hands the CPU straight to it; a spin with sched_yield()
+# instead hands it to whatever else is runnable, which on a loaded machine is another job's
+# whole time slice.
 SEND_TIMEOUT_S = 5.0   # a peer that stops reading: the link counts as lost after this
+
+
+def _timeval(ms: int) -> bytes:
+    """A struct timeval of ms milliseconds (SO_RCVTIMEO / SO_SNDTIMEO)."""
+    return struct.pack("@ll", ms // 1000, (ms % 1000) * 1000)
 
 
 class LinkError(Exception):
@@ -175,6 +181,7 @@ class TcpServerTransport:
         self._server.listen(1)
         self.port = self._server.getsockname()[1]
         self._conn: socket.socket | None = None
+        self._recv_timeout_ms = 0
 
     def accept(self, timeout_s: float, alive: Callable[[], bool] = lambda: True) -> None:
         """Wait for the autopilot; alive() is polled so a dead autopilot ends the wait early."""
@@ -189,55 +196,37 @@ class TcpServerTransport:
             if ready:
                 conn, _ = self._server.accept()
                 conn.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
-                conn.setblocking(False)
+                conn.setblocking(True)
+                conn.setsockopt(socket.SOL_SOCKET, socket.SO_SNDTIMEO, _timeval(math.ceil(SEND_TIMEOUT_S * 1000.0)))
                 self._conn = conn
+                self._recv_timeout_ms = 0
                 return
 
     def send(self, data: bytes) -> None:
         assert self._conn is not None
         try:
-            try:
-                sent = self._conn.send(data)
-            except BlockingIOError:
-                sent = 0
-            if sent < len(data):  # rare: the socket buffer was full
-                self._send_nonblocking(data[sent:])
+            self._conn.sendall(data)
+        except BlockingIOError:  # SO_SNDTIMEO ran out with the socket buffer still full
+            raise LinkError(f"the autopilot read nothing for {SEND_TIMEOUT_S:g} s (link stalled)") from None
         except OSError as err:
             raise LinkError(f"simulator link lost while sending: {err.strerror or err}") from None
 
-    def _send_nonblocking(self, data: bytes) -> None:
+    def _set_recv_timeout(self, timeout_s: float) -> None:
+        """SO_RCVTIMEO in whole milliseconds, rounded up; set only when it changes (a step's
+        wait is the same every step, so this costs nothing per step)."""
         assert self._conn is not None
-        view = memoryview(data)
-        deadline = time.monotonic() + SEND_TIMEOUT_S
-        while view:
-            try:
-                sent = self._conn.send(view)
-                view = view[sent:]
-            except BlockingIOError:
-                if time.monotonic() > deadline:
-                    raise LinkError(f"the autopilot read nothing for {SEND_TIMEOUT_S:g} s (link stalled)") from None
-                select.select([], [self._conn], [], 0.1)
+        timeout_ms = max(1, math.ceil(timeout_s * 1000.0))
+        if timeout_ms != self._recv_timeout_ms:
+            self._conn.setsockopt(socket.SOL_SOCKET, socket.SO_RCVTIMEO, _timeval(timeout_ms))
+            self._recv_timeout_ms = timeout_ms
 
     def recv(self, timeout_s: float) -> bytes:
         assert self._conn is not None
-        recv = self._conn.recv
+        self._set_recv_timeout(timeout_s)
         try:
-            for _ in range(SPIN_POLLS):
-                try:
-                    data = recv(65536)
-                    break
-                except BlockingIOError:
-                    os.sched_yield()
-            else:
-                data = recv(65536)
-        except BlockingIOError:
-            ready, _, _ = select.select([self._conn], [], [], timeout_s)
-            if not ready:
-                raise LinkSilent(f"no answer from the autopilot within {timeout_s:g} s (link silent)") from None
-            try:
-                data = self._conn.recv(65536)
-            except OSError as err:
-                raise LinkError(f"simulator link lost: {err.strerror or err}") from None
+            data = self._conn.recv(65536)
+        except BlockingIOError:  # SO_RCVTIMEO ran out
+            raise LinkSilent(f"no answer from the autopilot within {timeout_s:g} s (link silent)") from None
         except OSError as err:
             raise LinkError(f"simulator link lost: {err.strerror or err}") from None
         if not data:
