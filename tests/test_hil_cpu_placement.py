@@ -1,4 +1,5 @@
-"""CPU placement of the lockstep pair: shared CPU first, switched when a window is slow, always restored."""
+"""CPU placement of the lockstep pair: shared CPU first, switched when a window is slow to the faster
+placement, always restored."""
 from __future__ import annotations
 
 import os
@@ -9,7 +10,7 @@ import time
 import pytest
 from test_hil_support import cpu_ticks as _cpu_ticks
 
-from ftc_hil.autopilot.cpu_placement import SLOW_STEP_US, CpuPlacement, idlest_cpu
+from ftc_hil.autopilot.cpu_placement import PROBE_WINDOWS, SLOW_STEP_US, CpuPlacement, idlest_cpu
 
 ALLOWED = os.sched_getaffinity(0)
 pytestmark = pytest.mark.skipif(len(ALLOWED) < 2, reason="needs at least two CPUs")
@@ -24,7 +25,7 @@ def test_pin_adapt_restore() -> None:
         assert placement.pinned and placement.changes == 0
         placement.adapt(SLOW_STEP_US * 4)                  # slow on the shared CPU: spread
         assert not placement.pinned and os.sched_getaffinity(0) == ALLOWED
-        placement.adapt(SLOW_STEP_US * 4)                  # slow spread too: back to one CPU
+        placement.adapt(SLOW_STEP_US * 8)                  # slower spread: back to one CPU
         assert placement.pinned and placement.changes == 2
     finally:
         placement.restore()
@@ -41,6 +42,24 @@ def test_a_preferred_cpu_is_the_first_pin(cpu: int) -> None:
         assert placement.pinned and os.sched_getaffinity(0) == {cpu}
         placement.adapt(SLOW_STEP_US * 4)
         assert not placement.pinned and os.sched_getaffinity(0) == ALLOWED
+    finally:
+        placement.restore()
+    assert os.sched_getaffinity(0) == ALLOWED
+
+
+def test_a_slower_placement_waits_before_it_is_tried_again() -> None:
+    placement = CpuPlacement()
+    try:
+        placement.pin()
+        placement.adapt(SLOW_STEP_US * 4)                  # slow shared: spread
+        assert not placement.pinned
+        for _ in range(PROBE_WINDOWS - 1):                 # slow spread, but faster than shared was
+            placement.adapt(SLOW_STEP_US * 2)
+            assert not placement.pinned and placement.changes == 1
+        placement.adapt(SLOW_STEP_US * 2)                  # shared's figure is stale now: tried again
+        assert placement.pinned and placement.changes == 2
+        placement.adapt(SLOW_STEP_US * 3)                  # slower than spread was: spread again
+        assert not placement.pinned and placement.changes == 3
     finally:
         placement.restore()
     assert os.sched_getaffinity(0) == ALLOWED

@@ -3,8 +3,11 @@
 Lockstep is a strict ping-pong (harness and autopilot never compute at the same time), so one
 shared CPU costs nothing and saves the cross-CPU wake-up of every exchange: on this 2-core VM
 the paper run goes 62-76x real time on one CPU, 35-60x spread. But when another job holds that
-CPU, the shared one drops to ~1.2 ms per step (3x real time), where spread keeps going. So the
-harness starts on the idlest CPU and changes placement whenever a window of steps is slow.
+CPU, the shared one drops to ~1.2 ms per step (3x real time), where spread keeps going; and on a
+machine loaded on every CPU, spread is the faster (paired paper runs at load 6-8: 4.0-4.7 s
+spread, 5.2-6.4 s shared). So the harness starts on the idlest CPU and, when a window of steps
+is slow, tries the other placement, keeping whichever was faster: a placement measured slower
+is tried again only after PROBE_WINDOWS windows, since the load may have moved.
 Several lockstep pairs at once (a campaign's workers) each start on a CPU of their own
 instead: started together, they would all find the same CPU idlest, and two pairs sharing
 one run at half speed each, too little to count as a slow window.
@@ -17,6 +20,7 @@ import time
 
 SLOW_STEP_US = 250.0   # a window slower than this per step changes the placement
 IDLE_WINDOW_S = 0.02   # the shortest span idle ticks are compared over (/proc/stat counts in 10 ms)
+PROBE_WINDOWS = 8      # windows in one placement after which the other's speed counts as unknown
 
 
 def _idle_ticks() -> dict[int, int]:
@@ -64,6 +68,9 @@ class CpuPlacement:
         self._child: int | None = None
         self.pinned = False
         self.changes = 0
+        # The last window's wall time per step in each placement (key: pinned), None = unknown.
+        self._us_per_step: dict[bool, float | None] = {True: None, False: None}
+        self._windows_here = 0
         # Idle ticks are compared from here to the next pin(): the work in between (set-up, a
         # window of steps) is the waiting time, so a pin waits only if that was under IDLE_WINDOW_S.
         self._ticks, self._ticks_at_s = _sample(), time.monotonic()
@@ -90,14 +97,21 @@ class CpuPlacement:
         self._child = child_pid
 
     def adapt(self, us_per_step: float) -> None:
-        """Called after each window of steps: a slow window switches between shared and spread."""
-        if self._allowed is None or len(self._allowed) < 2 or us_per_step <= SLOW_STEP_US:
+        """Called after each window of steps: a slow window tries the other placement, unless
+        that one was measured slower within the last PROBE_WINDOWS windows."""
+        if self._allowed is None or len(self._allowed) < 2:
+            return
+        self._us_per_step[self.pinned] = us_per_step
+        self._windows_here += 1
+        other_us = self._us_per_step[not self.pinned] if self._windows_here < PROBE_WINDOWS else None
+        if us_per_step <= SLOW_STEP_US or (other_us is not None and other_us >= us_per_step):
             return
         if self.pinned:
             self._set(self._allowed)
             self.pinned = False
         else:
             self.pin()
+        self._windows_here = 0
         self.changes += 1
 
     def restore(self) -> None:
