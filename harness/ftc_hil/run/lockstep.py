@@ -5,6 +5,7 @@ from pre-resolved structs, one send, wait for HIL_ACTUATOR_CONTROLS, apply, step
 """
 from __future__ import annotations
 
+import gc
 import math
 import random
 import struct
@@ -153,6 +154,10 @@ def fly(scenario: Scenario, plant: Any, link: Any, inject: Callable[[Any, Any, A
         bar = tqdm(total=n, unit="step", file=sys.stderr, leave=False, mininterval=0.5,
                    desc=f"{scenario.run.name}/{scenario.run.controller}")
     end_reason = "completed"
+    # The loop makes no reference cycles, but its thousands of small tuples a step would start the
+    # cyclic collector every few steps, each pass walking the growing log: collected after the loop.
+    gc_was_enabled = gc.isenabled()
+    gc.disable()
     t0 = t_window = time.perf_counter()
     cpu0_s = time.process_time()
     k = 0
@@ -198,6 +203,8 @@ def fly(scenario: Scenario, plant: Any, link: Any, inject: Callable[[Any, Any, A
     except GcsError as err:
         raise RunNotPossible(f"{err}{lost_reason()}") from None
     finally:
+        if gc_was_enabled:
+            gc.enable()
         if bar is not None:
             bar.close()
     wall = time.perf_counter() - t0
