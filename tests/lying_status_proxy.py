@@ -4,7 +4,8 @@ Usage (as the `ftppc_sitl` of a build dir, through a two-line shell wrapper):
 
     python lying_status_proxy.py REAL_FTPPC_SITL [ftppc_sitl arguments...]
 
-The autopilot connects to the proxy, the proxy to the harness's --sim-port; every frame passes
+The autopilot connects to the proxy (TCP), the proxy to the harness's --sim-unix socket or
+--sim-port; every frame passes
 unchanged except FTPPC_STATUS, whose reported reference is replaced by the measured angles (a
 controller that claims to track whatever it flies). Anything but a flight (--list-params,
 --help) goes straight to the real binary.
@@ -36,22 +37,35 @@ def _arg(args: list[str], name: str) -> int:
 
 def main() -> int:
     real, args = sys.argv[1], sys.argv[2:]
-    if "--sim-port" not in args:
+    if "--sim-port" not in args and "--sim-unix" not in args:
         os.execv(real, [real, *args])
-    i = _arg(args, "--sim-port")
-    harness_port = int(args[i])
     dialect = mavlink_dialect.load()   # before the autopilot starts: no delay on its first steps
     listener = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
     listener.bind(("127.0.0.1", 0))
     listener.listen(1)
-    args[i] = str(listener.getsockname()[1])
+    proxy_port = str(listener.getsockname()[1])
+    harness_address: str | tuple[str, int]
+    if "--sim-unix" in args:
+        i = _arg(args, "--sim-unix")
+        harness_address = args[i]
+        args[i - 1:i + 1] = ["--sim-host", "127.0.0.1", "--sim-port", proxy_port]
+    else:
+        i = _arg(args, "--sim-port")
+        harness_address = ("127.0.0.1", int(args[i]))
+        args[i] = proxy_port
     child = subprocess.Popen([real, *args], preexec_fn=_die_with_parent)  # safe: no threads
     signal.signal(signal.SIGTERM, lambda *_: (child.terminate(), sys.exit(0)))
     listener.settimeout(30.0)
     autopilot, _ = listener.accept()
-    harness = socket.create_connection(("127.0.0.1", harness_port), timeout=30.0)
+    if isinstance(harness_address, str):
+        harness = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+        harness.settimeout(30.0)
+        harness.connect(harness_address)
+    else:
+        harness = socket.create_connection(harness_address, timeout=30.0)
+        harness.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+    autopilot.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
     for s in (autopilot, harness):
-        s.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
         s.settimeout(None)
     parser = dialect.MAVLink(None)
     parser.robust_parsing = True

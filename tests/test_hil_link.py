@@ -10,7 +10,16 @@ import pytest
 os.environ.setdefault("MAVLINK20", "1")
 
 from ftc_hil.link import mavlink_dialect
-from ftc_hil.link.sim_link import Decoder, Encoder, LinkError, SerialTransport, SimLink, Specs, TcpServerTransport
+from ftc_hil.link.sim_link import (
+    Decoder,
+    Encoder,
+    LinkError,
+    SerialTransport,
+    SimLink,
+    Specs,
+    TcpServerTransport,
+    UnixServerTransport,
+)
 
 
 @pytest.fixture(scope="module")
@@ -56,11 +65,22 @@ def test_decoder_reads_pymavlink_frames_split_anywhere(dialect) -> None:
     assert dec.feed(bytes(corrupt)) == [] and dec.crc_errors == 1
 
 
-def _fake_autopilot(port: int, dialect, n_steps: int, close_after: bool, aileron: float | None = None) -> None:
+def _connect(address: int | str) -> socket.socket:
+    """A client of a TcpServerTransport (its port) or a UnixServerTransport (its path)."""
+    if isinstance(address, int):
+        return socket.create_connection(("127.0.0.1", address), timeout=5)
+    s = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+    s.settimeout(5)
+    s.connect(address)
+    return s
+
+
+def _fake_autopilot(address: int | str, dialect, n_steps: int, close_after: bool,
+                    aileron: float | None = None) -> None:
     """A socket client that answers each HIL_SENSOR with HIL_ACTUATOR_CONTROLS (aileron = xacc
     unless given)."""
     mav = dialect.MAVLink(None, srcSystem=1, srcComponent=1)
-    with socket.create_connection(("127.0.0.1", port), timeout=5) as s:
+    with _connect(address) as s:
         answered = 0
         while answered < n_steps:
             data = s.recv(4096)
@@ -75,12 +95,21 @@ def _fake_autopilot(port: int, dialect, n_steps: int, close_after: bool, aileron
             threading.Event().wait(3.0)
 
 
-def test_tcp_lockstep_exchange_and_lost_link(dialect) -> None:
+@pytest.mark.parametrize("kind", ["tcp", "unix"])
+def test_lockstep_exchange_and_lost_link(dialect, kind: str) -> None:
     specs = Specs.from_dialect(dialect)
-    transport = TcpServerTransport("127.0.0.1", 0)
-    th = threading.Thread(target=_fake_autopilot, args=(transport.port, dialect, 3, True), daemon=True)
+    transport: TcpServerTransport | UnixServerTransport
+    if kind == "tcp":
+        transport = TcpServerTransport("127.0.0.1", 0)
+        address: int | str = transport.port
+    else:
+        transport = UnixServerTransport()
+        address = transport.path
+    th = threading.Thread(target=_fake_autopilot, args=(address, dialect, 3, True), daemon=True)
     th.start()
     transport.accept(5.0)
+    if isinstance(transport, UnixServerTransport):   # connected: the socket's directory is gone
+        assert not os.path.exists(os.path.dirname(transport.path))
     link = SimLink(transport, specs, step_timeout_s=2.0)
     enc = Encoder(1, 51)
     for k in range(3):
@@ -107,6 +136,16 @@ def test_offer_tolerates_silence_but_not_a_closed_link(dialect) -> None:
     with pytest.raises(LinkError, match=r"closed|lost"):
         link.offer(frame, 8000, 1.0)
     link.close()
+
+
+def test_unix_transport_is_private_and_removed_on_close() -> None:
+    transport = UnixServerTransport()
+    socket_dir = os.path.dirname(transport.path)
+    assert os.stat(socket_dir).st_mode & 0o077 == 0   # mkdtemp: only this user reaches the socket
+    with pytest.raises(LinkError, match="did not connect to Unix socket"):
+        transport.accept(0.3)
+    transport.close()
+    assert not os.path.exists(socket_dir)
 
 
 def test_tcp_accept_times_out() -> None:

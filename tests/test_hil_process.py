@@ -49,7 +49,7 @@ def _autopilot_child(harness: subprocess.Popen, timeout_s: float = 20.0) -> int:
     while time.monotonic() < deadline:
         # the flying autopilot, not the short `ftppc_sitl --list-params=json` the harness runs first
         kids = [p for p in children(harness.pid)
-                if (argv := command_line(p)) and Path(argv[0]).name == "ftppc_sitl" and "--sim-port" in argv]
+                if (argv := command_line(p)) and Path(argv[0]).name == "ftppc_sitl" and "--sim-unix" in argv]
         if kids:
             return kids[0]
         time.sleep(0.05)

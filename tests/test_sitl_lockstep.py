@@ -1,6 +1,6 @@
-"""ftppc_sitl's simulator link over real TCP: a small Python simulator server sends the
-PX4-SITL messages (plus FTPPC_REFERENCE) and checks the lockstep answers, the output-stage
-faults and the exits on a lost link."""
+"""ftppc_sitl's simulator link over real TCP (and a Unix-domain socket, --sim-unix): a small
+Python simulator server sends the PX4-SITL messages (plus FTPPC_REFERENCE) and checks the
+lockstep answers, the output-stage faults and the exits on a lost link."""
 from __future__ import annotations
 
 import math
@@ -35,10 +35,11 @@ CONTROLLERS = {name: i for i, name in enumerate(SCENARIO_CONTROLLERS)}
 class Session:
     """One ftppc_sitl connected to one SimServer."""
 
-    def __init__(self, binary, *extra: str):
+    def __init__(self, binary, *extra: str, unix_path: str | None = None):
         self.ports = pick_ports()
-        self.sim = SimServer(self.ports.sim_tcp)
-        self.proc = start_sitl(binary, self.ports, "--connect-timeout-s", "10", *extra)
+        self.sim = SimServer(self.ports.sim_tcp, unix_path)
+        link = ("--sim-unix", unix_path) if unix_path is not None else ()
+        self.proc = start_sitl(binary, self.ports, "--connect-timeout-s", "10", *link, *extra)
         self.sim.accept(timeout_s=10)
         self.time_usec = 5_000_000  # not zero: the bounds' clock must start at the first HIL_SENSOR
 
@@ -234,6 +235,35 @@ def test_never_connects_exits_3_within_connect_timeout(binary):
     _, err = stop(proc)
     assert code == 3 and 1.4 < elapsed_s < 4.0  # includes process start
     assert f"no simulator at tcp 127.0.0.1:{ports.sim_tcp} within 1.5 s" in err
+
+
+def test_unix_socket_link_answers_as_tcp_does(binary, tmp_path):
+    """--sim-unix: the same lockstep over a Unix-domain socket gives the same answers as over TCP,
+    and a closed link exits 3 as it does there."""
+    answers = []
+    for unix_path in (None, str(tmp_path / "sim.sock")):
+        s = Session(binary, unix_path=unix_path)
+        answers.append([m.get_payload() for _ in range(20) for m in s.step()])
+        s.sim.close()
+        code, _ = wait_exit(s.proc, 5.0)
+        _, err = stop(s.proc)
+        assert code == 3 and "simulator link lost after 20 steps" in err
+    assert answers[0] == answers[1]
+
+
+def test_never_connects_over_unix_exits_3(binary, tmp_path):
+    path = tmp_path / "nobody.sock"  # nobody listens there
+    proc = start_sitl(binary, pick_ports(), "--sim-unix", str(path), "--connect-timeout-s", "1.5")
+    code, _ = wait_exit(proc, 6.0)
+    _, err = stop(proc)
+    assert code == 3 and f"no simulator at unix {path} within 1.5 s" in err
+
+
+def test_unix_path_too_long_is_bad_input(binary):
+    proc = start_sitl(binary, pick_ports(), "--sim-unix", "/" + "x" * 200)
+    code, _ = wait_exit(proc, 6.0)
+    _, err = stop(proc)
+    assert code == 2 and "--sim-unix" in err and len(err.strip().splitlines()) == 1
 
 
 def test_hil_sensor_before_any_state_exits_3(binary):

@@ -80,13 +80,18 @@ def stop(proc: subprocess.Popen) -> tuple[int, str]:
 
 
 class SimServer:
-    """The simulator side of the link: a TCP server ftppc_sitl connects to."""
+    """The simulator side of the link: a TCP server ftppc_sitl connects to, or a Unix-domain one
+    (unix_path: ftppc_sitl --sim-unix)."""
 
-    def __init__(self, port: int):
+    def __init__(self, port: int, unix_path: str | None = None):
         self.dialect: ModuleType = mavlink_dialect.load()
-        self._listener = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
-        self._listener.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
-        self._listener.bind(("127.0.0.1", port))
+        if unix_path is None:
+            self._listener = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+            self._listener.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+            self._listener.bind(("127.0.0.1", port))
+        else:
+            self._listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+            self._listener.bind(unix_path)
         self._listener.listen(1)
         self.conn: socket.socket | None = None
         self._mav = self.dialect.MAVLink(None, srcSystem=1, srcComponent=51)
@@ -95,7 +100,8 @@ class SimServer:
     def accept(self, timeout_s: float = 10.0) -> None:
         self._listener.settimeout(timeout_s)
         self.conn, _ = self._listener.accept()
-        self.conn.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+        if self.conn.family == socket.AF_INET:
+            self.conn.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
 
     def send(self, *messages) -> None:
         assert self.conn is not None

@@ -59,7 +59,8 @@ def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--no-spawn", action="store_true",
                    help="do not start ftppc_sitl: wait for an autopilot (e.g. PX4 SITL) to connect")
     p.add_argument("--sim-port", type=int, default=None,
-                   help="TCP port of the simulator link (default: free port; 4560 with --no-spawn)")
+                   help="TCP port of the simulator link (default: a Unix socket to the spawned autopilot; "
+                        "4560 with --no-spawn)")
     p.add_argument("--gcs-port", type=int, default=None,
                    help="UDP port the harness listens on as GCS (default: free port; 14540 with --no-spawn)")
     p.add_argument("--serial", default=None, metavar="DEVICE", help="HITL: simulator link on this serial port")

@@ -42,6 +42,7 @@
 #include <netinet/tcp.h>
 #include <poll.h>
 #include <sys/socket.h>
+#include <sys/un.h>
 #include <unistd.h>
 
 namespace ftppc_sitl
@@ -104,19 +105,44 @@ void TxBuffer::consume(size_t n)
 	_size -= n;
 }
 
-// ---- TcpClientLink
+// ---- SimClientLink
 
-TcpClientLink::~TcpClientLink() { close(); }
+SimClientLink::~SimClientLink() { close(); }
 
-bool TcpClientLink::resolve(const char *host, uint16_t port)
+bool SimClientLink::resolve(const char *host, uint16_t port)
 {
-	return resolveIpv4(host, port, _addr);
+	sockaddr_in in{};
+
+	if (!resolveIpv4(host, port, in)) {
+		return false;
+	}
+
+	std::memset(&_addr, 0, sizeof(_addr));
+	std::memcpy(&_addr, &in, sizeof(in));
+	_addr_len = sizeof(in);
+	return true;
 }
 
-ConnectStart TcpClientLink::startConnect()
+bool SimClientLink::useUnixPath(const char *path)
+{
+	sockaddr_un un{};
+
+	if (std::strlen(path) >= sizeof(un.sun_path)) {
+		return false;
+	}
+
+	un.sun_family = AF_UNIX;
+	std::strncpy(un.sun_path, path, sizeof(un.sun_path) - 1);
+	std::memset(&_addr, 0, sizeof(_addr));
+	std::memcpy(&_addr, &un, sizeof(un));
+	_addr_len = sizeof(un);
+	return true;
+}
+
+ConnectStart SimClientLink::startConnect()
 {
 	close();
-	_fd = socket(AF_INET, SOCK_STREAM, 0);
+	_fd = socket(_addr.ss_family, SOCK_STREAM, 0);
 
 	if (_fd < 0 || !setNonBlocking(_fd)) {
 		std::snprintf(_error, sizeof(_error), "socket: %s", std::strerror(errno));
@@ -124,10 +150,12 @@ ConnectStart TcpClientLink::startConnect()
 		return ConnectStart::Failed;
 	}
 
-	const int one = 1;
-	setsockopt(_fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof(one));
+	if (_addr.ss_family == AF_INET) {
+		const int one = 1;
+		setsockopt(_fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof(one));
+	}
 
-	if (connect(_fd, reinterpret_cast<const sockaddr *>(&_addr), sizeof(_addr)) == 0) {
+	if (connect(_fd, reinterpret_cast<const sockaddr *>(&_addr), _addr_len) == 0) {
 		_connected = true;
 		return ConnectStart::Connected;
 	}
@@ -141,12 +169,12 @@ ConnectStart TcpClientLink::startConnect()
 	return ConnectStart::Failed;
 }
 
-short TcpClientLink::pollEvents() const
+short SimClientLink::pollEvents() const
 {
 	return _connected ? POLLIN : POLLOUT;
 }
 
-LinkEvent TcpClientLink::finishConnect()
+LinkEvent SimClientLink::finishConnect()
 {
 	int err = 0;
 	socklen_t len = sizeof(err);
@@ -165,7 +193,7 @@ LinkEvent TcpClientLink::finishConnect()
 	return LinkEvent::Connected;
 }
 
-LinkEvent TcpClientLink::service(short revents, RxChunk &rx)
+LinkEvent SimClientLink::service(short revents, RxChunk &rx)
 {
 	rx.size = 0;
 
@@ -201,7 +229,7 @@ LinkEvent TcpClientLink::service(short revents, RxChunk &rx)
 	return LinkEvent::Error;
 }
 
-bool TcpClientLink::sendAll(TxBuffer &tx, int timeout_ms)
+bool SimClientLink::sendAll(TxBuffer &tx, int timeout_ms)
 {
 	while (tx.size() > 0) {
 		const ssize_t n = send(_fd, tx.data(), tx.size(), MSG_NOSIGNAL);
@@ -231,7 +259,7 @@ bool TcpClientLink::sendAll(TxBuffer &tx, int timeout_ms)
 	return true;
 }
 
-void TcpClientLink::close()
+void SimClientLink::close()
 {
 	if (_fd >= 0) {
 		::close(_fd);

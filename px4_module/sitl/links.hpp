@@ -39,6 +39,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <netinet/in.h>
+#include <sys/socket.h>
 
 #include "sitl_mavlink.hpp"
 
@@ -97,14 +98,16 @@ struct RxChunk {
 	size_t size{0};
 };
 
-// TCP client to the simulator. Connect attempts are retried (the simulator may not
-// listen yet) until the caller's connect deadline; TCP_NODELAY keeps the lockstep
-// round trip short.
-class TcpClientLink
+// Stream client to the simulator: TCP (PX4 SITL's link) or a Unix-domain socket (a simulator
+// on the same host: the same bytes, without the TCP/IP stack's work on every send). Connect
+// attempts are retried (the simulator may not listen yet) until the caller's connect
+// deadline; TCP_NODELAY keeps the lockstep round trip short.
+class SimClientLink
 {
 public:
-	~TcpClientLink();
+	~SimClientLink();
 	bool resolve(const char *host, uint16_t port);  // false: not an IPv4 address or host name
+	bool useUnixPath(const char *path);              // false: longer than a socket path can be
 	ConnectStart startConnect();                      // Failed: retry later (lastError())
 	int fd() const { return _fd; }
 	bool connected() const { return _connected; }
@@ -120,7 +123,8 @@ private:
 	LinkEvent finishConnect();
 	int _fd{-1};
 	bool _connected{false};
-	sockaddr_in _addr{};
+	sockaddr_storage _addr{};
+	socklen_t _addr_len{0};
 	char _error[128] {};
 };
 

@@ -87,9 +87,20 @@ SitlLoop::Flow SitlLoop::fail(const char *format, ...)
 
 int SitlLoop::open()
 {
-	if (!_sim.resolve(_opt.sim_host, _opt.sim_port)) {
+	if (_opt.sim_unix != nullptr) {
+		if (!_sim.useUnixPath(_opt.sim_unix)) {
+			std::fprintf(stderr, "ftppc_sitl: --sim-unix: '%s' is longer than a socket path can be\n", _opt.sim_unix);
+			return kExitBadArguments;
+		}
+
+		std::snprintf(_sim_address, sizeof(_sim_address), "unix %s", _opt.sim_unix);
+
+	} else if (!_sim.resolve(_opt.sim_host, _opt.sim_port)) {
 		std::fprintf(stderr, "ftppc_sitl: --sim-host: cannot resolve '%s'\n", _opt.sim_host);
 		return kExitBadArguments;
+
+	} else {
+		std::snprintf(_sim_address, sizeof(_sim_address), "tcp %s:%u", _opt.sim_host, _opt.sim_port);
 	}
 
 	if (_opt.gcs_signing_key != nullptr) {
@@ -110,9 +121,9 @@ int SitlLoop::open()
 		return kExitLinkFailure;
 	}
 
-	std::fprintf(stderr, "ftppc_sitl: controller %s, simulator tcp %s:%u, GCS udp %s:%u -> %s:%u%s\n",
-		     ftppc::controllerName(static_cast<ftppc::ControllerType>(_params.controller)), _opt.sim_host,
-		     _opt.sim_port, _opt.gcs_host, _opt.gcs_local_port, _opt.gcs_remote_host, _opt.gcs_remote_port,
+	std::fprintf(stderr, "ftppc_sitl: controller %s, simulator %s, GCS udp %s:%u -> %s:%u%s\n",
+		     ftppc::controllerName(static_cast<ftppc::ControllerType>(_params.controller)), _sim_address,
+		     _opt.gcs_host, _opt.gcs_local_port, _opt.gcs_remote_host, _opt.gcs_remote_port,
 		     _opt.gcs_signing_key != nullptr ? ", signed" : "");
 	const double now_s = monotonicSeconds();
 	_connect_deadline_s = now_s + static_cast<double>(_opt.connect_timeout_s);
@@ -124,7 +135,7 @@ SitlLoop::Flow SitlLoop::serviceTimers(double now_s)
 {
 	if (!_sim.connected()) {
 		if (now_s >= _connect_deadline_s) {
-			return fail("no simulator at tcp %s:%u within %g s (%s)", _opt.sim_host, _opt.sim_port,
+			return fail("no simulator at %s within %g s (%s)", _sim_address,
 				    static_cast<double>(_opt.connect_timeout_s),
 				    _sim.lastError()[0] != '\0' ? _sim.lastError() : "no answer");
 		}

@@ -79,7 +79,8 @@ private:
 	ftppc::ControlStack _stack;
 	ftppc::SurfaceFaultStage _faults;
 	SimBridge _bridge;
-	TcpClientLink _sim;
+	SimClientLink _sim;
+	char _sim_address[160] {};  // "tcp HOST:PORT" or "unix PATH", for messages
 	UdpLink _gcs_link;
 	GcsServer _gcs;
 	MavlinkFramer _sim_framer;

@@ -43,12 +43,13 @@ namespace ftppc_sitl
 {
 
 const char kUsage[] =
-	"usage: ftppc_sitl [--sim-host H] [--sim-port P] [--gcs-local-port P] [--gcs-remote-port P]\n"
+	"usage: ftppc_sitl [--sim-host H] [--sim-port P | --sim-unix PATH] [--gcs-local-port P] [--gcs-remote-port P]\n"
 	"                  [--gcs-remote-host H] [--gcs-host H] [--gcs-signing-key FILE]\n"
 	"                  [--controller NAME] [--param NAME=VALUE ...]\n"
 	"                  [--connect-timeout-s S] [--link-timeout-s S] [--list-params[=tsv|json]]\n"
 	"Host autopilot: the ftppc core as a MAVLink flight controller. TCP client of the\n"
 	"simulator (lockstep on HIL_SENSOR), UDP GCS/API link (heartbeat, parameters, commands).\n"
+	"--sim-unix: the simulator's Unix-domain stream socket instead of TCP (same host, same bytes).\n"
 	"--gcs-host: address the GCS socket binds (default 127.0.0.1; 0.0.0.0 = every interface).\n"
 	"--gcs-signing-key: MAVLink 2 signing on the GCS link with the key in FILE (64 hex digits);\n"
 	"  unsigned or wrongly signed PARAM_SET, COMMAND_LONG and COMMAND_INT are then refused.\n"
@@ -114,7 +115,7 @@ bool parseOptions(int argc, char **argv, SitlOptions &out, char *error, int erro
 					 std::strcmp(arg, "--gcs-remote-host") == 0 || std::strcmp(arg, "--controller") == 0 ||
 					 std::strcmp(arg, "--param") == 0 || std::strcmp(arg, "--connect-timeout-s") == 0 ||
 					 std::strcmp(arg, "--link-timeout-s") == 0 || std::strcmp(arg, "--gcs-host") == 0 ||
-					 std::strcmp(arg, "--gcs-signing-key") == 0;
+					 std::strcmp(arg, "--gcs-signing-key") == 0 || std::strcmp(arg, "--sim-unix") == 0;
 
 		if (!takes_value) {
 			std::snprintf(error, static_cast<size_t>(error_size), "unknown argument '%s' (see --help)", arg);
@@ -132,6 +133,9 @@ bool parseOptions(int argc, char **argv, SitlOptions &out, char *error, int erro
 
 		if (std::strcmp(arg, "--sim-host") == 0) {
 			out.sim_host = value;
+
+		} else if (std::strcmp(arg, "--sim-unix") == 0) {
+			out.sim_unix = value;
 
 		} else if (std::strcmp(arg, "--gcs-remote-host") == 0) {
 			out.gcs_remote_host = value;

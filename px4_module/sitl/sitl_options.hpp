@@ -44,6 +44,7 @@ enum class ListFormat { None, Tsv, Json };
 struct SitlOptions {
 	const char *sim_host{"127.0.0.1"};
 	uint16_t sim_port{4560};           // PX4 SITL's simulator port
+	const char *sim_unix{nullptr};     // a Unix-domain socket path instead of TCP sim_host:sim_port
 	uint16_t gcs_local_port{14580};    // PX4 SITL instance 0 binds this ...
 	uint16_t gcs_remote_port{14540};   // ... and sends to the API/offboard port
 	const char *gcs_remote_host{"127.0.0.1"};

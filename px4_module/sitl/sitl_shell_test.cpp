@@ -98,6 +98,18 @@ TEST(SitlOptions, ParamWordsAfterOneFlag)
 	EXPECT_EQ(opt.sim_port, 5000);
 }
 
+TEST(SitlOptions, SimUnixPath)
+{
+	SitlOptions opt;
+	std::string error;
+	ASSERT_TRUE(parse({}, opt, error));
+	EXPECT_EQ(opt.sim_unix, nullptr);
+	ASSERT_TRUE(parse({"--sim-unix", "/tmp/x/sim.sock"}, opt, error));
+	EXPECT_STREQ(opt.sim_unix, "/tmp/x/sim.sock");
+	EXPECT_FALSE(parse({"--sim-unix"}, opt, error));
+	EXPECT_NE(error.find("missing value"), std::string::npos);
+}
+
 TEST(SitlOptions, BadValuesNameTheFlag)
 {
 	SitlOptions opt;

@@ -65,13 +65,16 @@ def _die_with_parent() -> None:
 
 
 class AutopilotProcess:
-    """One ftppc_sitl child connected to our sim-link port, sending its GCS link to our UDP port."""
+    """One ftppc_sitl child connected to our sim-link port (or Unix socket sim_unix), sending its GCS
+    link to our UDP port."""
 
     def __init__(self, binary: Path, sim_port: int, gcs_remote_port: int,
-                 connect_timeout_s: float, link_timeout_s: float) -> None:
+                 connect_timeout_s: float, link_timeout_s: float, sim_unix: str | None = None) -> None:
         # No --controller: the harness sets FTC_CTRL over MAVLink as for any autopilot (runner).
         self.gcs_local_port = free_udp_port()
-        self._cmd = [str(binary), "--sim-host", "127.0.0.1", "--sim-port", str(sim_port),
+        sim = (["--sim-unix", sim_unix] if sim_unix is not None
+               else ["--sim-host", "127.0.0.1", "--sim-port", str(sim_port)])
+        self._cmd = [str(binary), *sim,
                      "--gcs-local-port", str(self.gcs_local_port), "--gcs-remote-port", str(gcs_remote_port),
                      "--connect-timeout-s", f"{connect_timeout_s:g}", "--link-timeout-s", f"{link_timeout_s:g}"]
         self._proc: subprocess.Popen[bytes] | None = None

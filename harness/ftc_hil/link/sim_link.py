@@ -1,7 +1,8 @@
 """The simulator side of the PX4 simulator link: MAVLink 2 framing straight on a byte stream.
 
-Transports: a TCP server (the autopilot connects, as PX4 SITL does, default port 4560) and a
-serial port (a Pixhawk in HITL; plain POSIX termios, so no extra package is needed).
+Transports: a TCP server (the autopilot connects, as PX4 SITL does, default port 4560), a
+Unix-domain socket (an autopilot spawned on this host) and a serial port (a Pixhawk in HITL;
+plain POSIX termios, so no extra package is needed).
 
 Speed matters here (>= 50x real time at 250 Hz leaves ~80 us per step for everything), so the
 codec does not build pymavlink message objects: each message type gets a pre-compiled
@@ -14,8 +15,10 @@ import errno
 import math
 import os
 import select
+import shutil
 import socket
 import struct
+import tempfile
 import termios
 import time
 from collections.abc import Callable
@@ -167,19 +170,13 @@ class Transport(Protocol):
     def close(self) -> None: ...
 
 
-class TcpServerTransport:
-    """Listens on host:port; accept() waits (with a timeout) for the autopilot to connect."""
+class _StreamServerTransport:
+    """A listening stream socket; accept() waits (with a timeout) for the autopilot to connect."""
 
-    def __init__(self, host: str = "127.0.0.1", port: int = 4560) -> None:
-        self._server = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
-        self._server.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
-        try:
-            self._server.bind((host, port))
-        except OSError as err:
-            self._server.close()
-            raise LinkError(f"cannot listen on {host}:{port}: {err.strerror}") from None
+    def __init__(self, server: socket.socket, where: str) -> None:
+        self._server = server
+        self.where = where   # for messages: "TCP port N", "Unix socket PATH"
         self._server.listen(1)
-        self.port = self._server.getsockname()[1]
         self._conn: socket.socket | None = None
         self._recv_timeout_ms = 0
 
@@ -189,13 +186,14 @@ class TcpServerTransport:
         while True:
             left = deadline - time.monotonic()
             if left <= 0:
-                raise LinkError(f"the autopilot did not connect to TCP port {self.port} within {timeout_s:g} s")
+                raise LinkError(f"the autopilot did not connect to {self.where} within {timeout_s:g} s")
             if not alive():
                 raise LinkError("the autopilot exited before connecting to the simulator link")
             ready, _, _ = select.select([self._server], [], [], min(left, 0.1))
             if ready:
                 conn, _ = self._server.accept()
-                conn.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+                if conn.family == socket.AF_INET:
+                    conn.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
                 conn.setblocking(True)
                 conn.setsockopt(socket.SOL_SOCKET, socket.SO_SNDTIMEO, _timeval(math.ceil(SEND_TIMEOUT_S * 1000.0)))
                 self._conn = conn
@@ -238,6 +236,48 @@ class TcpServerTransport:
             self._conn.close()
             self._conn = None
         self._server.close()
+
+
+class TcpServerTransport(_StreamServerTransport):
+    """TCP on host:port: what PX4 SITL and a HITL bridge connect to (PX4's default port 4560)."""
+
+    def __init__(self, host: str = "127.0.0.1", port: int = 4560) -> None:
+        server = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+        server.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        try:
+            server.bind((host, port))
+        except OSError as err:
+            server.close()
+            raise LinkError(f"cannot listen on {host}:{port}: {err.strerror}") from None
+        self.port: int = server.getsockname()[1]
+        super().__init__(server, f"TCP port {self.port}")
+
+
+class UnixServerTransport(_StreamServerTransport):
+    """A Unix-domain stream socket in a new private directory, for an autopilot spawned on this
+    host (ftppc_sitl --sim-unix): the same bytes as over TCP, without the TCP/IP stack's work on
+    each of the two sends of every step. The socket and its directory go once the autopilot is
+    connected (a harness killed mid-run leaves nothing behind), or at close()."""
+
+    def __init__(self) -> None:
+        self._dir = tempfile.mkdtemp(prefix="ftc_hil_sim_")
+        self.path = os.path.join(self._dir, "sim.sock")
+        server = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+        try:
+            server.bind(self.path)
+        except OSError as err:
+            server.close()
+            shutil.rmtree(self._dir, ignore_errors=True)
+            raise LinkError(f"cannot listen on {self.path}: {err.strerror}") from None
+        super().__init__(server, f"Unix socket {self.path}")
+
+    def accept(self, timeout_s: float, alive: Callable[[], bool] = lambda: True) -> None:
+        super().accept(timeout_s, alive)
+        shutil.rmtree(self._dir, ignore_errors=True)
+
+    def close(self) -> None:
+        super().close()
+        shutil.rmtree(self._dir, ignore_errors=True)
 
 
 # Only the rates this platform's termios has: a missing one is refused, never opened at another rate.

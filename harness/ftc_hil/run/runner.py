@@ -147,7 +147,7 @@ class _Session:
             parameter_ranges,
         )
         from ftc_hil.link.gcs import Gcs, GcsConfig, GcsError
-        from ftc_hil.link.sim_link import LinkError, SerialTransport, SimLink, TcpServerTransport
+        from ftc_hil.link.sim_link import LinkError, SerialTransport, SimLink, TcpServerTransport, UnixServerTransport
 
         self.transport: Any = None
         self.autopilot: AutopilotProcess | None = None
@@ -162,7 +162,13 @@ class _Session:
                     raise RunNotPossible("a serial (HITL) link needs --no-spawn: the autopilot is the board")
                 self.transport = SerialTransport(options.serial_device, options.serial_baud)
             else:
-                self.transport = TcpServerTransport("127.0.0.1" if options.spawn else "0.0.0.0", options.sim_port)
+                # A spawned autopilot on a Unix socket (the lockstep's two sends a step cost less
+                # than over TCP) unless a TCP port is asked for; an external one over TCP.
+                if options.spawn and options.sim_port == 0:
+                    self.transport = UnixServerTransport()
+                else:
+                    self.transport = TcpServerTransport("127.0.0.1" if options.spawn else "0.0.0.0",
+                                                        options.sim_port)
             self.link = SimLink(self.transport, step_frames.specs, options.step_timeout_s)
             gcs_port = options.gcs_port or free_udp_port()
             url = options.gcs_url or f"udpin://{'127.0.0.1' if options.spawn else '0.0.0.0'}:{gcs_port}"
@@ -173,8 +179,10 @@ class _Session:
                 # while faults are injected; a harness that dies takes it along anyway (PDEATHSIG).
                 binary = find_binary(options.build_dir)
                 check_ranges(scenario, parameter_ranges(binary))
-                self.autopilot = AutopilotProcess(binary, self.transport.port, gcs_port, options.connect_timeout_s,
-                                                  max(10.0, options.step_timeout_s))
+                unix = isinstance(self.transport, UnixServerTransport)
+                self.autopilot = AutopilotProcess(binary, 0 if unix else self.transport.port, gcs_port,
+                                                  options.connect_timeout_s, max(10.0, options.step_timeout_s),
+                                                  sim_unix=self.transport.path if unix else None)
                 self.autopilot.start()
                 if self.autopilot.pid is not None:
                     self.placement.attach(self.autopilot.pid)
