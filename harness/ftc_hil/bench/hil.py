@@ -1,15 +1,15 @@
 """HIL benchmark (part of `make bench`): the 60 s paper run in lockstep with the real ftppc_sitl.
 
 Reports the best of a few runs (the machine is shared; the best run is the one least disturbed
-by other work) and the median, as `NAME VALUE UNIT`. The loop's wall time covers exactly the
-lockstep loop (plant, link, autopilot, fault injection through MAVSDK); set-up, judging and
-writing the outputs are reported separately.
+by other work) and the median, as `NAME VALUE UNIT`. The loop's wall and CPU times cover exactly
+the lockstep loop (plant, link, autopilot, fault injection through MAVSDK): the autopilot's
+start-up and parameter set-up are not in its CPU time; set-up, judging and writing the outputs
+are reported separately.
 Run alone: `.venv/bin/python -m ftc_hil.bench --only hil`.
 """
 from __future__ import annotations
 
 import os
-import resource
 import statistics
 import subprocess
 import tempfile
@@ -21,7 +21,7 @@ from ftc_hil.bench.plant import bare_plant_s
 from ftc_hil.run import runner
 from ftc_hil.scenario.spec import CONTROLLERS, load
 
-REPEATS = 3
+REPEATS = 5
 TARGET_REAL_TIME_FACTOR = 50.0
 TARGET_HIL_VS_BARE = 0.5   # the lockstep loop at half the speed of the bare airframe or better
 
@@ -32,27 +32,25 @@ def run_paper(build_dir: Path, controller: str, out_dir: Path) -> dict[str, Any]
     return runner.run(scenario, options).summary
 
 
-def _children_cpu_s() -> float:
-    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return usage.ru_utime + usage.ru_stime
-
-
 def run_bench(build_dir: Path) -> list[tuple[str, float, str]]:
     """Each paper run is paired with the bare JSBSim airframe (trimmed, controls held) flying as
-    long at the paper's plant rate, timed right before it: the ratio of the pair compares the two
-    under the same load of the machine. The CPU ratio (the harness's loop CPU time plus the
-    autopilot's, against the bare airframe's) hardly depends on that load."""
+    long at the paper's plant rate, timed right before it and right after it: the ratio of the
+    pair, against the mean of the two bare times, compares the two under the same load of the
+    machine even while that load drifts. The CPU ratio (the harness's CPU time in the loop plus
+    the autopilot's in the loop, its start-up and parameter set-up left out, against the bare
+    airframe's) hardly depends on that load."""
     paper = load(paths.SCENARIO_DIR / "paper.toml")
     factors, ratios, cpu_ratios, walls, setups, plant_setups, after, steps = [], [], [], [], [], [], [], []
     with tempfile.TemporaryDirectory(prefix="ftc_hil_bench_") as tmp:
+        bare_wall_s, bare_cpu_s = bare_plant_s(paper.run.plant_rate_hz, paper.run.duration_s)
         for i in range(REPEATS):
-            bare_wall_s, bare_cpu_s = bare_plant_s(paper.run.plant_rate_hz, paper.run.duration_s)
-            children0_s = _children_cpu_s()
             s = run_paper(build_dir, "pidftppc", Path(tmp) / str(i))
-            autopilot_cpu_s = _children_cpu_s() - children0_s
+            next_wall_s, next_cpu_s = bare_plant_s(paper.run.plant_rate_hz, paper.run.duration_s)
             factors.append(float(s["real_time_factor"]))
-            ratios.append(bare_wall_s / float(s["wall_time_s"]))
-            cpu_ratios.append(bare_cpu_s / (float(s["loop_cpu_time_s"]) + autopilot_cpu_s))
+            ratios.append(0.5 * (bare_wall_s + next_wall_s) / float(s["wall_time_s"]))
+            cpu_ratios.append(0.5 * (bare_cpu_s + next_cpu_s)
+                              / (float(s["loop_cpu_time_s"]) + float(s["loop_autopilot_cpu_time_s"])))
+            bare_wall_s, bare_cpu_s = next_wall_s, next_cpu_s
             walls.append(float(s["wall_time_s"]))
             setups.append(float(s["setup_wall_time_s"]))
             plant_setups.append(float(s["setup_plant_wall_time_s"]))

@@ -350,6 +350,18 @@ def set_up(scenario: Scenario, options: RunOptions) -> SetUp:
     return SetUp(dialect, step_frames, plant, trim, commands, session, clock)
 
 
+def process_cpu_s(pid: int | None) -> float | None:
+    """CPU time a process has used so far, in ns resolution (/proc/PID/schedstat, its first field);
+    None where that is not to be had."""
+    if pid is None:
+        return None
+    try:
+        with open(f"/proc/{pid}/schedstat") as f:
+            return int(f.read().split()[0]) * 1e-9
+    except (OSError, ValueError, IndexError):
+        return None
+
+
 def run(scenario: Scenario, options: RunOptions) -> RunResult:
     """Fly the scenario; raises ScenarioError (exit 2) or RunNotPossible (exit 3)."""
     if options.autopilot == "px4":
@@ -363,8 +375,11 @@ def run(scenario: Scenario, options: RunOptions) -> RunResult:
         # Strict lockstep (one answer per step, else the link is lost) with the spawned ftppc_sitl;
         # an external autopilot may skip answers (see lenient_exchange).
         silence = Silence(options.step_timeout_s)
+        autopilot_pid = session.autopilot.pid if session.autopilot is not None else None
+        autopilot_cpu0_s = process_cpu_s(autopilot_pid)
         flight = fly(scenario, plant, session.link, session.inject, step_frames, commands, session.lost_reason,
                      options.progress, strict=options.spawn, silence=silence, on_window=session.placement.adapt)
+        autopilot_cpu1_s = process_cpu_s(autopilot_pid)
     finally:
         session.close()
 
@@ -380,6 +395,10 @@ def run(scenario: Scenario, options: RunOptions) -> RunResult:
     summary["setup_wall_time_s"] = t_setup - t_start
     summary["setup_phases_wall_s"] = ready.clock.phases_s
     summary["loop_cpu_time_s"] = flight.cpu_time_s   # the harness's share of the loop (the autopilot's is its own)
+    # The spawned autopilot's share of the loop alone (its start-up and parameter set-up left out).
+    summary["loop_autopilot_cpu_time_s"] = (autopilot_cpu1_s - autopilot_cpu0_s
+                                            if autopilot_cpu0_s is not None and autopilot_cpu1_s is not None
+                                            else None)
     plant_phases = ("dialect", "jsbsim_load", "trim")
     summary["setup_plant_wall_time_s"] = sum(ready.clock.phases_s.get(p, 0.0) for p in plant_phases)
     _write_outputs(options.out_dir, scenario, columns, summary, judgement, options.write_figures,
