@@ -3,7 +3,9 @@ from __future__ import annotations
 
 import math
 import os
+from dataclasses import replace
 
+import numpy as np
 import pytest
 
 os.environ.setdefault("MAVLINK20", "1")
@@ -68,11 +70,25 @@ def test_accelerometer_is_kinematic_acceleration_minus_gravity(manoeuvre: list) 
     assert spread > 0.5  # the manoeuvre really loaded the airframe
 
 
+def _px4_gyro_counts(sent: float) -> int:
+    """What PX4's simulator_mavlink keeps of a HIL_SENSOR gyro 0 value: float32 divided by its
+    FIFO scale (math::radians(2000.f / 32768.f)), truncated toward zero into an int16."""
+    scale = np.float32(np.float32(2000.0 / 32768.0) * np.float32(math.pi / 180.0))
+    return int(np.float32(sent) / scale)
+
+
+def _inertial_rates(st) -> tuple[float, float, float]:
+    e = sensors.earth_rate_body_radps(st.q_body_to_ned, st.lat_deg, sensors.DEFAULT_CONFIG.earth_rate_radps)
+    return tuple(w + x for w, x in zip(st.rates_body_radps, e))
+
+
 def test_gyro_and_state_quaternion_agree_with_state(manoeuvre: list) -> None:
+    count = sensors.DEFAULT_CONFIG.gyro_count_radps
     for st in manoeuvre:
         s = sensors.hil_sensor_fields(st)
         q = sensors.hil_state_quaternion_fields(st)
-        assert s[3:6] == st.rates_body_radps
+        # The gyro reads inertial rates; what PX4 keeps of them is the nearest count.
+        assert [_px4_gyro_counts(v) for v in s[3:6]] == [round(w / count) for w in _inertial_rates(st)]
         assert q[0:4] == st.q_body_to_ned
         assert q[4:7] == st.rates_body_radps
         for i in range(3):  # mG, rounded
@@ -80,6 +96,45 @@ def test_gyro_and_state_quaternion_agree_with_state(manoeuvre: list) -> None:
             assert q[10 + i] == pytest.approx(st.vel_ned_mps[i] * 100.0, abs=0.51)
         assert q[14] == pytest.approx(st.airspeed_mps * 100.0, abs=0.51)
         assert q[13] < q[14]  # indicated below true at 300 m
+
+
+def test_gyro_reads_the_earths_rotation() -> None:
+    """EKF2 subtracts the Earth's rotation from the gyro; JSBSim's rates are Earth-relative."""
+    _, st = _plant(airspeed_mps=25.0)
+    still = st._replace(rates_body_radps=(0.0, 0.0, 0.0))
+    cfg = replace(sensors.DEFAULT_CONFIG, gyro_count_radps=0.0)
+    w = sensors.hil_sensor_fields(still, cfg)[3:6]
+    lat = math.radians(st.lat_deg)
+    omega = cfg.earth_rate_radps
+    assert math.sqrt(sum(x * x for x in w)) == pytest.approx(omega, rel=1e-9)
+    # Rotated back to NED it is (Omega cos(lat), 0, -Omega sin(lat)).
+    ned = sensors.ned_to_body(_conjugate(st.q_body_to_ned), w)
+    assert ned == pytest.approx((omega * math.cos(lat), 0.0, -omega * math.sin(lat)), abs=1e-12)
+
+
+def _conjugate(q: tuple[float, float, float, float]) -> tuple[float, float, float, float]:
+    return (q[0], -q[1], -q[2], -q[3])
+
+
+@pytest.mark.parametrize("rate_dps", [0.05, -0.3, 0.65, -1.5])
+def test_the_rate_px4_integrates_is_unbiased(rate_dps: float) -> None:
+    """PX4 truncates each gyro sample to a FIFO count: sent as it is, a rate loses half a count
+    (0.03 deg/s) toward zero, which EKF2 integrates into yaw. The harness sends it so that the
+    count PX4 keeps is unbiased, also for rates below one count, which the noise dithers."""
+    import random
+    _, st = _plant(airspeed_mps=25.0)
+    rate = math.radians(rate_dps)
+    st = st._replace(rates_body_radps=(rate, rate, rate))
+    count = sensors.DEFAULT_CONFIG.gyro_count_radps
+    raw_cfg = replace(sensors.DEFAULT_CONFIG, gyro_count_radps=0.0)
+    mean = {}
+    for name, cfg in (("sent", sensors.DEFAULT_CONFIG), ("raw", raw_cfg)):
+        rng = random.Random(11)
+        n = 20000
+        seen = sum(_px4_gyro_counts(sensors.hil_sensor_fields(st, cfg, rng)[5]) for _ in range(n)) * count / n
+        mean[name] = math.degrees(seen - _inertial_rates(st)[2])
+    assert abs(mean["sent"]) < 0.003, mean                      # deg/s
+    assert abs(mean["raw"]) > 0.006 and mean["raw"] * rate_dps < 0, mean   # what PX4 would otherwise see
 
 
 @pytest.mark.parametrize("alt_m", [100.0, 1000.0, 3000.0])
@@ -188,10 +243,11 @@ def test_noise_is_zero_mean_with_the_configured_spread() -> None:
     import random
     import statistics
     _, st = _plant()
-    exact = sensors.hil_sensor_fields(st)
+    cfg = replace(sensors.DEFAULT_CONFIG, gyro_count_radps=0.0)   # the gyro's values before PX4's counting
+    exact = sensors.hil_sensor_fields(st, cfg)
     rng = random.Random(7)
     noise = sensors.NoiseConfig()
-    samples = [sensors.hil_sensor_fields(st, rng=rng, noise=noise) for _ in range(4000)]
+    samples = [sensors.hil_sensor_fields(st, cfg, rng=rng, noise=noise) for _ in range(4000)]
     for index, sigma in ((0, noise.accel_mps2), (3, noise.gyro_radps), (6, noise.mag_gauss),
                          (9, noise.abs_pressure_pa / 100.0), (10, noise.diff_pressure_pa / 100.0)):
         values = [s[index] - exact[index] for s in samples]

@@ -6,7 +6,9 @@ order of the message's wire layout (pymavlink's ordered_fieldnames, the order of
 them as they are:
 
 - HIL_SENSOR: accelerometer = specific force (what an IMU at the CG reads), gyro = body
-  rates, magnetometer = a fixed Earth field at the home location rotated into the body,
+  rates against inertial space (the plant's Earth-relative rates plus the Earth's rotation),
+  sent so that PX4's count of it is the rounded one (gyro_counts_sent), magnetometer = a
+  fixed Earth field at the home location rotated into the body,
   absolute pressure [hPa], differential pressure = dynamic pressure qbar [hPa] (what a pitot
   tube reads at these speeds), ISA pressure altitude, temperature [degC], fields_updated;
 - HIL_GPS: lat/lon [degE7], alt MSL [mm], ground speed and NED velocity [cm/s], course
@@ -63,6 +65,14 @@ class SensorConfig:
     # 3.406 deg), as NED components. EKF2 takes the declination from that model: a field
     # declined otherwise is a yaw error of the difference.
     mag_field_ned_gauss: tuple[float, float, float] = (0.2174, 0.0129, 0.4304)
+    # A gyro measures rotation against inertial space; EKF2 subtracts the Earth's rotation
+    # (WGS-84 rate, 0.0042 deg/s) from it. JSBSim's body rates are relative to the Earth.
+    earth_rate_radps: float = 7.292115e-5
+    # PX4's simulator (simulator_mavlink) keeps HIL_SENSOR's gyro 0 as int16 FIFO counts of
+    # 2000 deg/s / 32768 each, converting by truncation toward zero: every rate would lose up
+    # to half a count (0.03 deg/s), which EKF2 integrates into a yaw error of about a degree
+    # a minute that its magnetometer fusion corrects only slowly. Zero sends the rates as they are.
+    gyro_count_radps: float = math.radians(2000.0 / 32768.0)
     satellites: int = 10
     eph: int = 100  # HDOP x 100 (1.0)
     epv: int = 100  # VDOP x 100
@@ -106,6 +116,22 @@ def ned_to_body(q: tuple[float, float, float, float], v: tuple[float, float, flo
     return (r00 * a + r10 * b + r20 * c, r01 * a + r11 * b + r21 * c, r02 * a + r12 * b + r22 * c)
 
 
+def earth_rate_body_radps(q: tuple[float, float, float, float], lat_deg: float,
+                          rate_radps: float) -> tuple[float, float, float]:
+    """The Earth's rotation at this latitude in body axes (NED: Omega cos(lat), 0, -Omega sin(lat))."""
+    lat = math.radians(lat_deg)
+    return ned_to_body(q, (rate_radps * math.cos(lat), 0.0, -rate_radps * math.sin(lat)))
+
+
+def gyro_counts_sent(w: tuple[float, float, float], count: float) -> tuple[float, float, float]:
+    """Each rate moved half a count away from zero: PX4's truncation of it to a count is then
+    the rounded count (an unbiased reading, as an IMU's converter gives)."""
+    if count <= 0.0:
+        return w
+    h = 0.5 * count
+    return (w[0] + math.copysign(h, w[0]), w[1] + math.copysign(h, w[1]), w[2] + math.copysign(h, w[2]))
+
+
 def isa_pressure_altitude_m(pressure_pa: float) -> float:
     """Altitude of the ISA troposphere at this static pressure."""
     ratio: float = (pressure_pa / ISA_P0_PA) ** ISA_EXPONENT  # a positive base: a float, not complex
@@ -134,9 +160,12 @@ def hil_sensor_fields(st: PlantState, cfg: SensorConfig = DEFAULT_CONFIG, rng: r
     """HIL_SENSOR after time_usec: xacc yacc zacc xgyro ygyro zgyro xmag ymag zmag
     abs_pressure diff_pressure pressure_alt temperature fields_updated id.
     With rng, white noise of `noise` is added (pressure altitude follows the noisy pressure)."""
-    (_t, q, w, _v, f, _lat, _lon, _alt, _vt, _a, _b, _g, _e, _s, _thr,
+    (_t, q, w, _v, f, lat_deg, _lon, _alt, _vt, _a, _b, _g, _e, _s, _thr,
      p_pa, t_k, _rho, qbar_pa, _wind, _vb, _vbd) = st
     m = ned_to_body(q, cfg.mag_field_ned_gauss)
+    if cfg.earth_rate_radps:
+        e = earth_rate_body_radps(q, lat_deg, cfg.earth_rate_radps)
+        w = (w[0] + e[0], w[1] + e[1], w[2] + e[2])
     if rng is not None:
         g = rng.gauss
         na, ng, nm = noise.accel_mps2, noise.gyro_radps, noise.mag_gauss
@@ -146,6 +175,7 @@ def hil_sensor_fields(st: PlantState, cfg: SensorConfig = DEFAULT_CONFIG, rng: r
         p_pa += g(0.0, noise.abs_pressure_pa)
         qbar_pa += g(0.0, noise.diff_pressure_pa)
         t_k += g(0.0, noise.temperature_k)
+    w = gyro_counts_sent(w, cfg.gyro_count_radps)
     return (f[0], f[1], f[2], w[0], w[1], w[2], m[0], m[1], m[2],
             p_pa * 0.01, qbar_pa * 0.01, isa_pressure_altitude_m(p_pa),
             t_k - 273.15, FIELDS_ALL, cfg.sensor_id)
