@@ -86,6 +86,17 @@ def test_each_fault_is_acknowledged_once_and_accepted(paper: tuple) -> None:
         assert px4_log.count(f"servo {servo} wrong") == 1
 
 
+def test_the_modules_sideslip_error_is_ekf2s_yaw_and_wind(paper: tuple) -> None:
+    """Where the module's sideslip error comes from: EKF2's heading and its wind across the
+    track, from PX4's ULog against JSBSim's truth, make the same error. The gyro PX4 integrates
+    is unbiased (ftc_hil.plant.sensors), so EKF2's yaw no longer runs off at the turn rate."""
+    _, out = paper
+    s = json.loads((out / "summary.json").read_text())
+    module, ekf2 = s["controller_angle_error_deg"]["beta"], s["px4_estimator_error"]
+    assert ekf2["beta_deg"]["median"] == pytest.approx(module["median"], abs=0.1), (module, ekf2)
+    assert ekf2["yaw_deg"]["p99_abs"] < 1.0 and ekf2["wind_lateral_mps"]["p99_abs"] < 1.0, ekf2
+
+
 @pytest.mark.xfail(reason=OPEN_SIDESLIP, strict=False)
 def test_the_angles_the_module_flies_on_are_the_plants(paper: tuple) -> None:
     """The estimator's air angles against JSBSim's truth. With PX4's synthetic sideslip fusion on

@@ -91,3 +91,24 @@ def test_the_summary_reports_the_modules_angles_against_the_plants(run_log: dict
     for a in ("mu", "alpha", "beta"):
         assert errors[a]["median"] == pytest.approx(summary["controller_angle_error_deg"][a]["median"], abs=1e-6)
         assert errors[a]["p99_abs"] == pytest.approx(summary["controller_angle_error_deg"][a]["p99_abs"], abs=1e-6)
+
+
+def test_the_summary_splits_the_sideslip_error_into_ekf2s_yaw_and_wind(run_log: dict[str, np.ndarray],
+                                                                       summary: dict) -> None:
+    """EKF2's yaw and wind estimate from the ULog against the plant's truth: the summary's
+    px4_estimator_error, and the sideslip error they make, which is the module's own."""
+    est = px4_ulog.read_estimator(FIXTURE / "px4.ulg")
+    assert est["attitude_us"].size > 100 and est["wind_us"].size > 10
+    steps_us = summary["px4_release_time_us"] + np.arange(run_log["time_s"].size, dtype=np.int64) * DT_US
+    errors = px4_ulog.estimator_errors(est, steps_us, run_log)
+    for name in ("yaw_deg", "wind_lateral_mps", "beta_deg"):
+        for stat in ("median", "p99_abs"):
+            assert errors[name][stat] == pytest.approx(summary["px4_estimator_error"][name][stat], abs=1e-9)
+    module = angle_errors_deg(run_log)
+    assert module is not None
+    assert errors["beta_deg"]["median"] == pytest.approx(module["beta"]["median"], abs=0.05)
+
+
+def test_a_ulog_without_ekf2s_topics_is_refused(tmp_path: Path) -> None:
+    with pytest.raises(px4_ulog.UlogError, match="cannot read"):
+        px4_ulog.read_estimator(tmp_path / "missing.ulg")

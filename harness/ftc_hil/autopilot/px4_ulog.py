@@ -5,6 +5,9 @@ lists it in the run's logger_topics.txt, ftc_hil.autopilot.px4). After the run t
 the harness's steps by time: in lockstep PX4's clock is the simulator's HIL_SENSOR time_usec,
 so each step takes the latest sample at or before its own time_usec. The columns have the
 names and shapes ftc_hil.run.run_log.status_columns gives, so one assemble() serves both autopilots.
+
+The same log holds what the module flies on: EKF2's attitude and wind estimate. Against the
+plant's truth they tell where the module's sideslip error comes from (estimator_errors).
 """
 from __future__ import annotations
 
@@ -14,6 +17,7 @@ import numpy as np
 from pyulog import ULog
 
 TOPIC = "ftppc_status"
+ATTITUDE_TOPIC, WIND_TOPIC = "vehicle_attitude", "wind"
 # status column -> (ftppc_status field, width)
 FIELDS = {
     "x1_rad": ("x1", 3), "x1d_rad": ("x1_ref", 3), "error_rad": ("error", 3),
@@ -82,3 +86,58 @@ def engaged_from_us(samples: dict[str, np.ndarray]) -> int | None:
         after = last_off[last_off < np.flatnonzero(engaged)[-1]]
         start = int(after[-1]) + 1 if after.size else 0
     return int(samples["timestamp_sample_us"][start])
+
+
+def read_estimator(path: Path) -> dict[str, np.ndarray]:
+    """EKF2's heading and horizontal wind as PX4 logged them: 'attitude_us', 'yaw_rad',
+    'wind_us', 'wind_ne_mps' (n x 2)."""
+    try:
+        log = ULog(str(path), message_name_filter_list=[ATTITUDE_TOPIC, WIND_TOPIC])
+    except (OSError, ValueError, IndexError) as err:
+        raise UlogError(f"{path}: cannot read the ULog: {err}") from None
+    sets = {d.name: d.data for d in log.data_list if d.multi_id == 0}
+    missing = [t for t in (ATTITUDE_TOPIC, WIND_TOPIC) if t not in sets]
+    if missing:
+        raise UlogError(f"{path}: no {', '.join(missing)} samples (are they in logger_topics.txt?)")
+    att, wind = sets[ATTITUDE_TOPIC], sets[WIND_TOPIC]
+    return {"attitude_us": att["timestamp_sample"].astype(np.int64),
+            "yaw_rad": _yaw_rad(*(att[f"q[{i}]"].astype(float) for i in range(4))),
+            "wind_us": wind["timestamp_sample"].astype(np.int64),
+            "wind_ne_mps": np.column_stack([wind["windspeed_north"].astype(float),
+                                            wind["windspeed_east"].astype(float)])}
+
+
+def _yaw_rad(qw: np.ndarray, qx: np.ndarray, qy: np.ndarray, qz: np.ndarray) -> np.ndarray:
+    return np.arctan2(2.0 * (qw * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz))
+
+
+def _latest(t_us: np.ndarray, values: np.ndarray, step_time_us: np.ndarray) -> np.ndarray:
+    """values[latest sample at or before each step] (NaN before the first)."""
+    idx = np.searchsorted(t_us, step_time_us, side="right") - 1
+    out = np.full((len(idx),) + values.shape[1:], np.nan)
+    out[idx >= 0] = values[idx[idx >= 0]]
+    return out
+
+
+def _spread(x: np.ndarray) -> dict[str, float]:
+    x = x[np.isfinite(x)]
+    return {"median": float(np.median(x)), "p99_abs": float(np.percentile(np.abs(x), 99))} if x.size else {}
+
+
+def estimator_errors(est: dict[str, np.ndarray], step_time_us: np.ndarray,
+                     columns: dict[str, np.ndarray]) -> dict[str, dict[str, float]]:
+    """EKF2 against the plant at each step (its latest sample at or before the step): the yaw
+    error [deg], the wind error across the plant's air velocity [m/s, positive to the right],
+    and the sideslip error the two make for a controller that takes its sideslip from them,
+    -(yaw error + lateral wind error / airspeed) [deg]. Median and 99th percentile of |.|;
+    a diagnostic of the estimator, never judged."""
+    steps = np.asarray(step_time_us, dtype=np.int64)
+    yaw_true = _yaw_rad(columns["qw"], columns["qx"], columns["qy"], columns["qz"])
+    yaw_err = (_latest(est["attitude_us"], est["yaw_rad"], steps) - yaw_true + np.pi) % (2.0 * np.pi) - np.pi
+    wind_true = np.column_stack([columns["wind_n_mps"], columns["wind_e_mps"]])
+    wind_err = _latest(est["wind_us"], est["wind_ne_mps"], steps) - wind_true
+    chi = np.arctan2(columns["ve_mps"] - wind_true[:, 1], columns["vn_mps"] - wind_true[:, 0])
+    lateral_mps = -wind_err[:, 0] * np.sin(chi) + wind_err[:, 1] * np.cos(chi)
+    beta_err = -(yaw_err + lateral_mps / columns["airspeed_mps"])
+    return {"yaw_deg": _spread(np.degrees(yaw_err)), "wind_lateral_mps": _spread(lateral_mps),
+            "beta_deg": _spread(np.degrees(beta_err))}

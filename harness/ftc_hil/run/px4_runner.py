@@ -354,3 +354,11 @@ def status_from_ulog(result: Px4Flight, n_steps: int, dt_us: int,
     status = dict(empty)
     status.update(px4_ulog.at_steps(samples, steps_us))
     return status, info
+
+
+def estimator_summary(result: Px4Flight, columns: dict[str, np.ndarray], dt_us: int) -> dict[str, Any] | None:
+    """EKF2's yaw and wind against the plant's (px4_ulog.estimator_errors); None without a ULog."""
+    if result.ulog is None:
+        return None
+    steps_us = result.release_time_us + np.arange(columns["time_s"].size, dtype=np.int64) * dt_us
+    return px4_ulog.estimator_errors(px4_ulog.read_estimator(result.ulog), steps_us, columns)

@@ -449,6 +449,7 @@ def _run_px4(scenario: Scenario, options: RunOptions) -> RunResult:
                                  for i in result.injections]
         summary["sensor_noise"] = True
         _reference_summary(scenario, columns, summary)
+        summary["px4_estimator_error"] = px4_run.estimator_summary(result, columns, step_frames.dt_us)
         summary["setup_and_judge_wall_time_s"] = time.perf_counter() - t_start - result.flight.wall_time_s
         options.out_dir.mkdir(parents=True, exist_ok=True)
         shutil.copy(result.px4_log, options.out_dir / "px4.log")
