@@ -79,7 +79,8 @@ def _px4_gyro_counts(sent: float) -> int:
 
 def _inertial_rates(st) -> tuple[float, float, float]:
     e = sensors.earth_rate_body_radps(st.q_body_to_ned, st.lat_deg, sensors.DEFAULT_CONFIG.earth_rate_radps)
-    return tuple(w + x for w, x in zip(st.rates_body_radps, e))
+    w = st.rates_body_radps
+    return (w[0] + e[0], w[1] + e[1], w[2] + e[2])
 
 
 def test_gyro_and_state_quaternion_agree_with_state(manoeuvre: list) -> None:

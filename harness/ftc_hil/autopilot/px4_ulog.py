@@ -108,13 +108,14 @@ def read_estimator(path: Path) -> dict[str, np.ndarray]:
 
 
 def _yaw_rad(qw: np.ndarray, qx: np.ndarray, qy: np.ndarray, qz: np.ndarray) -> np.ndarray:
-    return np.arctan2(2.0 * (qw * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz))
+    yaw: np.ndarray = np.arctan2(2.0 * (qw * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz))
+    return yaw
 
 
 def _latest(t_us: np.ndarray, values: np.ndarray, step_time_us: np.ndarray) -> np.ndarray:
     """values[latest sample at or before each step] (NaN before the first)."""
     idx = np.searchsorted(t_us, step_time_us, side="right") - 1
-    out = np.full((len(idx),) + values.shape[1:], np.nan)
+    out = np.full((len(idx), *values.shape[1:]), np.nan)
     out[idx >= 0] = values[idx[idx >= 0]]
     return out
 
