@@ -53,11 +53,16 @@ def paper(tmp_path_factory: pytest.TempPathFactory) -> tuple[subprocess.Complete
     return p, out
 
 
-OPEN_SIDESLIP = ("open: inside PX4 the module's sideslip reads about 1.1 deg below the plant's (EKF2 yaw and "
-                 "wind estimate against JSBSim's truth), so the +-0.17 deg sideslip bound is left by a factor 7-8")
+OPEN_SIDESLIP = ("open: inside PX4 the module's sideslip reads about 0.75 deg below the plant's: EKF2's yaw and its "
+                 "wind across the track, which straight flight without a sideslip measurement does not observe "
+                 "(px4_module/README.md), so the +-0.17 deg sideslip bound is left by a factor of about 6")
 
 
-@pytest.mark.xfail(reason=OPEN_SIDESLIP, strict=False)
+OPEN_BANK_AT_FAULT = ("and the bank bound at the aileron fault (15.2 s) by a factor 1.2-1.8, the module's bank "
+                      "agreeing with the plant's")
+
+
+@pytest.mark.xfail(reason=f"{OPEN_SIDESLIP}; {OPEN_BANK_AT_FAULT}", strict=False)
 def test_paper_through_px4_holds_every_criterion_of_a_scenario_run(paper: tuple) -> None:
     p, out = paper
     s = json.loads((out / "summary.json").read_text())
@@ -99,10 +104,9 @@ def test_the_modules_sideslip_error_is_ekf2s_yaw_and_wind(paper: tuple) -> None:
 
 @pytest.mark.xfail(reason=OPEN_SIDESLIP, strict=False)
 def test_the_angles_the_module_flies_on_are_the_plants(paper: tuple) -> None:
-    """The estimator's air angles against JSBSim's truth. With PX4's synthetic sideslip fusion on
-    (EKF2_FUSE_BETA, rc.fw_defaults) the module reads beta = 0 whatever the aircraft does, and the
-    plant's sideslip sits at about a degree, which a truthful judge sees as the sideslip bound
-    left by a factor 7."""
+    """The estimator's air angles against JSBSim's truth: bank and alpha agree, the sideslip reads
+    EKF2's yaw and lateral wind errors (see the test above), which a truthful judge sees as the
+    sideslip bound left."""
     _, out = paper
     errors = json.loads((out / "summary.json").read_text())["controller_angle_error_deg"]
     assert abs(errors["beta"]["median"]) < 0.1 and errors["beta"]["p99_abs"] < 0.3, errors
