@@ -152,16 +152,24 @@ format-check: deps
 
 # The shipped campaigns (scenarios/campaigns/): long, so not part of `make test`. --resume: a
 # rerun flies only what the store lacks (a new build or changed campaign flies again).
+# CAMPAIGN_BUILD: the ftppc_sitl build they fly (another build dir keeps a store's runs valid
+# while the checkout's own build changes).
 CAMPAIGN_OUT := $(OUT)/campaigns
+CAMPAIGN_BUILD ?= $(CPPDIR)
 envelope: cpp
-	$(VENV)/bin/ftc-hil campaign scenarios/campaigns/envelope_paper.toml --out $(CAMPAIGN_OUT)/envelope_paper --resume
+	$(VENV)/bin/ftc-hil campaign scenarios/campaigns/envelope_paper.toml --out $(CAMPAIGN_OUT)/envelope_paper --resume \
+	  --build $(CAMPAIGN_BUILD)
 	mkdir -p docs/campaigns
 	cp $(CAMPAIGN_OUT)/envelope_paper/envelope.png docs/campaigns/envelope_paper.png
 	cp $(CAMPAIGN_OUT)/envelope_paper/envelope.md docs/campaigns/envelope_paper.md
 	$(PY) -m ftc_hil.campaign.readme envelope docs/campaigns/envelope_paper.md
 
 campaigns: envelope
-	$(VENV)/bin/ftc-hil campaign scenarios/campaigns/monte_carlo_paper.toml --out $(CAMPAIGN_OUT)/monte_carlo_paper --resume
+	$(VENV)/bin/ftc-hil campaign scenarios/campaigns/monte_carlo_paper.toml --out $(CAMPAIGN_OUT)/monte_carlo_paper \
+	  --resume --build $(CAMPAIGN_BUILD)
+	cp $(CAMPAIGN_OUT)/monte_carlo_paper/spread.png docs/campaigns/monte_carlo_paper_spread.png
+	cp $(CAMPAIGN_OUT)/monte_carlo_paper/verdicts.md docs/campaigns/monte_carlo_paper_verdicts.md
+	$(PY) -m ftc_hil.campaign.readme monte_carlo docs/campaigns/monte_carlo_paper_verdicts.md
 
 clean:
 	rm -rf $(BUILD) $(OUT)

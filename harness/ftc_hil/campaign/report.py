@@ -1,4 +1,5 @@
-"""report.html: one static, self-contained page a person reads, plus envelope.png and envelope.md.
+"""report.html: one static, self-contained page a person reads, plus envelope.png and envelope.md,
+verdicts.md and spread.png.
 
 Every figure is embedded (a PNG data URI), so the page needs nothing beside it to show; its
 links go to files in the campaign folder (the worst runs' figures and summaries, the tables).
@@ -30,6 +31,7 @@ REPORT_NAME = "report.html"
 ENVELOPE_FIGURE = "envelope.png"
 ENVELOPE_TABLE = "envelope.md"
 VERDICT_TABLE = "verdicts.md"
+SPREAD_FIGURE = "spread.png"
 WORST_FIGURES = ("angles.png", "errors.png", "deflections.png")
 VERDICTS = ("passed", "bounds lost", "aircraft lost", "not carried out")
 VERDICT_COLOUR = {"passed": "tab:green", "bounds lost": "tab:orange", "aircraft lost": "tab:red",
@@ -328,7 +330,8 @@ img{max-width:100%}.figs img{width:32%;margin-right:1%}h3{margin-bottom:.2em}"""
 
 
 def write(data: ReportInput) -> Path:
-    """report.html (and envelope.png, envelope.md when the campaign has envelopes); its path."""
+    """report.html, verdicts.md (and envelope.png, envelope.md when the campaign has envelopes, spread.png
+    when it varies a number); its path."""
     c = data.campaign
     counts = _counts(data.rows, c.controllers)
     total = len(data.rows)
@@ -366,7 +369,11 @@ def write(data: ReportInput) -> Path:
         body.append("<p>This campaign has no envelope search.</p>")
     body.append('<h2 id="spread">Spread over the campaign\'s values</h2>')
     spread = spread_figure(data.rows, c.controllers)
-    body.append(_img(spread, "worst bound ratio per value") if spread else "<p>No numeric value was varied.</p>")
+    if spread is not None:
+        (data.out_dir / SPREAD_FIGURE).write_bytes(spread)
+        body.append(f'<p><a href="{SPREAD_FIGURE}">{_img(spread, "worst bound ratio per value")}</a></p>')
+    else:
+        body.append("<p>No numeric value was varied.</p>")
     body += ['<h2 id="worst">Worst runs</h2>', _worst_section(data),
              '<h2 id="not-run">Not carried out</h2>', _not_run_section(data.rows)]
     (data.out_dir / VERDICT_TABLE).write_text(_markdown(VERDICT_HEADER, _verdict_rows(data.rows, counts)))
