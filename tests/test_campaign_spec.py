@@ -156,12 +156,16 @@ def test_bisection_finds_both_boundaries_of_a_known_region() -> None:
 
 
 
-def test_readme_envelope_table_is_the_one_make_envelope_made() -> None:
+@pytest.mark.parametrize(("block", "table", "figure"), [
+    ("envelope", "envelope_paper.md", "envelope_paper.png"),
+    ("monte_carlo", "monte_carlo_paper_verdicts.md", "monte_carlo_paper_spread.png"),
+])
+def test_readme_campaign_tables_are_the_ones_make_campaigns_made(block: str, table: str, figure: str) -> None:
     from ftc_hil.campaign import readme
 
-    made = paths.REPO_ROOT / "docs" / "campaigns" / "envelope_paper.md"
-    assert (paths.REPO_ROOT / "docs" / "campaigns" / "envelope_paper.png").is_file()
-    assert readme.block((paths.REPO_ROOT / "README.md").read_text(), "envelope") == made.read_text()
+    made = paths.REPO_ROOT / "docs" / "campaigns" / table
+    assert (paths.REPO_ROOT / "docs" / "campaigns" / figure).is_file()
+    assert readme.block((paths.REPO_ROOT / "README.md").read_text(), block) == made.read_text()
 
 
 @pytest.mark.parametrize("name", ["envelope_paper", "monte_carlo_paper"])
