@@ -15,7 +15,8 @@ import pytest
 from test_sitl_support import sitl_binary
 
 from ftc_hil.plant.airframe import AEROSONDE
-from ftc_hil.plant.jsbsim_plant import JsbsimPlant, PlantConfig, PlantError
+from ftc_hil.plant.jsbsim_plant import JsbsimPlant, PlantConfig
+from ftc_hil.plant.state import PlantError
 from ftc_hil.plant.units import FT_M, SLUG_KG
 
 # printed in docs/airframe.md (6 decimals)

@@ -179,11 +179,27 @@ def test_serial_transport_over_a_pty(dialect) -> None:
         SerialTransport("/dev/does-not-exist", 921600)
 
 
+class _NoGroundStation:
+    """The autopilot side of a flight with no fault and no ground station (lockstep.Autopilot)."""
+
+    def inject(self, fault, state, command) -> None:
+        raise AssertionError(f"the flight has no fault, yet {fault} was injected")
+
+    def lost_reason(self) -> str:
+        return ""
+
+    def on_window(self, us_per_step: float) -> None:
+        pass
+
+    def on_step(self, k: int, state) -> None:
+        pass
+
+
 def test_plant_gone_non_finite_ends_the_flight_as_diverged(dialect) -> None:
     """An autopilot that sends NaN: JSBSim goes non-finite, and the flight ends judged as
     diverged (not with an exception out of the loop)."""
     from ftc_hil import paths
-    from ftc_hil.run.lockstep import Silence, StepFrames, fly
+    from ftc_hil.run.lockstep import FlightPlan, Silence, StepFrames, fly
     from ftc_hil.run.runner import _start_plant
     from ftc_hil.scenario.spec import load, reference_commands
 
@@ -196,8 +212,9 @@ def test_plant_gone_non_finite_ends_the_flight_as_diverged(dialect) -> None:
     transport.accept(5.0)
     link = SimLink(transport, step_frames.specs, step_timeout_s=2.0)
     try:
-        flight = fly(scenario, plant, link, lambda *_: None, step_frames, reference_commands(scenario, trim.alpha_rad),
-                     lambda: "", progress=False, strict=True, silence=Silence(2.0))
+        plan = FlightPlan(scenario, reference_commands(scenario, trim.alpha_rad), step_frames, strict=True,
+                          silence=Silence(2.0))
+        flight = fly(plan, plant, link, _NoGroundStation())
     finally:
         link.close()
     assert flight.end_reason.startswith("diverged: ") and "not finite" in flight.end_reason

@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from ftc_hil.plant.airframe import AEROSONDE
-from ftc_hil.plant.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig, PlantError
+from ftc_hil.plant.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig
+from ftc_hil.plant.state import PlantError
 from ftc_hil.plant.wind_axes import quat_to_dcm_nb, wind_axes_angles
 
 

@@ -21,9 +21,13 @@ from ftc_hil import cli_checks, paths
 from ftc_hil.cli_checks import OptionError, controller_names
 from ftc_hil.exit_status import EXIT_BAD_INPUT, EXIT_FAILED, EXIT_NOT_RUN, EXIT_PASSED  # noqa: F401
 from ftc_hil.link.sim_link import BAUD_RATES
+from ftc_hil.run.lockstep import RunNotPossible
 from ftc_hil.run.out_dir import OutDirError, StagedOutDir
 from ftc_hil.run.out_dir import check as check_out_dir
 from ftc_hil.scenario.spec import AXES, CONTROLLERS, Scenario, ScenarioError, clip, load
+
+# Each command loads its own machinery inside it (the runner with JSBSim and MAVSDK, the reports
+# with matplotlib, the campaign): `--help` and bad options answer without loading them.
 
 AUTOPILOTS = ("ftppc_sitl", "px4")
 
@@ -236,7 +240,6 @@ def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     signal.signal(signal.SIGTERM, _terminate)
     try:
-        from ftc_hil.run.runner import RunNotPossible
         try:
             if args.command != "campaign":      # the run options; a campaign has its own (driver)
                 cli_checks.check_options(args)

@@ -15,6 +15,8 @@ import stat
 from collections.abc import Iterable
 from pathlib import Path
 
+from ftc_hil.autopilot.process import AutopilotError, find_binary, parameter_ranges
+from ftc_hil.autopilot.px4 import BUILD_ENV, Px4Error, px4_binary
 from ftc_hil.scenario.spec import CONTROLLERS, Scenario, ScenarioError, clip
 
 PORT_RANGE = (0, 65535)         # 0: a free port
@@ -99,8 +101,6 @@ def check_options(args: argparse.Namespace) -> None:
 
 
 def _px4_build(build: Path | None) -> None:
-    from ftc_hil.autopilot.px4 import BUILD_ENV, Px4Error, px4_binary
-
     if build is None:
         raise OptionError("--px4-build", "(missing)", f"--autopilot px4 needs a PX4 SITL build dir "
                                                       f"(--px4-build DIR or {BUILD_ENV})")
@@ -135,7 +135,7 @@ def distinct_names(scenarios: Iterable[Scenario]) -> None:
 
 def check_parameter_ranges(scenarios: Iterable[Scenario], build: Path) -> None:
     """Every setting against the spawned ftppc_sitl's own table, before any run starts."""
-    from ftc_hil.autopilot.process import AutopilotError, find_binary, parameter_ranges
+    # the runner loads JSBSim and MAVSDK: bad options are refused before it is loaded
     from ftc_hil.run.runner import check_ranges
 
     try:

@@ -16,7 +16,7 @@ import numpy as np
 
 from ftc_hil.plant import plant_model
 from ftc_hil.plant.airframe import AEROSONDE
-from ftc_hil.plant.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig
+from ftc_hil.plant.jsbsim_plant import _STATE_PROPS, InitialCondition, JsbsimPlant, PlantConfig
 from ftc_hil.plant.units import FT_M, LBS_N, SLUGFT3_KGPM3
 from ftc_hil.plant.wind_axes import rot_y, rot_z
 
@@ -147,7 +147,6 @@ def _trim_ms() -> float:
 
 def run(build_dir: Path) -> list[tuple[str, float, str]]:
     del build_dir  # the plant is pure Python + JSBSim: nothing from the C++ build
-    from ftc_hil.plant.jsbsim_plant import _STATE_PROPS  # the properties one state() reads
 
     # medians of REPEATS runs; CPU time is reported too because the machine is shared (wall
     # time grows with other jobs' load, process CPU time much less)

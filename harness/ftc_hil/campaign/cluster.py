@@ -36,7 +36,7 @@ def _stop(procs: list[subprocess.Popen[bytes]]) -> None:
 @contextlib.contextmanager
 def dask_processes(workers: int, log: IO[bytes] | int = subprocess.DEVNULL) -> Iterator[str]:
     """A scheduler and `workers` single-thread workers; yields the scheduler's address."""
-    import distributed
+    import distributed  # Dask loads only for a Dask campaign (about a second)
 
     dist: Any = distributed
 

@@ -7,6 +7,7 @@ keeps every finished run in all cases, and `--resume` continues from it.
 """
 from __future__ import annotations
 
+import json
 import math
 import os
 import shutil
@@ -14,17 +15,22 @@ import subprocess
 import sys
 import tempfile
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
+from importlib.metadata import version
 from pathlib import Path
 from typing import Any
 
 from ftc_hil import paths
+from ftc_hil.autopilot.process import AutopilotError, find_binary
 from ftc_hil.campaign import envelope as env
 from ftc_hil.campaign import spec
 from ftc_hil.campaign.engine import DaskEngine, Engine, EngineError, LocalEngine, default_workers
 from ftc_hil.campaign.plan import ParamTable, PlannedRun, Planner
 from ftc_hil.campaign.store import Store, make_row
 from ftc_hil.campaign.task import RunOutcome
+from ftc_hil.cli_checks import OptionError
+from ftc_hil.run.out_dir import OutDirError
+from ftc_hil.run.out_dir import check as check_out_dir
 
 EXIT_DONE, EXIT_BAD_INPUT, EXIT_NOT_RUN = 0, 2, 3
 MAX_ATTEMPTS = 2                     # a run whose worker died, or whose autopilot did not answer, is tried once more
@@ -61,16 +67,11 @@ def code_version() -> str:
                               capture_output=True, text=True, timeout=10, check=True)
         return done.stdout.strip()
     except (OSError, subprocess.SubprocessError):
-        from importlib.metadata import version
         return f"ftc-hil {version('ftc-hil')}"
 
 
 def _param_table(build_dir: Path | None) -> ParamTable | None:
     """The local autopilot's parameter table, or None when there is no local build (Dask)."""
-    import json
-
-    from ftc_hil.autopilot.process import AutopilotError, find_binary
-
     try:
         binary = find_binary(build_dir or paths.CPP_BUILD_DIR)
         done = subprocess.run([str(binary), "--list-params=json"], capture_output=True, text=True, timeout=30,
@@ -88,9 +89,6 @@ def _engine(options: CampaignOptions) -> Engine:
 
 def _check_out_dir(out_dir: Path, resume: bool) -> Path:
     """A new, empty or ftc-hil output directory (run.out_dir's rules), or with --resume a store."""
-    from ftc_hil.run.out_dir import OutDirError
-    from ftc_hil.run.out_dir import check as check_out_dir
-
     try:
         is_store = Store(out_dir).exists()
     except OSError:                  # a name the file system refuses: check() says why
@@ -103,9 +101,6 @@ def _check_out_dir(out_dir: Path, resume: bool) -> Path:
 
 
 def _check_build(build_dir: Path | None) -> None:
-    from ftc_hil.autopilot.process import AutopilotError, find_binary
-    from ftc_hil.cli_checks import OptionError
-
     try:
         find_binary(build_dir or paths.CPP_BUILD_DIR)
     except AutopilotError as err:
@@ -174,7 +169,6 @@ class _Flight:
 
 
 def _retry(task: Any) -> Any:
-    from dataclasses import replace
     return replace(task, attempt=task.attempt + 1)
 
 
@@ -220,6 +214,7 @@ class _Searches:
 
 
 def _progress(enabled: bool, name: str, initial: int, total: int) -> Any:
+    # tqdm loads only here: it imports logging, whose at-fork hooks run in every later fork (see cli._terminate)
     from tqdm import tqdm
 
     return tqdm(total=total, initial=initial, desc=name, unit="run", disable=not enabled, file=sys.stderr,
@@ -262,8 +257,6 @@ def _finite(x: float | None) -> float:
 
 def _fly_worst(flight: _Flight, runs: dict[str, PlannedRun], worst: list[dict[str, Any]]) -> None:
     """Re-fly the worst runs with figures (the same run, so the same result) into worst/<key>/."""
-    from dataclasses import replace
-
     todo = {}
     for row in worst:
         target = flight.out_dir / WORST_DIR / row["key"]
@@ -282,6 +275,7 @@ def _fly_worst(flight: _Flight, runs: dict[str, PlannedRun], worst: list[dict[st
 
 
 def run_campaign(options: CampaignOptions) -> int:
+    # the report draws with matplotlib (about a second to load): only a campaign that runs loads it
     from ftc_hil.campaign import report
 
     campaign = spec.load(options.campaign)

@@ -198,7 +198,7 @@ class DaskEngine:
     """Runs on a Dask cluster (`dask scheduler` plus `dask worker` on each machine)."""
 
     def __init__(self, address: str) -> None:
-        import distributed
+        import distributed  # Dask loads only for a Dask campaign (about a second)
 
         dist: Any = distributed          # untyped: every call goes through Any
         try:

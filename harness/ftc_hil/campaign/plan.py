@@ -85,6 +85,7 @@ class Planner:
     def _check_autopilot(self, scenario: Scenario, where: str) -> None:
         if self.params is None:
             return      # no local build (Dask): the workers' autopilots check their own tables
+        # the runner loads JSBSim and MAVSDK: the planner needs it only with a local build
         from ftc_hil.run.runner import _autopilot_settings
 
         for name, value, key in _autopilot_settings(scenario):

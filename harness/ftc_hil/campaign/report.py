@@ -22,6 +22,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
+from matplotlib.lines import Line2D
+from matplotlib.patches import Patch
 
 from ftc_hil.campaign import envelope as env
 from ftc_hil.campaign.plan import Planner, reproduce_command
@@ -185,8 +187,6 @@ def envelope_figure(searches: list[env.RaySearch], index: int) -> bytes | None:
             if i == len(surfaces) - 1:
                 ax.set_xlabel("loss of effectiveness", fontsize=8)
             ax.tick_params(labelsize=7)
-    from matplotlib.lines import Line2D
-    from matplotlib.patches import Patch
 
     handles = [Patch(color="tab:green", alpha=0.6, label="bounds hold"),
                Patch(color="tab:orange", alpha=0.35, label="survives"),

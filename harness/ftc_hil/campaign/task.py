@@ -19,7 +19,8 @@ from pathlib import Path
 from typing import Any
 
 from ftc_hil import paths
-from ftc_hil.scenario.spec import Scenario
+from ftc_hil.autopilot.process import AutopilotError, find_binary
+from ftc_hil.scenario.spec import Scenario, ScenarioError, load
 
 LOG_FILE = "log.csv"
 
@@ -77,8 +78,6 @@ def _cached_hash(path: str, mtime_ns: int, size: int) -> str:
 
 def build_hash(build_dir: Path | None) -> str:
     """sha256 of the ftppc_sitl a run uses (the 'build' of the resume key)."""
-    from ftc_hil.autopilot.process import find_binary
-
     binary = find_binary(build_dir or paths.CPP_BUILD_DIR)
     st = binary.stat()
     return _cached_hash(str(binary), st.st_mtime_ns, st.st_size)
@@ -101,9 +100,8 @@ def execute(task: RunTask, cpu: int | None = None) -> RunOutcome:
 
     cpu: the CPU the run's lockstep pair starts on (a local worker's own), None for the idlest.
     log.csv and junit.xml are written only when the task sends log.csv back."""
-    from ftc_hil.autopilot.process import AutopilotError
+    # the runner (JSBSim, MAVSDK) loads in the worker that flies the run, not in the campaign's driver
     from ftc_hil.run import runner
-    from ftc_hil.scenario.spec import ScenarioError, load
 
     t0 = time.perf_counter()
     base: dict[str, Any] = {"key": task.key, "worker": worker_name(), "attempt": task.attempt}

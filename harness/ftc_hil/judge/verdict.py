@@ -13,6 +13,7 @@ from typing import Any
 
 import numpy as np
 
+from ftc_hil.plant.wind_axes import wind_axes_angles
 from ftc_hil.scenario.spec import AXES, PerformanceSection, Scenario
 
 
@@ -76,7 +77,6 @@ def _axis_metrics(time_s: np.ndarray, dt_s: float, err: np.ndarray, ratio: np.nd
 
 def evaluate(scenario: Scenario, log: dict[str, np.ndarray], completed_s: float) -> Judgement:
     """log: the runner's columns (SI). completed_s: simulated time actually flown."""
-    from ftc_hil.plant.wind_axes import wind_axes_angles
 
     time_s = log["time_s"]
     dt_s = 1.0 / scenario.run.controller_rate_hz

@@ -367,6 +367,16 @@ class Specs:
             "FTPPC_STATUS", "HIL_ACTUATOR_CONTROLS", "HEARTBEAT")))
 
 
+class Link(Protocol):
+    """The simulator link as the lockstep loop uses it (SimLink is the harness's)."""
+
+    def exchange(self, outgoing: bytes) -> tuple[bytes | None, bytes]:
+        """Send, then wait for this step's answer: (FTPPC_STATUS payload or None, HIL_ACTUATOR_CONTROLS payload)."""
+
+    def offer(self, outgoing: bytes, time_usec: int, wait_s: float) -> tuple[bytes | None, bytes | None]:
+        """Send, then wait at most wait_s for an answer stamped time_usec or later (None if none came)."""
+
+
 class SimLink:
     """One lockstep exchange per controller step: send the step's messages, wait for the answer."""
 

@@ -18,7 +18,8 @@ from pathlib import Path
 import numpy as np
 
 from ftc_hil.plant.airframe import AEROSONDE
-from ftc_hil.plant.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig, PlantError, PlantState
+from ftc_hil.plant.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig
+from ftc_hil.plant.state import PlantError, PlantState
 from ftc_hil.plant.trim import TrimError, TrimResult
 from ftc_hil.plant.wind_axes import wind_axes_angles
 from ftc_hil.run import log_csv
@@ -82,6 +83,7 @@ def _columns(states: list[PlantState], cmd_rad: tuple[float, float, float]) -> d
 
 
 def _plot(path: Path, col: dict[str, np.ndarray], trim: TrimResult) -> None:
+    # matplotlib loads only when the figure is drawn (about a second of CPU)
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

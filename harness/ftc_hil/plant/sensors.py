@@ -1,4 +1,4 @@
-"""What PX4 needs from a simulator, computed from one plant state (ftc_hil.plant.jsbsim_plant.PlantState).
+"""What PX4 needs from a simulator, computed from one plant state (ftc_hil.plant.state.PlantState).
 
 Each *_fields function returns the values of one MAVLink message after time_usec, in the
 order of the message's wire layout (pymavlink's ordered_fieldnames, the order of
@@ -29,12 +29,9 @@ from __future__ import annotations
 import math
 import random
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 from ftc_hil.plant.airframe import STANDARD_GRAVITY_MPS2 as G0_MPS2
-
-if TYPE_CHECKING:
-    from ftc_hil.plant.jsbsim_plant import PlantState
+from ftc_hil.plant.state import PlantState
 
 # ISA (ICAO Doc 7488) troposphere, the model PX4's baro altitude uses.
 ISA_P0_PA = 101325.0

@@ -59,6 +59,7 @@ def markdown_table(scenario: Scenario, rows: list[dict[str, Any]]) -> str:
 
 def write(out_dir: Path, scenario: Scenario, summaries: list[dict[str, Any]],
           runs: list[tuple[str, dict[str, np.ndarray]]], figures: bool) -> None:
+    # matplotlib loads only when figures are drawn (about a second of CPU)
     from ftc_hil.report import figures as fig
 
     rows = metrics_rows(summaries)

@@ -12,12 +12,16 @@ import struct
 import sys
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any
+from types import ModuleType
+from typing import Protocol
 
+from ftc_hil.link.sim_link import Encoder, Link, LinkError, Specs
+from ftc_hil.plant import sensors
+from ftc_hil.plant.state import Plant, PlantError, PlantState
 from ftc_hil.run.run_log import plant_row
-from ftc_hil.scenario.spec import Scenario, step_at
+from ftc_hil.scenario.spec import Command, Fault, Scenario, step_at
 
 MAV_SYS_ID, MAV_COMP_ID = 1, 51           # the simulator's own ids on the sim link (not the autopilot's)
 WINDOW_STEPS = 512                        # steps per speed check (2 s simulated at 250 Hz)
@@ -31,10 +35,7 @@ class RunNotPossible(Exception):
 class StepFrames:
     """Packs one step's frames from a plant state, pre-resolved (no per-step lookups or numpy)."""
 
-    def __init__(self, dialect: Any, scenario: Scenario) -> None:
-        from ftc_hil.link.sim_link import Encoder, Specs
-        from ftc_hil.plant import sensors
-
+    def __init__(self, dialect: ModuleType, scenario: Scenario) -> None:
         self.specs = Specs.from_dialect(dialect)
         self.enc = Encoder(MAV_SYS_ID, MAV_COMP_ID)
         self.sensors = sensors
@@ -55,7 +56,7 @@ class StepFrames:
         timestamp as "no data"."""
         return self.sent_steps * self.dt_us
 
-    def frames(self, k: int, st: Any, cmd: tuple[float, float, float, float]) -> bytes:
+    def frames(self, k: int, st: PlantState, cmd: Command) -> bytes:
         """Step k's frames; time_usec counts every step sent (held steps included, see HoldFeeder)."""
         sp, frame, sensors = self.specs, self.enc.frame, self.sensors
         self.sent_steps += 1
@@ -75,7 +76,7 @@ class StepFrames:
         return out + frame(sp.hil_sensor, t_us, *sensors.hil_sensor_fields(st, sensors.DEFAULT_CONFIG, self.rng))
 
 
-def diverged(st: Any) -> str | None:
+def diverged(st: PlantState) -> str | None:
     """Why the run must stop here (crash or divergence), or None."""
     w = st.rates_body_radps
     # One isfinite on a sum: a NaN or infinity anywhere makes the sum non-finite.
@@ -108,11 +109,9 @@ class Silence:
         self.unanswered = 0
 
 
-def lenient_exchange(link: Any, outgoing: bytes, time_usec: int,
+def lenient_exchange(link: Link, outgoing: bytes, time_usec: int,
                       silence: Silence) -> tuple[bytes | None, bytes | None]:
     """External autopilots (PX4) may skip an answer: the previous controls stay, the plant goes on."""
-    from ftc_hil.link.sim_link import LinkError
-
     status, actuators = link.offer(outgoing, time_usec, silence.ANSWER_WAIT_S)
     if actuators is not None:
         silence.since = None
@@ -125,32 +124,56 @@ def lenient_exchange(link: Any, outgoing: bytes, time_usec: int,
     return status, None
 
 
-def fly(scenario: Scenario, plant: Any, link: Any, inject: Callable[[Any, Any, Any], None],
-        step_frames: StepFrames, commands: list[tuple[float, float, float, float]],
-        lost_reason: Callable[[], str], progress: bool, strict: bool, silence: Silence,
-        on_window: Callable[[float], None] = lambda us_per_step: None,
-        on_step: Callable[[int, Any], None] | None = None) -> Flight:
-    """Fly every step; inject faults at their step; stop early if the plant crashed or diverged.
+class Autopilot(Protocol):
+    """The autopilot's side of a flight between exchanges (the runners' sessions implement it)."""
 
-    on_window(us_per_step) is called after every WINDOW_STEPS steps (wall time per step);
-    on_step(k, state), if given, after each step's exchange (a ground station on simulated time).
-    """
-    from ftc_hil.link.gcs import GcsError
-    from ftc_hil.link.sim_link import LinkError
-    from ftc_hil.plant.jsbsim_plant import PlantError
+    def inject(self, fault: Fault, state: PlantState, command: Command) -> None:
+        """Inject the fault before this step; raises RunNotPossible if the autopilot cannot be told."""
 
+    def lost_reason(self) -> str:
+        """Why the link went down, appended to the error ("" if nothing is known)."""
+
+    def on_window(self, us_per_step: float) -> None:
+        """Called after every WINDOW_STEPS steps with the wall time per step."""
+
+    def on_step(self, k: int, state: PlantState) -> None:
+        """Called after each step's exchange (a ground station on simulated time); raises
+        RunNotPossible if the autopilot cannot be reached."""
+
+
+@dataclass(frozen=True)
+class FlightPlan:
+    """What one flight flies: the scenario, its command per step, how strictly the link answers."""
+
+    scenario: Scenario
+    commands: Sequence[Command]
+    step_frames: StepFrames
+    strict: bool        # one answer per step, else the link is lost (spawned ftppc_sitl); else lenient_exchange
+    silence: Silence
+    progress: bool = False
+
+
+def fly(plan: FlightPlan, plant: Plant, link: Link, autopilot: Autopilot) -> Flight:
+    """Fly every step; inject faults at their step; stop early if the plant crashed or diverged."""
+    scenario, commands, step_frames = plan.scenario, plan.commands, plan.step_frames
+    strict, silence = plan.strict, plan.silence
+    inject, on_step = autopilot.inject, autopilot.on_step
     n = scenario.n_steps
     sub = scenario.plant_steps_per_control
     dt_s = 1.0 / scenario.run.controller_rate_hz
-    fault_steps: dict[int, list[Any]] = {}
+    fault_steps: dict[int, list[Fault]] = {}
     for f in scenario.faults:
         fault_steps.setdefault(step_at(f.time_s, scenario.run.controller_rate_hz), []).append(f)
     act = struct.Struct(step_frames.specs.actuator_controls.payload.format).unpack_from
     raw_plant: list[tuple[float, ...]] = []
     status: list[bytes | None] = []
     bar = None
-    if progress and scenario.run.duration_s > 5.0:
+    if plan.progress and scenario.run.duration_s > 5.0:
+        # tqdm loads only for a bar: it imports logging, whose at-fork hooks run Python code in
+        # every later fork (the autopilot, MAVSDK's server), where a SIGTERM handled inside one
+        # loses its KeyboardInterrupt (see cli._terminate)
         from tqdm import tqdm
+
         bar = tqdm(total=n, unit="step", file=sys.stderr, leave=False, mininterval=0.5,
                    desc=f"{scenario.run.name}/{scenario.run.controller}")
     end_reason = "completed"
@@ -158,6 +181,7 @@ def fly(scenario: Scenario, plant: Any, link: Any, inject: Callable[[Any, Any, A
     # cyclic collector every few steps, each pass walking the growing log: collected after the loop.
     gc_was_enabled = gc.isenabled()
     gc.disable()
+    actuators: bytes | None
     t0 = t_window = time.perf_counter()
     cpu0_s = time.process_time()
     k = 0
@@ -180,8 +204,7 @@ def fly(scenario: Scenario, plant: Any, link: Any, inject: Callable[[Any, Any, A
                 status_payload, actuators = lenient_exchange(link, frames, step_frames.time_usec, silence)
             raw_plant.append(plant_row(st))
             status.append(status_payload)
-            if on_step is not None:
-                on_step(k, st)
+            on_step(k, st)
             if actuators is not None:
                 c = act(actuators)  # time_usec, flags, controls[16], mode
                 plant.set_controls(c[2], c[3], c[4], c[5])
@@ -192,16 +215,14 @@ def fly(scenario: Scenario, plant: Any, link: Any, inject: Callable[[Any, Any, A
                 break
             if (k & WINDOW_MASK) == WINDOW_MASK:
                 now = time.perf_counter()
-                on_window((now - t_window) / WINDOW_STEPS * 1e6)
+                autopilot.on_window((now - t_window) / WINDOW_STEPS * 1e6)
                 t_window = now
                 if bar is not None:
                     bar.update(k + 1 - bar.n)
         else:
             k = n
     except LinkError as err:
-        raise RunNotPossible(f"{err} at t = {k * dt_s:.3f} s{lost_reason()}") from None
-    except GcsError as err:
-        raise RunNotPossible(f"{err}{lost_reason()}") from None
+        raise RunNotPossible(f"{err} at t = {k * dt_s:.3f} s{autopilot.lost_reason()}") from None
     finally:
         if gc_was_enabled:
             gc.enable()
@@ -212,7 +233,7 @@ def fly(scenario: Scenario, plant: Any, link: Any, inject: Callable[[Any, Any, A
     # The surfaces a state shows were applied during the step before it: the state after the last
     # logged step closes the series (see run_log.assemble).
     final = plant.state() if end_reason == "completed" else st
-    return Flight(raw_plant, status, len(raw_plant) * dt_s, wall, end_reason, tuple(final.surfaces_rad), cpu_s)
+    return Flight(raw_plant, status, len(raw_plant) * dt_s, wall, end_reason, final.surfaces_rad, cpu_s)
 
 
 class HoldFeeder:
@@ -227,8 +248,7 @@ class HoldFeeder:
 
     HOLD_RATE_FACTOR = 10.0
 
-    def __init__(self, link: Any, step_frames: StepFrames, state: Any,
-                 command: tuple[float, float, float, float]) -> None:
+    def __init__(self, link: Link, step_frames: StepFrames, state: PlantState, command: Command) -> None:
         self._link, self._step_frames, self._state, self._command = link, step_frames, state, command
         self._stop = threading.Event()
         self._error: BaseException | None = None

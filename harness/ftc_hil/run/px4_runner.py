@@ -20,18 +20,26 @@ import tempfile
 import time
 from dataclasses import dataclass, field, replace
 from pathlib import Path
+from types import ModuleType
 from typing import Any
 
 import numpy as np
+import yaml
 
 from ftc_hil.autopilot import px4, px4_ulog
+from ftc_hil.link.gcs import GcsError
+from ftc_hil.link.sim_link import LinkError, SimLink, TcpServerTransport
 from ftc_hil.plant.airframe import STANDARD_GRAVITY_MPS2
+from ftc_hil.plant.jsbsim_plant import JsbsimPlant
 from ftc_hil.plant.sensors import ned_to_body
-from ftc_hil.run.lockstep import Flight, RunNotPossible, Silence, StepFrames, fly, lenient_exchange
+from ftc_hil.plant.state import PlantState
+from ftc_hil.plant.wind_axes import body_euler_from_wind_axes
+from ftc_hil.run.lockstep import Flight, FlightPlan, RunNotPossible, Silence, StepFrames, fly, lenient_exchange
 from ftc_hil.scenario import reference
 from ftc_hil.scenario.spec import (
     FAULT_PARAM_PREFIX,
     SURFACES,
+    Command,
     Fault,
     Scenario,
     ScenarioError,
@@ -54,10 +62,10 @@ FAILURE_UNIT_SYSTEM_SERVO = 102
 @dataclass(frozen=True)
 class HeldPlant:
     """The start state moving on at its velocity: what PX4 sees until the release."""
-    start: Any
+    start: PlantState
     dt_s: float
 
-    def state(self, k: int) -> Any:
+    def state(self, k: int) -> PlantState:
         st, t = self.start, k * self.dt_s
         vn, ve, vd = st.vel_ned_mps
         lat = st.lat_deg + math.degrees(vn * t / EARTH_RADIUS_M)
@@ -78,10 +86,8 @@ def _quat_from_euler(phi: float, theta: float, psi: float) -> tuple[float, float
             cp * st * cs + sp * ct * ss, cp * ct * ss - sp * st * cs)
 
 
-def attitude_setpoint(command: tuple[float, float, float, float], st: Any) -> tuple[float, float, float, float]:
+def attitude_setpoint(command: Command, st: PlantState) -> tuple[float, float, float, float]:
     """The body attitude that has the commanded (mu, alpha, beta) about the present air velocity."""
-    from ftc_hil.plant.wind_axes import body_euler_from_wind_axes
-
     vn, ve, vd = (v - w for v, w in zip(st.vel_ned_mps, st.wind_ned_mps, strict=True))
     chi, gamma = math.atan2(ve, vn), math.atan2(-vd, math.hypot(vn, ve))
     phi, theta, psi = body_euler_from_wind_axes(command[0], command[1], command[2], chi, gamma)
@@ -102,7 +108,7 @@ class Pilot:
     """The ground station during the flight, one call per step on simulated time."""
     gcs: px4.Px4Gcs
     scenario: Scenario
-    commands: list[tuple[float, float, float, float]]
+    commands: list[Command]
     throttle: float
     t0_us: int                                  # time_usec of the release step
     dt_us: int
@@ -120,7 +126,7 @@ class Pilot:
     def time_boot_ms(self, k: int) -> int:
         return (self.t0_us + k * self.dt_us) // 1000
 
-    def setpoints(self, t_s: float, k: int, st: Any, command: tuple[float, float, float, float]) -> None:
+    def setpoints(self, t_s: float, k: int, st: PlantState, command: Command) -> None:
         if t_s + 1e-9 >= self._next_heartbeat_s:
             self.gcs.heartbeat()
             self._next_heartbeat_s += HEARTBEAT_PERIOD_S
@@ -128,7 +134,7 @@ class Pilot:
             self.gcs.attitude_target(self.time_boot_ms(k), attitude_setpoint(command, st), self.throttle)
             self._next_setpoint_s += SETPOINT_PERIOD_S
 
-    def step(self, k: int, st: Any) -> None:
+    def step(self, k: int, st: PlantState) -> None:
         t_s = k * self.dt_us * 1e-6
         self.gcs.poll()
         self.setpoints(t_s, k, st, self.commands[min(k, len(self.commands) - 1)])
@@ -140,8 +146,6 @@ class Pilot:
         self._collect_acks(t_s)
 
     def _collect_acks(self, t_s: float) -> None:
-        from ftc_hil.link.gcs import GcsError
-
         acks = self.gcs.view.acks.get(px4.MAV_CMD_INJECT_FAILURE, [])
         for result in acks[self._acks_seen:]:
             if self.injections:
@@ -155,9 +159,7 @@ class Pilot:
                 raise GcsError(f"PX4 refused {inj.fault.type} on the {inj.fault.surface} at {inj.sent_s:.2f} s: "
                                f"{px4.MAV_RESULT_NAMES.get(inj.results[0], inj.results[0])}")
 
-    def inject(self, fault: Fault, st: Any, command: tuple[float, float, float, float]) -> None:
-        from ftc_hil.link.gcs import GcsError
-
+    def inject(self, fault: Fault, st: PlantState, command: Command) -> None:
         if fault.type == "wrong":
             prefix = FAULT_PARAM_PREFIX[fault.surface]
             for name, value in ((f"{prefix}_EFF", fault.effectiveness), (f"{prefix}_BIAS", fault.bias_deg)):
@@ -175,8 +177,6 @@ class Pilot:
 def px4_settings(scenario: Scenario, base: list[tuple[str, float, str]]) -> list[tuple[str, float, int | None]]:
     """(name, value, MAVLink type or None = ask PX4): module parameters checked against module.yaml
     first (bad input, exit 2, before PX4 starts), then SYS_FAILURE_EN and other PX4 parameters."""
-    import yaml
-
     defs: dict[str, dict[str, Any]] = {}
     # module.yaml and, for the research build (baselines, FTC_CTRL, fault sizes), module_baselines.yaml
     for path in sorted(reference.MODULE_YAML.parent.glob("module*.yaml")):
@@ -223,12 +223,10 @@ def _noisy(scenario: Scenario) -> Scenario:
 
 
 class _Px4Session:
-    def __init__(self, build_dir: Path, dialect: Any, step_frames: StepFrames, step_timeout_s: float) -> None:
-        from ftc_hil.link.sim_link import SimLink, TcpServerTransport
-
+    def __init__(self, build_dir: Path, dialect: ModuleType, step_frames: StepFrames, step_timeout_s: float) -> None:
         self.work_dir = Path(tempfile.mkdtemp(prefix="ftc_hil_px4_"))
         self.process = px4.Px4Process(build_dir, self.work_dir, px4.free_instance())
-        self.transport: Any = None
+        self.transport: TcpServerTransport | None = None
         self.gcs: px4.Px4Gcs | None = None
         try:
             self.transport = TcpServerTransport("127.0.0.1", self.process.sim_port)
@@ -255,7 +253,7 @@ class _Px4Session:
 
 
 def _hold(session: _Px4Session, step_frames: StepFrames, held: HeldPlant, startup: px4.Startup,
-          command: tuple[float, float, float, float], throttle: float, silence: Silence) -> int:
+          command: Command, throttle: float, silence: Silence) -> int:
     """Steps of the held plant until the release; returns how many were sent."""
     gcs = session.gcs
     assert gcs is not None
@@ -281,8 +279,8 @@ def _hold(session: _Px4Session, step_frames: StepFrames, held: HeldPlant, startu
             return k
 
 
-def _disarm(session: _Px4Session, step_frames: StepFrames, plant: Any, silence: Silence,
-            command: tuple[float, float, float, float]) -> None:
+def _disarm(session: _Px4Session, step_frames: StepFrames, plant: JsbsimPlant, silence: Silence,
+            command: Command) -> None:
     """Disarm (forced) so that the logger closes the ULog; the plant keeps flying meanwhile."""
     gcs = session.gcs
     assert gcs is not None
@@ -296,12 +294,34 @@ def _disarm(session: _Px4Session, step_frames: StepFrames, plant: Any, silence: 
         plant.step(1)
 
 
-def fly_px4(scenario: Scenario, plant: Any, commands: list[tuple[float, float, float, float]], throttle: float,
-            settings: list[tuple[str, float, int | None]], build_dir: Path, dialect: Any,
-            step_timeout_s: float, progress: bool) -> tuple[Px4Flight, StepFrames]:
-    from ftc_hil.link.gcs import GcsError
-    from ftc_hil.link.sim_link import LinkError
+@dataclass(frozen=True)
+class _InFlight:
+    """PX4 as the lockstep loop sees it: the pilot on simulated time, the session's process."""
+    pilot: Pilot
+    session: _Px4Session
 
+    def inject(self, fault: Fault, state: PlantState, command: Command) -> None:
+        try:
+            self.pilot.inject(fault, state, command)
+        except GcsError as err:
+            raise RunNotPossible(f"{err}{self.session.lost_reason()}") from None
+
+    def on_step(self, k: int, state: PlantState) -> None:
+        try:
+            self.pilot.step(k, state)
+        except GcsError as err:
+            raise RunNotPossible(f"{err}{self.session.lost_reason()}") from None
+
+    def lost_reason(self) -> str:
+        return self.session.lost_reason()
+
+    def on_window(self, us_per_step: float) -> None:
+        """Nothing: PX4's threads are its own to place."""
+
+
+def fly_px4(scenario: Scenario, plant: JsbsimPlant, commands: list[Command], throttle: float,
+            settings: list[tuple[str, float, int | None]], build_dir: Path, dialect: ModuleType,
+            step_timeout_s: float, progress: bool) -> tuple[Px4Flight, StepFrames]:
     step_frames = StepFrames(dialect, _noisy(scenario))
     try:
         session = _Px4Session(build_dir, dialect, step_frames, step_timeout_s)
@@ -311,8 +331,8 @@ def fly_px4(scenario: Scenario, plant: Any, commands: list[tuple[float, float, f
     boot_silence = Silence(BOOT_SILENCE_S)
     try:
         session.process.start()
+        assert session.transport is not None and session.gcs is not None   # both made by _Px4Session()
         session.transport.accept(60.0, session.process.alive)
-        assert session.gcs is not None
         startup = px4.Startup(session.gcs, list(settings))
         held = HeldPlant(plant.state(), step_frames.dt_us * 1e-6)
         held_steps = _hold(session, step_frames, held, startup, commands[0], throttle, boot_silence)
@@ -320,8 +340,8 @@ def fly_px4(scenario: Scenario, plant: Any, commands: list[tuple[float, float, f
         plant.relocate(at.lat_deg, at.lon_deg, at.alt_msl_m)
         release_us = step_frames.time_usec + step_frames.dt_us
         pilot = Pilot(session.gcs, scenario, commands, throttle, release_us, step_frames.dt_us)
-        flight = fly(scenario, plant, session.link, pilot.inject, step_frames, commands, session.lost_reason,
-                     progress, strict=False, silence=silence, on_step=pilot.step)
+        plan = FlightPlan(scenario, commands, step_frames, strict=False, silence=silence, progress=progress)
+        flight = fly(plan, plant, session.link, _InFlight(pilot, session))
         _disarm(session, step_frames, plant, silence, commands[-1])
         time.sleep(0.5)    # the logger writes on wall time
     except (px4.StartupFailed, LinkError, GcsError, px4.Px4Error) as err:

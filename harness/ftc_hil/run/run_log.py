@@ -6,14 +6,12 @@ turns them into columns once, after the run.
 from __future__ import annotations
 
 import struct
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
+from ftc_hil.plant.state import PlantState
 from ftc_hil.scenario.spec import AXES
-
-if TYPE_CHECKING:
-    from ftc_hil.plant.jsbsim_plant import PlantState
 
 PLANT_COLUMNS = ("time_s", "qw", "qx", "qy", "qz", "p_radps", "q_radps", "r_radps",
                  "vn_mps", "ve_mps", "vd_mps", "alpha_rad", "beta_rad", "gamma_rad", "airspeed_mps", "alt_m",

@@ -15,18 +15,34 @@ import shutil
 import time
 from dataclasses import dataclass
 from pathlib import Path
+from types import ModuleType
 from typing import Any
 
 import numpy as np
 
 from ftc_hil import paths
+from ftc_hil.autopilot import px4, px4_ulog
 from ftc_hil.autopilot.cpu_placement import CpuPlacement
-from ftc_hil.run.lockstep import HoldFeeder, RunNotPossible, Silence, StepFrames, fly
+from ftc_hil.autopilot.process import AutopilotError, AutopilotProcess, find_binary, free_udp_port, parameter_ranges
+from ftc_hil.judge import verdict
+from ftc_hil.judge.verdict import Judgement
+from ftc_hil.link import mavlink_dialect
+from ftc_hil.link.gcs import Gcs, GcsConfig, GcsError, ParamValueError, UnknownParamError
+from ftc_hil.link.sim_link import LinkError, SerialTransport, SimLink, TcpServerTransport, UnixServerTransport
+from ftc_hil.plant.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig
+from ftc_hil.plant.state import PlantState
+from ftc_hil.plant.trim import TrimError, TrimResult
+from ftc_hil.report import junit
+from ftc_hil.run import log_csv
+from ftc_hil.run import px4_runner as px4_run
+from ftc_hil.run.lockstep import Flight, FlightPlan, HoldFeeder, RunNotPossible, Silence, StepFrames, fly
 from ftc_hil.run.run_log import LOG_ORDER, assemble, status_columns
 from ftc_hil.scenario import reference
 from ftc_hil.scenario.spec import (
     AXES,
     CONTROLLERS,
+    Command,
+    Fault,
     Scenario,
     ScenarioError,
     check_flyable,
@@ -90,10 +106,8 @@ def check_ranges(scenario: Scenario, ranges: dict[str, tuple[float, float]]) -> 
                                 f"{name} = {value:g} is outside the autopilot's range {lo:g}..{hi:g}")
 
 
-def _configure_autopilot(scenario: Scenario, gcs: Any) -> None:
+def _configure_autopilot(scenario: Scenario, gcs: Gcs) -> None:
     """Every setting of _autopilot_settings, by MAVLink."""
-    from ftc_hil.link.gcs import ParamValueError, UnknownParamError
-
     for name, value, key in _autopilot_settings(scenario):
         try:
             gcs.set_param(name, value)
@@ -102,10 +116,9 @@ def _configure_autopilot(scenario: Scenario, gcs: Any) -> None:
 
 
 def _write_outputs(out_dir: Path, scenario: Scenario, columns: dict[str, np.ndarray], summary: dict[str, Any],
-                   judgement: Any, figures: bool, log: bool = True) -> None:
+                   judgement: Judgement, figures: bool, log: bool = True) -> None:
+    # matplotlib loads only when figures are drawn: about a second of CPU a run without them saves
     from ftc_hil.report import figures as fig
-    from ftc_hil.report import junit
-    from ftc_hil.run import log_csv
 
     out_dir.mkdir(parents=True, exist_ok=True)
     if log:
@@ -137,19 +150,9 @@ class PhaseClock:
 class _Session:
     """The links and the autopilot for one run; close() releases all of them, on every exit path."""
 
-    def __init__(self, scenario: Scenario, options: RunOptions, step_frames: StepFrames, initial_state: Any,
-                 initial_command: tuple[float, float, float, float], clock: PhaseClock | None = None) -> None:
-        from ftc_hil.autopilot.process import (
-            AutopilotError,
-            AutopilotProcess,
-            find_binary,
-            free_udp_port,
-            parameter_ranges,
-        )
-        from ftc_hil.link.gcs import Gcs, GcsConfig, GcsError
-        from ftc_hil.link.sim_link import LinkError, SerialTransport, SimLink, TcpServerTransport, UnixServerTransport
-
-        self.transport: Any = None
+    def __init__(self, scenario: Scenario, options: RunOptions, step_frames: StepFrames, initial_state: PlantState,
+                 initial_command: Command, clock: PhaseClock | None = None) -> None:
+        self.transport: TcpServerTransport | UnixServerTransport | SerialTransport | None = None
         self.autopilot: AutopilotProcess | None = None
         self.gcs: Gcs | None = None
         self._step_frames = step_frames
@@ -177,12 +180,17 @@ class _Session:
             if options.spawn:
                 # The autopilot's own link timeout is generous: simulated time is held (no HIL_SENSOR)
                 # while faults are injected; a harness that dies takes it along anyway (PDEATHSIG).
+                server = self.transport
+                assert not isinstance(server, SerialTransport)   # a serial link never spawns (refused above)
                 binary = find_binary(options.build_dir)
                 check_ranges(scenario, parameter_ranges(binary))
-                unix = isinstance(self.transport, UnixServerTransport)
-                self.autopilot = AutopilotProcess(binary, 0 if unix else self.transport.port, gcs_port,
+                if isinstance(server, UnixServerTransport):
+                    sim_port, sim_unix = 0, server.path
+                else:
+                    sim_port, sim_unix = server.port, None
+                self.autopilot = AutopilotProcess(binary, sim_port, gcs_port,
                                                   options.connect_timeout_s, max(10.0, options.step_timeout_s),
-                                                  sim_unix=self.transport.path if unix else None)
+                                                  sim_unix=sim_unix)
                 self.autopilot.start()
                 if self.autopilot.pid is not None:
                     self.placement.attach(self.autopilot.pid)
@@ -191,7 +199,7 @@ class _Session:
                 clock.lap("autopilot_discovery")
                 _configure_autopilot(scenario, self.gcs)
                 clock.lap("autopilot_parameters")
-                self.transport.accept(options.connect_timeout_s, self.alive)
+                server.accept(options.connect_timeout_s, self.alive)
                 clock.lap("sim_connect")
                 # Pinned once set-up is done: the CPU idle over set-up wins, with no wait of its own.
                 self.placement.pin()
@@ -213,14 +221,23 @@ class _Session:
             self.close()
             raise
 
-    def inject(self, fault: Any, state: Any, command: tuple[float, float, float, float]) -> None:
+    def inject(self, fault: Fault, state: PlantState, command: Command) -> None:
         """Inject with simulated time held (spawned ftppc_sitl), or with the plant held (external)."""
         assert self.gcs is not None
-        if self.spawned:
-            self.gcs.inject(fault)
-            return
-        with HoldFeeder(self.link, self._step_frames, state, command):
-            self.gcs.inject(fault)
+        try:
+            if self.spawned:
+                self.gcs.inject(fault)
+                return
+            with HoldFeeder(self.link, self._step_frames, state, command):
+                self.gcs.inject(fault)
+        except GcsError as err:
+            raise RunNotPossible(f"{err}{self.lost_reason()}") from None
+
+    def on_window(self, us_per_step: float) -> None:
+        self.placement.adapt(us_per_step)
+
+    def on_step(self, k: int, state: PlantState) -> None:
+        """Nothing between steps: ftppc_sitl's ground station runs on wall time."""
 
     def alive(self) -> bool:
         return self.autopilot is None or self.autopilot.alive()
@@ -254,12 +271,9 @@ def _reference_diff(columns: dict[str, np.ndarray]) -> float | None:
     return float(finite.max()) if finite.size else None
 
 
-def _start_plant(scenario: Scenario, clock: PhaseClock | None = None) -> tuple[Any, Any]:
+def _start_plant(scenario: Scenario, clock: PhaseClock | None = None) -> tuple[JsbsimPlant, TrimResult]:
     """JSBSim trimmed at the scenario's initial condition, then set off trim by its offsets.
     A condition the airframe cannot be trimmed at is bad input in [initial] (exit 2)."""
-    from ftc_hil.plant.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig
-    from ftc_hil.plant.trim import TrimError
-
     clock = clock or PhaseClock()
     plant = JsbsimPlant(PlantConfig(rate_hz=scenario.run.plant_rate_hz,
                                     turbulence_severity=scenario.environment.turbulence_severity,
@@ -279,12 +293,9 @@ def _start_plant(scenario: Scenario, clock: PhaseClock | None = None) -> tuple[A
     return plant, trim
 
 
-def _judged(scenario: Scenario, flight: Any, status: dict[str, np.ndarray],
-            commands: list[tuple[float, float, float, float]],
-            dt_us: int, trim: Any) -> tuple[dict[str, np.ndarray], Any, dict[str, Any]]:
+def _judged(scenario: Scenario, flight: Flight, status: dict[str, np.ndarray], commands: list[Command],
+            dt_us: int, trim: TrimResult) -> tuple[dict[str, np.ndarray], Judgement, dict[str, Any]]:
     """The flight judged: columns, judgement and the summary's common part."""
-    from ftc_hil.judge import verdict
-
     if not flight.raw_plant:
         raise RunNotPossible(f"no step was flown ({flight.end_reason})")
     x1d = reference.scenario_reference(scenario, commands, dt_us, len(flight.raw_plant))
@@ -325,19 +336,17 @@ def _reference_summary(scenario: Scenario, columns: dict[str, np.ndarray], summa
 @dataclass
 class SetUp:
     """A run ready for its first step: plant trimmed, commands, autopilot connected and configured."""
-    dialect: Any
+    dialect: ModuleType
     step_frames: StepFrames
-    plant: Any
-    trim: Any
-    commands: list[tuple[float, float, float, float]]
+    plant: JsbsimPlant
+    trim: TrimResult
+    commands: list[Command]
     session: _Session
     clock: PhaseClock
 
 
 def set_up(scenario: Scenario, options: RunOptions) -> SetUp:
     """Everything before the first step, each phase timed (PhaseClock); the caller closes the session."""
-    from ftc_hil.link import mavlink_dialect
-
     clock = PhaseClock()
     dialect = mavlink_dialect.load()
     step_frames = StepFrames(dialect, scenario)
@@ -377,8 +386,9 @@ def run(scenario: Scenario, options: RunOptions) -> RunResult:
         silence = Silence(options.step_timeout_s)
         autopilot_pid = session.autopilot.pid if session.autopilot is not None else None
         autopilot_cpu0_s = process_cpu_s(autopilot_pid)
-        flight = fly(scenario, plant, session.link, session.inject, step_frames, commands, session.lost_reason,
-                     options.progress, strict=options.spawn, silence=silence, on_window=session.placement.adapt)
+        plan = FlightPlan(scenario, commands, step_frames, strict=options.spawn, silence=silence,
+                          progress=options.progress)
+        flight = fly(plan, plant, session.link, session)
         autopilot_cpu1_s = process_cpu_s(autopilot_pid)
     finally:
         session.close()
@@ -408,9 +418,6 @@ def run(scenario: Scenario, options: RunOptions) -> RunResult:
 
 def _run_px4(scenario: Scenario, options: RunOptions) -> RunResult:
     """The scenario through PX4 SITL (ftc_hil.run.px4_runner); the same outputs plus PX4's ULog and console log."""
-    from ftc_hil.autopilot import px4, px4_ulog
-    from ftc_hil.link import mavlink_dialect
-    from ftc_hil.run import px4_runner as px4_run
 
     t_start = time.perf_counter()
     if options.serial_device is not None or not options.spawn:

@@ -33,6 +33,9 @@ PERFORMANCE_PARAMS = {"eta_per_s": "FTC_ETA", "kl": "FTC_KL", "ku": "FTC_KU",
                       "eps0_deg": "FTC_EPS0", "epsinf_deg": "FTC_EPSI"}
 CONTROLLERS = ("pidftppc", "pidftppc_literal", "bsc", "bsc_soft", "cascade")  # core ControllerType order
 
+# What the autopilot is commanded at one controller step: (mu_rad, alpha_rad, beta_rad, airspeed_mps).
+Command = tuple[float, float, float, float]
+
 
 class ScenarioError(Exception):
     """Bad input: str(err) is one line naming file and key."""
@@ -671,7 +674,7 @@ def _smooth01(x: float) -> float:
     return x * x * x * (10.0 + x * (-15.0 + 6.0 * x))
 
 
-def reference_commands(scenario: Scenario, trim_alpha_rad: float) -> list[tuple[float, float, float, float]]:
+def reference_commands(scenario: Scenario, trim_alpha_rad: float) -> list[Command]:
     """(mu_rad, alpha_rad, beta_rad, airspeed_mps) commanded at each controller step.
 
     Before the first point (or with none) the command is wings level, trim alpha, zero sideslip
