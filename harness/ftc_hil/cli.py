@@ -13,6 +13,7 @@ import os
 import signal
 import sys
 from pathlib import Path
+from types import FrameType
 from typing import Any, NoReturn
 
 os.environ.setdefault("MAVLINK20", "1")
@@ -201,8 +202,20 @@ def _cmd_compare(args: argparse.Namespace) -> int:
     return EXIT_PASSED
 
 
-def _terminate(signum: int, _frame: object) -> NoReturn:
-    # Turn SIGTERM into an exception so every `finally` runs and the autopilot is stopped.
+# logging's fork hooks (os.register_at_fork), across Python versions: Python drops any exception
+# raised while one runs, which happens when a signal arrives as a subprocess starts.
+_LOGGING_FORK_HOOKS = frozenset({"_acquireLock", "_releaseLock", "_prepareFork", "_afterFork"})
+_RETRY_S = 0.05
+
+
+def _terminate(signum: int, frame: FrameType | None) -> None:
+    """Turn SIGTERM into an exception so every `finally` runs and the autopilot is stopped; inside
+    a fork hook, where the exception would be lost, ask again a moment later (SIGALRM)."""
+    in_fork_hook = (frame is not None and frame.f_globals.get("__name__") == "logging"
+                    and frame.f_code.co_name in _LOGGING_FORK_HOOKS)
+    if in_fork_hook:
+        signal.setitimer(signal.ITIMER_REAL, _RETRY_S)
+        return
     raise KeyboardInterrupt
 
 
@@ -239,6 +252,7 @@ def _cmd_campaign(args: argparse.Namespace) -> int:
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     signal.signal(signal.SIGTERM, _terminate)
+    signal.signal(signal.SIGALRM, _terminate)
     try:
         try:
             if args.command != "campaign":      # the run options; a campaign has its own (driver)
