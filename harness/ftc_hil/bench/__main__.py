@@ -1,24 +1,27 @@
 """`make bench`: run every benchmark part, print `NAME VALUE UNIT` lines, save JSON under build/bench/.
 
-Each part is a module `ftc_hil.bench.<part>` with `run(build_dir: Path) -> list[tuple[str, float, str]]`.
+Each part is a module `ftc_hil.bench.<part>` with `run(build_dir: Path) -> list[tuple[str, float, str]]`,
+listed in PARTS.
 """
 from __future__ import annotations
 
 import argparse
-import importlib
 import json
 import os
 import sys
+from collections.abc import Callable
 from pathlib import Path
 
 from ftc_hil import paths
+from ftc_hil.bench import campaign, core, hil, plant, setup
 
-PARTS = ("plant", "core", "hil", "setup", "campaign")
+Part = Callable[[Path], list[tuple[str, float, str]]]
+PARTS: dict[str, Part] = {"plant": plant.run, "core": core.run, "hil": hil.run, "setup": setup.run,
+                          "campaign": campaign.run}
 
 
 def _run_part(part: str, build_dir: Path) -> list[tuple[str, float, str]]:
-    module = importlib.import_module(f"ftc_hil.bench.{part}")
-    return list(module.run(build_dir))
+    return list(PARTS[part](build_dir))
 
 
 def main(argv: list[str] | None = None) -> int:
