@@ -219,3 +219,37 @@ def test_plant_gone_non_finite_ends_the_flight_as_diverged(dialect) -> None:
         link.close()
     assert flight.end_reason.startswith("diverged: ") and "not finite" in flight.end_reason
     assert len(flight.raw_plant) == 1    # the first answer already made the plant non-finite
+
+
+@pytest.mark.parametrize("scenario_file", ["paper.toml", "turbulence.toml"])
+def test_step_frames_parse_in_pymavlink(dialect, scenario_file: str) -> None:
+    """A step's frames, packed in place into reused buffers, parse in pymavlink with valid CRCs, one
+    sequence number after the other across wrap-around, the messages and values of the step."""
+    from ftc_hil import paths
+    from ftc_hil.plant import sensors
+    from ftc_hil.run.lockstep import StepFrames
+    from ftc_hil.run.runner import _start_plant
+    from ftc_hil.scenario.spec import load
+
+    scenario = load(paths.SCENARIO_DIR / scenario_file)
+    plant, _ = _start_plant(scenario)
+    step_frames = StepFrames(dialect, scenario)
+    mav = dialect.MAVLink(None)
+    seqs: list[int] = []
+    for k in range(120):   # 120 steps of 3 to 5 frames: the sequence number wraps
+        st = plant.state()
+        msgs = mav.parse_buffer(step_frames.frames(k, st, (0.01 * k, 0.05, -0.01, 25.0)))
+        names = [m.get_type() for m in msgs]
+        gps = k % step_frames.gps_every == 0
+        wind = ["WIND_COV"] if gps or step_frames.true_wind else []
+        assert names == ["HIL_STATE_QUATERNION", "FTPPC_REFERENCE", *wind, *(["HIL_GPS"] if gps else []), "HIL_SENSOR"]
+        assert all(m.time_usec == step_frames.time_usec for m in msgs)
+        assert msgs[1].mu_rad == pytest.approx(0.01 * k)
+        sent = [getattr(msgs[-1], name) for name in msgs[-1].ordered_fieldnames[1:]]   # wire order, as packed
+        assert sent == pytest.approx(sensors.hil_sensor_fields(st), rel=1e-6)
+        if gps:
+            assert (msgs[3].lat, msgs[3].vel) == sensors.hil_gps_fields(st)[0:6:5]
+        seqs += [m.get_seq() for m in msgs]
+        plant.step(4)
+    assert mav.total_receive_errors == 0
+    assert seqs == [i % 256 for i in range(len(seqs))] and len(seqs) > 256

@@ -52,7 +52,7 @@ class LinkSilent(LinkError):
     """Nothing arrived within the wait (the link may still be up: SimLink.offer tolerates it)."""
 
 
-def _crc16_slow(data: bytes, crc: int = 0xFFFF) -> int:
+def _crc16_slow(data: bytes | memoryview, crc: int = 0xFFFF) -> int:
     x = mavcrc.x25crc_slow()
     x.crc = crc
     x.accumulate(data)
@@ -61,7 +61,7 @@ def _crc16_slow(data: bytes, crc: int = 0xFFFF) -> int:
 
 
 # CRC-16/MCRF4XX(data, initial value): pymavlink's native fastcrc when installed.
-_crc16: Callable[[bytes, int], int] = mavcrc.mcrf4xx or _crc16_slow
+_crc16: Callable[[bytes | memoryview, int], int] = mavcrc.mcrf4xx or _crc16_slow
 
 
 @dataclass(frozen=True)
@@ -80,8 +80,9 @@ def message_spec(dialect: ModuleType, name: str) -> MessageSpec:
 class Encoder:
     """Frames payloads as MAVLink 2 messages from one system/component, with its own sequence.
 
-    Per message type it keeps the 256 possible headers (one per sequence number) with the CRC
-    of each, so a frame costs one payload pack and one CRC call over the payload."""
+    Encoder.pack frames a FrameLayout's messages (a lockstep step's) in the layout's own buffer,
+    where the headers stay written: a frame costs one pack of its payload in place, its sequence
+    byte and one CRC call."""
 
     _HEADER_AFTER_MAGIC = struct.Struct("<BBBBBBHB")  # len incompat compat seq sys comp msgid(lo16, hi8)
 
@@ -89,25 +90,62 @@ class Encoder:
         self._sys = system_id
         self._comp = component_id
         self._seq = 0
-        self._headers: dict[int, tuple[tuple[bytes, int], ...]] = {}
+        self._single: dict[int, FrameLayout] = {}
 
-    def _headers_of(self, spec: MessageSpec) -> tuple[tuple[bytes, int], ...]:
-        """(magic + header, CRC-16 state after the header) by sequence number."""
-        rows = []
-        for seq in range(256):
-            body = self._HEADER_AFTER_MAGIC.pack(spec.payload.size, 0, 0, seq, self._sys, self._comp,
-                                                 spec.msg_id & 0xFFFF, spec.msg_id >> 16)
-            rows.append((b"\xfd" + body, _crc16(body, 0xFFFF)))
-        table = self._headers[spec.msg_id] = tuple(rows)
-        return table
+    def header(self, spec: MessageSpec) -> bytes:
+        """Magic byte and header of spec's frames, sequence number 0."""
+        return bytes((MAGIC_V2,)) + self._HEADER_AFTER_MAGIC.pack(spec.payload.size, 0, 0, 0, self._sys, self._comp,
+                                                                  spec.msg_id & 0xFFFF, spec.msg_id >> 16)
 
     def frame(self, spec: MessageSpec, *values: float | int) -> bytes:
+        """One frame of spec from its payload's fields."""
+        layout = self._single.get(spec.msg_id)
+        if layout is None:
+            layout = self._single[spec.msg_id] = FrameLayout(self, (spec,))
+        return self.pack(layout, values)
+
+    def pack(self, layout: FrameLayout, *payloads: tuple[float | int, ...]) -> bytes:
+        """layout's frames, in order, one payload's fields each."""
+        buf = layout.buffer
         seq = self._seq
-        self._seq = (seq + 1) & 0xFF
-        header, crc = (self._headers.get(spec.msg_id) or self._headers_of(spec))[seq]
-        payload = spec.payload.pack(*values)
-        # The CRC covers everything after the magic byte, then the message's CRC extra.
-        return header + payload + _crc16(payload + spec.crc_extra_byte, crc).to_bytes(2, "little")
+        crc16 = _crc16
+        for frame, values in zip(layout.frames, payloads, strict=True):
+            pack_into, payload_at, seq_at, crc_at, crc_extra, covered = frame
+            pack_into(buf, payload_at, *values)
+            buf[seq_at] = seq
+            # The CRC covers the header after the magic byte, the payload and the CRC extra, which
+            # sits where the CRC goes until the CRC replaces it.
+            buf[crc_at] = crc_extra
+            crc = crc16(covered, 0xFFFF)
+            buf[crc_at] = crc & 0xFF
+            buf[crc_at + 1] = crc >> 8
+            seq = (seq + 1) & 0xFF
+        self._seq = seq
+        return bytes(buf)
+
+
+HEADER_LEN = 10   # magic, len, incompat and compat flags, seq, sysid, compid, 3-byte msgid
+SEQ_OFFSET = 4
+CRC_LEN = 2
+
+
+class FrameLayout:
+    """A fixed run of message types framed in one reused buffer: each frame's header is written
+    once, a step packs the payloads in place and sets the sequence numbers and CRCs."""
+
+    def __init__(self, encoder: Encoder, specs: tuple[MessageSpec, ...]) -> None:
+        self.buffer = bytearray(sum(HEADER_LEN + s.payload.size + CRC_LEN for s in specs))
+        view = memoryview(self.buffer)
+        frames = []
+        start = 0
+        for s in specs:
+            crc_at = start + HEADER_LEN + s.payload.size
+            self.buffer[start:start + HEADER_LEN] = encoder.header(s)
+            frames.append((s.payload.pack_into, start + HEADER_LEN, start + SEQ_OFFSET, crc_at, s.crc_extra_byte[0],
+                           view[start + 1:crc_at + 1]))
+            start = crc_at + CRC_LEN
+        self.frames: tuple[tuple[Callable[..., None], int, int, int, int, memoryview], ...] = tuple(frames)
+        self.specs = specs
 
 
 class Decoder:

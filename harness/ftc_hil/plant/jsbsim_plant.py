@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from math import cos, sin
 from pathlib import Path
 
 import jsbsim
@@ -70,6 +71,9 @@ _STATE_PROPS = (
     "atmosphere/total-wind-north-fps", "atmosphere/total-wind-east-fps", "atmosphere/total-wind-down-fps",
 )
 _CONTROL_PROPS = ("fcs/aileron-cmd-norm", "fcs/elevator-cmd-norm", "fcs/rudder-cmd-norm", "fcs/throttle-cmd-norm")
+
+
+_new_state = PlantState._make
 
 
 def _check_surface(surface: str) -> None:
@@ -200,23 +204,28 @@ class JsbsimPlant:
         return self._get[0]()
 
     def state(self) -> PlantState:
-        v = [g() for g in self._get]
-        phi, theta, psi = v[1], v[2], v[3]
-        hp, ht, hs = 0.5 * phi, 0.5 * theta, 0.5 * psi
-        cp, sp, ct, st, cs, ss = math.cos(hp), math.sin(hp), math.cos(ht), math.sin(ht), math.cos(hs), math.sin(hs)
-        q = (cp * ct * cs + sp * st * ss, sp * ct * cs - cp * st * ss,
-             cp * st * cs + sp * ct * ss, cp * ct * ss - sp * st * cs)
-        if q[0] < 0.0:  # psi comes in 0..2 pi; keep the quaternion in the w >= 0 hemisphere
-            q = (-q[0], -q[1], -q[2], -q[3])
+        (t_s, phi, theta, psi, p, q, r, vn, ve, vd, fx, fy, fz, mass, udot, vdot, wdot, u, v, w, lat, lon, h,
+         vt, alpha, beta, gamma, da, de, dr, thr, pressure, temperature, rho, qbar, wind_n, wind_e,
+         wind_d) = self._get
+        phi_rad, theta_rad, psi_rad = phi(), theta(), psi()
+        hp, ht, hs = 0.5 * phi_rad, 0.5 * theta_rad, 0.5 * psi_rad
+        cp, sp, ct, st, cs, ss = cos(hp), sin(hp), cos(ht), sin(ht), cos(hs), sin(hs)
+        qw, qx, qy, qz = (cp * ct * cs + sp * st * ss, sp * ct * cs - cp * st * ss,
+                          cp * st * cs + sp * ct * ss, cp * ct * ss - sp * st * cs)
+        if qw < 0.0:  # psi comes in 0..2 pi; keep the quaternion in the w >= 0 hemisphere
+            qw, qx, qy, qz = -qw, -qx, -qy, -qz
+        ft = FT_M
         # JSBSim's total body force leaves weight out (gravity enters in FGAccelerations): it is
         # exactly what an accelerometer at the CG measures. lbf / slug = ft/s^2.
-        k = FT_M / v[13]
-        # Positional, in field order: no keyword matching per step.
-        return PlantState._make((
-            v[0], q, (v[4], v[5], v[6]), (v[7] * FT_M, v[8] * FT_M, v[9] * FT_M),
-            (v[10] * k, v[11] * k, v[12] * k), v[20], v[21], v[22],
-            v[23] * FT_M, v[24], v[25], v[26], (phi, theta, psi),
-            (v[27], v[28], v[29]), v[30], v[31] * PSF_PA,
-            v[32] * RANKINE_K, v[33] * SLUGFT3_KGPM3, v[34] * PSF_PA,
-            (v[35] * FT_M, v[36] * FT_M, v[37] * FT_M),
-            (v[17] * FT_M, v[18] * FT_M, v[19] * FT_M), (v[14] * FT_M, v[15] * FT_M, v[16] * FT_M)))
+        k = ft / mass()
+        psf = PSF_PA
+        # Positional, in field order: no keyword matching per step. Each getter is called once,
+        # unrolled (a loop over them costs more than the calls).
+        return _new_state((
+            t_s(), (qw, qx, qy, qz), (p(), q(), r()), (vn() * ft, ve() * ft, vd() * ft),
+            (fx() * k, fy() * k, fz() * k), lat(), lon(), h(),
+            vt() * ft, alpha(), beta(), gamma(), (phi_rad, theta_rad, psi_rad),
+            (da(), de(), dr()), thr(), pressure() * psf,
+            temperature() * RANKINE_K, rho() * SLUGFT3_KGPM3, qbar() * psf,
+            (wind_n() * ft, wind_e() * ft, wind_d() * ft),
+            (u() * ft, v() * ft, w() * ft), (udot() * ft, vdot() * ft, wdot() * ft)))

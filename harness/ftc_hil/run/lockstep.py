@@ -17,8 +17,9 @@ from dataclasses import dataclass
 from types import ModuleType
 from typing import Protocol
 
-from ftc_hil.link.sim_link import Encoder, Link, LinkError, Specs
-from ftc_hil.plant import sensors
+from ftc_hil.link.sim_link import Encoder, FrameLayout, Link, LinkError, Specs
+from ftc_hil.plant.sensors import DEFAULT_CONFIG as DEFAULT_SENSORS
+from ftc_hil.plant.sensors import hil_gps_fields, hil_sensor_fields, hil_state_quaternion_fields
 from ftc_hil.plant.state import Plant, PlantError, PlantState
 from ftc_hil.run.run_log import plant_row
 from ftc_hil.scenario.spec import Command, Fault, Scenario, step_at
@@ -33,16 +34,25 @@ class RunNotPossible(Exception):
 
 
 class StepFrames:
-    """Packs one step's frames from a plant state, pre-resolved (no per-step lookups or numpy)."""
+    """Packs one step's frames from a plant state, pre-resolved (no per-step lookups or numpy).
+
+    A step sends HIL_STATE_QUATERNION, FTPPC_REFERENCE, WIND_COV where due, HIL_GPS on GPS steps
+    and HIL_SENSOR, in that order: two fixed layouts (a GPS step and any other), each framed by
+    one pack of all its payloads (Encoder.pack)."""
 
     def __init__(self, dialect: ModuleType, scenario: Scenario) -> None:
-        self.specs = Specs.from_dialect(dialect)
+        self.specs = sp = Specs.from_dialect(dialect)
         self.enc = Encoder(MAV_SYS_ID, MAV_COMP_ID)
-        self.sensors = sensors
         self.wind = scenario.environment.wind_ned_mps
         # With no turbulence the total wind is the steady one: no need to send it every step.
         env = scenario.environment
         self.true_wind = env.wind_estimate == "true" and env.turbulence_severity > 0
+        # The steady wind only, as an estimator would know it, is constant: it goes out with the
+        # GPS rather than every step (the autopilot keeps the latest).
+        every_step = (sp.hil_state_quaternion, sp.reference) + ((sp.wind_cov,) if self.true_wind else ())
+        self.layout = FrameLayout(self.enc, (*every_step, sp.hil_sensor))
+        self.gps_layout = FrameLayout(self.enc, (sp.hil_state_quaternion, sp.reference, sp.wind_cov, sp.hil_gps,
+                                                 sp.hil_sensor))
         dt_s = 1.0 / scenario.run.controller_rate_hz
         self.dt_us = round(dt_s * 1e6)
         self.gps_every = max(1, round(scenario.run.controller_rate_hz / scenario.run.gps_rate_hz))
@@ -58,22 +68,20 @@ class StepFrames:
 
     def frames(self, k: int, st: PlantState, cmd: Command) -> bytes:
         """Step k's frames; time_usec counts every step sent (held steps included, see HoldFeeder)."""
-        sp, frame, sensors = self.specs, self.enc.frame, self.sensors
         self.sent_steps += 1
         t_us = self.sent_steps * self.dt_us
-        out = (frame(sp.hil_state_quaternion, t_us, *sensors.hil_state_quaternion_fields(st))
-               + frame(sp.reference, t_us, cmd[0], cmd[1], cmd[2], cmd[3]))
-        if self.true_wind:
-            w = st.wind_ned_mps
-            out += frame(sp.wind_cov, t_us, w[0], w[1], w[2], 0.0, 0.0, st.alt_msl_m, 0.0, 0.0)
-        if k % self.gps_every == 0:
-            if not self.true_wind:
-                # The steady wind only, as an estimator would know it; constant, so it goes out with
-                # the GPS rather than every step (the autopilot keeps the latest).
-                out += frame(sp.wind_cov, t_us, self.wind[0], self.wind[1], self.wind[2], 0.0, 0.0,
-                             st.alt_msl_m, 0.0, 0.0)
-            out += frame(sp.hil_gps, t_us, *sensors.hil_gps_fields(st))
-        return out + frame(sp.hil_sensor, t_us, *sensors.hil_sensor_fields(st, sensors.DEFAULT_CONFIG, self.rng))
+        attitude = (t_us, *hil_state_quaternion_fields(st))
+        reference = (t_us, *cmd)
+        sensor = (t_us, *hil_sensor_fields(st, DEFAULT_SENSORS, self.rng))
+        if k % self.gps_every:
+            if self.true_wind:
+                w = st.wind_ned_mps
+                wind = (t_us, w[0], w[1], w[2], 0.0, 0.0, st.alt_msl_m, 0.0, 0.0)
+                return self.enc.pack(self.layout, attitude, reference, wind, sensor)
+            return self.enc.pack(self.layout, attitude, reference, sensor)
+        w = st.wind_ned_mps if self.true_wind else self.wind
+        wind = (t_us, w[0], w[1], w[2], 0.0, 0.0, st.alt_msl_m, 0.0, 0.0)
+        return self.enc.pack(self.gps_layout, attitude, reference, wind, (t_us, *hil_gps_fields(st)), sensor)
 
 
 def diverged(st: PlantState) -> str | None:
