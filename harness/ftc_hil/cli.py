@@ -61,6 +61,9 @@ def _common(p: argparse.ArgumentParser) -> None:
                         "px4_module/README.md)")
     p.add_argument("--px4-build", type=Path, default=_px4_build_default(), metavar="DIR",
                    help="PX4 SITL build dir holding bin/px4 with ftppc_control (default: $FTPPC_PX4_BUILD)")
+    p.add_argument("--embedded", action="store_true",
+                   help="ftppc_sitl inside the harness's process (its library from --build): the same "
+                        "MAVLink frames and GCS link, no context switch per step")
     p.add_argument("--no-spawn", action="store_true",
                    help="do not start ftppc_sitl: wait for an autopilot (e.g. PX4 SITL) to connect")
     p.add_argument("--sim-port", type=int, default=None,
@@ -139,7 +142,7 @@ def _options(args: argparse.Namespace, out_dir: Path, progress: bool) -> object:
                       serial_device=args.serial, serial_baud=args.baud, gcs_url=args.gcs_url,
                       connect_timeout_s=args.connect_timeout_s, step_timeout_s=args.step_timeout_s,
                       progress=progress and not args.no_progress, write_figures=not args.no_figures,
-                      autopilot=args.autopilot, px4_build=args.px4_build)
+                      autopilot=args.autopilot, px4_build=args.px4_build, embedded=args.embedded)
 
 
 def _preflight(args: argparse.Namespace, scenarios: list[Scenario]) -> None:

@@ -96,8 +96,20 @@ def check_options(args: argparse.Namespace) -> None:
         check_gcs_url(args.gcs_url)
     if args.serial is not None:
         _serial(args.serial, not args.no_spawn)
+    if args.embedded:
+        _embedded(args)
     if getattr(args, "autopilot", "ftppc_sitl") == "px4":
         _px4_build(args.px4_build)
+
+
+def _embedded(args: argparse.Namespace) -> None:
+    """--embedded is ftppc_sitl inside the harness: no external autopilot, no simulator socket."""
+    clashes = (("--autopilot px4", args.autopilot == "px4"), ("--no-spawn", args.no_spawn),
+               ("--serial", args.serial is not None), ("--sim-port", args.sim_port is not None))
+    for option, given in clashes:
+        if given:
+            raise OptionError("--embedded", f"with {option}",
+                              "ftppc_sitl runs inside the harness, with no simulator socket to name")
 
 
 def _px4_build(build: Path | None) -> None:

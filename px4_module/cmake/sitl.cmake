@@ -3,7 +3,8 @@
 # MAVLink C headers are generated here from px4_module/mavlink/ftppc.xml (which includes
 # pymavlink's common.xml) by pymavlink's mavgen: nothing of MAVLink is vendored.
 #
-# Targets: ftppc_sitl (binary at <build>/ftppc_sitl), ftppc_sitl_tests (GoogleTest,
+# Targets: ftppc_sitl (binary at <build>/ftppc_sitl), libftppc_sitl_embedded.so (the same
+# autopilot inside a simulator's process, sitl/sitl_embedded.h), ftppc_sitl_tests (GoogleTest,
 # label sitl), ftppc_sitl_bench (lockstep round-trip cost against a real ftppc_sitl).
 
 if(NOT TARGET ftppc_core)
@@ -43,6 +44,16 @@ target_include_directories(ftppc_sitl_shell PUBLIC ${FTPPC_SITL_DIR})
 target_link_libraries(ftppc_sitl_shell PUBLIC ftppc_core ftppc_fault_injection)
 target_compile_options(ftppc_sitl_shell PRIVATE ${FTPPC_SITL_WARNINGS})
 
+# Position-independent, so that the shared library below can take the same objects.
+set_target_properties(ftppc_sitl_shell ftppc_core ftppc_fault_injection PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_library(ftppc_sitl_embedded SHARED ${FTPPC_SITL_DIR}/sitl_embedded.cpp)
+target_link_libraries(ftppc_sitl_embedded PRIVATE ftppc_sitl_shell)
+target_compile_options(ftppc_sitl_embedded PRIVATE ${FTPPC_SITL_WARNINGS})
+# Only the C API is exported: the core's symbols stay inside the library.
+set_target_properties(ftppc_sitl_embedded PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
 add_executable(ftppc_sitl ${FTPPC_SITL_DIR}/main.cpp)
 target_link_libraries(ftppc_sitl PRIVATE ftppc_sitl_shell)
 target_compile_options(ftppc_sitl PRIVATE ${FTPPC_SITL_WARNINGS})
@@ -51,7 +62,8 @@ set_target_properties(ftppc_sitl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BIN
 file(GLOB FTPPC_SITL_TESTS CONFIGURE_DEPENDS ${FTPPC_SITL_DIR}/*_test.cpp)
 if(FTPPC_SITL_TESTS)
   include(GoogleTest)
-  add_executable(ftppc_sitl_tests ${FTPPC_SITL_TESTS})
+  # sitl_embedded.cpp too: its test drives the C API the shared library exports.
+  add_executable(ftppc_sitl_tests ${FTPPC_SITL_TESTS} ${FTPPC_SITL_DIR}/sitl_embedded.cpp)
   target_link_libraries(ftppc_sitl_tests PRIVATE ftppc_sitl_shell GTest::gtest GTest::gtest_main)
   target_compile_options(ftppc_sitl_tests PRIVATE -Wall -Wextra -Wshadow -Werror)
   gtest_discover_tests(ftppc_sitl_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sitl)

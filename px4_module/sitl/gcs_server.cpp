@@ -84,6 +84,8 @@ GcsServer::GcsServer(UdpLink &link, ParamTable &params, ftppc::StackParams &work
 		     ftppc::SurfaceFaultStage &faults)
 	: _link(link), _params(params), _working(working_params), _stack(stack), _faults(faults)
 {
+	// Packing state and signing per server, as in a fresh process (see SimBridge's constructor).
+	*mavlink_get_channel_status(kGcsChannel) = mavlink_status_t{};
 }
 
 bool GcsServer::addressedToUs(uint8_t target_system, uint8_t target_component) const

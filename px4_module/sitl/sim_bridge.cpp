@@ -84,7 +84,12 @@ float airDensity(float abs_pressure_hpa, float temperature_degc)
 	return pressure_pa / (kGasConstantDryAir_JpkgK * temperature_k);
 }
 
-SimBridge::SimBridge(ftppc::ControlStack &stack, ftppc::SurfaceFaultStage &faults) : _stack(stack), _faults(faults) {}
+SimBridge::SimBridge(ftppc::ControlStack &stack, ftppc::SurfaceFaultStage &faults) : _stack(stack), _faults(faults)
+{
+	// Packing state (the sequence number) per bridge, as in a fresh process: a second bridge in
+	// one process (ftppc_sitl embedded, run after run) sends the bytes the first one did.
+	*mavlink_get_channel_status(kSimChannel) = mavlink_status_t{};
+}
 
 StepResult SimBridge::onMessage(const mavlink_message_t &msg, TxBuffer &tx)
 {

@@ -36,6 +36,7 @@
 #include <cerrno>
 #include <cstdarg>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <poll.h>
 
@@ -103,6 +104,11 @@ int SitlLoop::open()
 		std::snprintf(_sim_address, sizeof(_sim_address), "tcp %s:%u", _opt.sim_host, _opt.sim_port);
 	}
 
+	return openGcs();
+}
+
+int SitlLoop::openGcs()
+{
 	if (_opt.gcs_signing_key != nullptr) {
 		uint8_t key[kSigningKeyBytes];
 		char error[256];
@@ -131,9 +137,19 @@ int SitlLoop::open()
 	return kExitOk;
 }
 
+int SitlLoop::openEmbedded()
+{
+	_embedded = true;
+	std::snprintf(_sim_address, sizeof(_sim_address), "%s", "embedded");
+	return openGcs();
+}
+
 SitlLoop::Flow SitlLoop::serviceTimers(double now_s)
 {
-	if (!_sim.connected()) {
+	if (_embedded) {
+		// No simulator socket to connect or watch: the simulator calls in.
+
+	} else if (!_sim.connected()) {
 		if (now_s >= _connect_deadline_s) {
 			return fail("no simulator at %s within %g s (%s)", _sim_address,
 				    static_cast<double>(_opt.connect_timeout_s),
@@ -177,7 +193,10 @@ int SitlLoop::pollTimeoutMs(double now_s) const
 {
 	double wake_s = earliest(_next_heartbeat_s, _next_attitude_s);
 
-	if (!_sim.connected()) {
+	if (_embedded) {
+		// GCS timers only
+
+	} else if (!_sim.connected()) {
 		wake_s = earliest(wake_s, _connect_deadline_s);
 
 		if (_sim.fd() < 0) {
@@ -273,6 +292,50 @@ SitlLoop::Flow SitlLoop::serviceSim(short revents)
 	}
 
 	return Flow::Continue;
+}
+
+long SitlLoop::exchange(const uint8_t *in, size_t size, uint8_t *out, size_t capacity)
+{
+	const std::lock_guard<std::mutex> lock(_mutex);
+	_sim_tx.clear();
+
+	for (size_t i = 0; i < size; ++i) {
+		if (_sim_framer.feed(in[i]) && _bridge.onMessage(_sim_framer.message(), _sim_tx) == StepResult::ProtocolError) {
+			std::snprintf(_error, sizeof(_error), "%s", _bridge.lastError());
+			return -1;
+		}
+	}
+
+	if (_sim_tx.size() > capacity) {
+		std::snprintf(_error, sizeof(_error), "answer of %zu bytes, room for %zu", _sim_tx.size(), capacity);
+		return -1;
+	}
+
+	std::memcpy(out, _sim_tx.data(), _sim_tx.size());
+	return static_cast<long>(_sim_tx.size());
+}
+
+void SitlLoop::runGcs(const std::atomic<bool> &stop, int wake_fd)
+{
+	while (!stop.load()) {
+		{
+			const std::lock_guard<std::mutex> lock(_mutex);
+			serviceTimers(monotonicSeconds());  // GCS timers only: never Stop when embedded
+		}
+
+		pollfd fds[2] = {{_gcs_link.fd(), POLLIN, 0}, {wake_fd, POLLIN, 0}};
+		const int ready = poll(fds, 2, pollTimeoutMs(monotonicSeconds()));
+
+		if (ready < 0 && errno != EINTR) {
+			std::fprintf(stderr, "ftppc_sitl: poll: errno %d; GCS link no longer served\n", errno);
+			return;
+		}
+
+		if (_gcs_pending || (ready > 0 && (fds[0].revents & POLLIN))) {
+			const std::lock_guard<std::mutex> lock(_mutex);
+			serviceGcs();
+		}
+	}
 }
 
 int SitlLoop::run(const volatile std::sig_atomic_t &stop_signal)

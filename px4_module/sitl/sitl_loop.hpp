@@ -34,9 +34,15 @@
 // The event loop of ftppc_sitl: one thread, one poll() over the simulator's TCP socket and
 // the GCS UDP socket, plus wall-clock timers (heartbeat, telemetry, connect retries, link
 // watchdog). Every wait is bounded, so a lost simulator ends the loop with exit status 3.
+//
+// Embedded (sitl_embedded.hpp), the same loop serves only the GCS link, on a thread of its
+// own, and the simulator's bytes come in by exchange() from the simulator's thread: one mutex
+// keeps the two apart, so a step and a GCS message never interleave.
 #pragma once
 
+#include <atomic>
 #include <csignal>
+#include <mutex>
 
 #include "control_stack.hpp"
 #include "gcs_server.hpp"
@@ -64,10 +70,22 @@ public:
 	// returns the process exit status.
 	int run(const volatile std::sig_atomic_t &stop_signal);
 
+	// Embedded: opens the GCS link only (kExitOk, or the exit status with the reason on stderr).
+	int openEmbedded();
+	// Embedded: the GCS side until `stop` is set; `wake_fd` becomes readable to end the wait early.
+	void runGcs(const std::atomic<bool> &stop, int wake_fd);
+	// Embedded: the simulator's bytes of one exchange in, the answer's bytes out. Returns the
+	// answer's length, or -1 with the reason in lastError() (a protocol error, an answer
+	// longer than `capacity`).
+	long exchange(const uint8_t *in, size_t size, uint8_t *out, size_t capacity);
+	const char *lastError() const { return _error; }
+	uint64_t steps() const { return _bridge.steps(); }
+
 private:
 	enum class Flow { Continue, Stop };
 
 	int open();
+	int openGcs();
 	Flow serviceTimers(double now_s);
 	int pollTimeoutMs(double now_s) const;
 	void serviceGcs();  // bounded work (kGcsMessagesPerPoll ...); sets _gcs_pending
@@ -98,6 +116,9 @@ private:
 	double _next_attitude_s{0.0};
 	double _last_sim_rx_s{0.0};
 	int _exit_code{kExitOk};
+	bool _embedded{false};     // no simulator socket: exchange() instead (no connect, no watchdog)
+	std::mutex _mutex;         // embedded: the GCS thread against exchange()
+	char _error[192] {};
 };
 
 }  // namespace ftppc_sitl

@@ -36,7 +36,10 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstdio>
 #include <cstring>
+
+#include "controller_type.hpp"
 
 namespace ftppc_sitl
 {
@@ -153,6 +156,72 @@ SetResult ParamTable::setFromText(const char *name, const char *value_text)
 	}
 
 	return set(static_cast<size_t>(i), value) ? SetResult::Ok : SetResult::OutOfRange;
+}
+
+// --param NAME=VALUE words and --controller into the working parameters.
+bool applyArguments(const SitlOptions &opt, ParamTable &table, ftppc::StackParams &params)
+{
+	for (int k = 0; k < opt.param_count; ++k) {
+		char name[64] = {};
+		const char *arg = opt.param_args[k];
+		const char *eq = std::strchr(arg, '=');
+		const size_t len = static_cast<size_t>(eq - arg);
+
+		if (len >= sizeof(name)) {
+			std::fprintf(stderr, "ftppc_sitl: --param %s: name too long\n", arg);
+			return false;
+		}
+
+		std::memcpy(name, arg, len);
+		const SetResult r = table.setFromText(name, eq + 1);
+
+		if (r == SetResult::Ok) {
+			continue;
+		}
+
+		const int i = table.index(name);
+
+		switch (r) {
+		case SetResult::UnknownName:
+			std::fprintf(stderr, "ftppc_sitl: --param %s: unknown parameter '%s' (see --list-params)\n", arg, name);
+			break;
+
+		case SetResult::NotANumber:
+			std::fprintf(stderr, "ftppc_sitl: --param %s: '%s' is not a number\n", arg, eq + 1);
+			break;
+
+		case SetResult::NotAnInteger:
+			std::fprintf(stderr, "ftppc_sitl: --param %s: %s is an integer parameter\n", arg, name);
+			break;
+
+		default:
+			std::fprintf(stderr, "ftppc_sitl: --param %s: outside %g..%g\n", arg,
+				     static_cast<double>(table.info(static_cast<size_t>(i)).min_value),
+				     static_cast<double>(table.info(static_cast<size_t>(i)).max_value));
+			break;
+		}
+
+		return false;
+	}
+
+	if (opt.controller != nullptr) {
+		ftppc::ControllerType type;
+
+		if (!ftppc::controllerFromName(opt.controller, type)) {
+			std::fprintf(stderr, "ftppc_sitl: --controller: unknown controller '%s' (known:", opt.controller);
+
+			for (int c = 0; c < static_cast<int>(ftppc::ControllerType::Count); ++c) {
+				std::fprintf(stderr, " %s", ftppc::controllerName(static_cast<ftppc::ControllerType>(c)));
+			}
+
+			std::fprintf(stderr, ")\n");
+			return false;
+		}
+
+		params.controller = static_cast<int32_t>(type);
+	}
+
+	return true;
 }
 
 }  // namespace ftppc_sitl

@@ -41,6 +41,7 @@
 #include <cstdint>
 
 #include "fault_params.hpp"
+#include "sitl_options.hpp"
 #include "param_table.hpp"
 #include "stack_params.hpp"
 
@@ -73,5 +74,9 @@ private:
 	ftppc::FaultParams &_fault;
 	int32_t _sys_failure_en{0};
 };
+
+// The --param NAME=VALUE words and --controller of `opt` into the working parameters; false,
+// with the reason on stderr, on an unknown name, a bad value or an unknown controller.
+bool applyArguments(const SitlOptions &opt, ParamTable &table, ftppc::StackParams &params);
 
 }  // namespace ftppc_sitl

@@ -1,5 +1,8 @@
 """HIL benchmark (part of `make bench`): the 60 s paper run in lockstep with the real ftppc_sitl.
 
+Flown both ways: embedded in the harness's process (a campaign's runs; the headline figures) and
+spawned as its own process over the Unix socket (`ftc-hil run`'s default; the `_spawned` figures).
+
 Reports the best of a few runs (the machine is shared; the best run is the one least disturbed
 by other work) and the median, as `NAME VALUE UNIT`. The loop's wall and CPU times cover exactly
 the lockstep loop (plant, link, autopilot, fault injection through MAVSDK): the autopilot's
@@ -26,13 +29,14 @@ TARGET_REAL_TIME_FACTOR = 50.0
 TARGET_HIL_VS_BARE = 0.5   # the lockstep loop at half the speed of the bare airframe or better
 
 
-def run_paper(build_dir: Path, controller: str, out_dir: Path) -> dict[str, Any]:
+def run_paper(build_dir: Path, controller: str, out_dir: Path, embedded: bool) -> dict[str, Any]:
     scenario = load(paths.SCENARIO_DIR / "paper.toml", (f'scenario.controller="{controller}"',))
-    options = runner.RunOptions(out_dir=out_dir, build_dir=build_dir, progress=False, write_figures=False)
+    options = runner.RunOptions(out_dir=out_dir, build_dir=build_dir, progress=False, write_figures=False,
+                                embedded=embedded)
     return runner.run(scenario, options).summary
 
 
-def run_bench(build_dir: Path) -> list[tuple[str, float, str]]:
+def run_bench(build_dir: Path, embedded: bool) -> list[tuple[str, float, str]]:
     """Each paper run is paired with the bare JSBSim airframe (trimmed, controls held) flying as
     long at the paper's plant rate, timed right before it and right after it: the ratio of the
     pair, against the mean of the two bare times, compares the two under the same load of the
@@ -44,7 +48,7 @@ def run_bench(build_dir: Path) -> list[tuple[str, float, str]]:
     with tempfile.TemporaryDirectory(prefix="ftc_hil_bench_") as tmp:
         bare_wall_s, bare_cpu_s = bare_plant_s(paper.run.plant_rate_hz, paper.run.duration_s)
         for i in range(REPEATS):
-            s = run_paper(build_dir, "pidftppc", Path(tmp) / str(i))
+            s = run_paper(build_dir, "pidftppc", Path(tmp) / str(i), embedded)
             next_wall_s, next_cpu_s = bare_plant_s(paper.run.plant_rate_hz, paper.run.duration_s)
             factors.append(float(s["real_time_factor"]))
             ratios.append(0.5 * (bare_wall_s + next_wall_s) / float(s["wall_time_s"]))
@@ -57,7 +61,8 @@ def run_bench(build_dir: Path) -> list[tuple[str, float, str]]:
             after.append(float(s["setup_and_judge_wall_time_s"]) - setups[-1])
             steps.append(int(s["steps"]))
     best = max(range(REPEATS), key=lambda i: factors[i])
-    return [
+    suffix = "" if embedded else "_spawned"
+    rows = [
         ("paper_pidftppc_real_time_factor", factors[best], "x"),
         ("paper_pidftppc_real_time_factor_median", statistics.median(factors), "x"),
         ("paper_pidftppc_wall_s", walls[best], "s"),
@@ -77,6 +82,8 @@ def run_bench(build_dir: Path) -> list[tuple[str, float, str]]:
          statistics.median(su - pl for su, pl in zip(setups, plant_setups, strict=True)), "s"),
         ("run_judge_and_outputs_wall_s", statistics.median(after), "s"),
     ]
+    return [(name + suffix, value, unit) for name, value, unit in rows
+            if embedded or not name.endswith("_target")]
 
 
 def run_sitl_round_trip(build_dir: Path, controller: str) -> list[tuple[str, float, str]]:
@@ -98,7 +105,7 @@ def run_sitl_round_trip(build_dir: Path, controller: str) -> list[tuple[str, flo
 
 def run(build_dir: Path) -> list[tuple[str, float, str]]:
     """The bench.py entry point."""
-    rows = run_bench(build_dir)
+    rows = run_bench(build_dir, embedded=True) + run_bench(build_dir, embedded=False)
     for controller in CONTROLLERS:
         rows += run_sitl_round_trip(build_dir, controller)
     return rows

@@ -1,10 +1,11 @@
 """Set-up benchmark (part of `make bench`): what a run costs before its first step, phase by phase.
 
-The 60 s paper run is set up and flown for one step, then closed. Phases (runner.PhaseClock):
-dialect (MAVLink dialect and step frames), jsbsim_load (FGFDMExec and the airframe XML), trim,
-commands, links (sockets, MAVSDK), autopilot_spawn (ftppc_sitl), autopilot_discovery
-(heartbeat, parameter list), autopilot_parameters, sim_connect, cpu_pin; then first_step (the
-first lockstep exchange) and close (autopilot stopped, links closed).
+The 60 s paper run is set up as a campaign's run is (ftppc_sitl embedded) and flown for one
+step, then closed. Phases (runner.PhaseClock): dialect (MAVLink dialect and step frames),
+jsbsim_load (FGFDMExec and the airframe XML), trim, commands, links (sockets, MAVSDK),
+autopilot_spawn (the embedded ftppc_sitl opened), autopilot_discovery (heartbeat, parameter
+list), autopilot_parameters, cpu_pin; then first_step (the first lockstep exchange) and close
+(autopilot closed, links closed).
 
 - cold: a fresh Python process, as every `ftc-hil run` (and so every run of an `xargs -P`
   campaign) pays it. run_setup_cold_total_s runs from the process's start to its first step
@@ -34,14 +35,15 @@ from ftc_hil.scenario.spec import load
 REPEATS = 7
 TIMEOUT_S = 120.0
 PHASES = ("dialect", "jsbsim_load", "trim", "commands", "links", "autopilot_spawn", "autopilot_discovery",
-          "autopilot_parameters", "sim_connect", "cpu_pin", "first_step", "close")
+          "autopilot_parameters", "cpu_pin", "first_step", "close")
 
 
 def set_up_once(build_dir: Path, out_dir: Path) -> tuple[dict[str, float], float]:
     """One paper run set up, flown for one step and closed: (seconds per phase, the system-wide
     monotonic clock when the first step was answered)."""
     scenario = load(paths.SCENARIO_DIR / "paper.toml")
-    options = runner.RunOptions(out_dir=out_dir, build_dir=build_dir, progress=False, write_figures=False)
+    options = runner.RunOptions(out_dir=out_dir, build_dir=build_dir, progress=False, write_figures=False,
+                                embedded=True)   # a campaign run's set-up
     ready = runner.set_up(scenario, options)
     clock = ready.clock
     try:

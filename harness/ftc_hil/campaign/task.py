@@ -77,7 +77,8 @@ def _cached_hash(path: str, mtime_ns: int, size: int) -> str:
 
 
 def build_hash(build_dir: Path | None) -> str:
-    """sha256 of the ftppc_sitl a run uses (the 'build' of the resume key)."""
+    """sha256 of the ftppc_sitl binary of the build a run uses (the 'build' of the resume key); it
+    stands for the embedded library too, which the same build makes from the same sources."""
     binary = find_binary(build_dir or paths.CPP_BUILD_DIR)
     st = binary.stat()
     return _cached_hash(str(binary), st.st_mtime_ns, st.st_size)
@@ -114,8 +115,10 @@ def execute(task: RunTask, cpu: int | None = None) -> RunOutcome:
                                                           "the campaign's (another resume key)")
         with tempfile.TemporaryDirectory(prefix="ftc_campaign_") as tmp:
             out = Path(tmp) / "run"
+            # Embedded: the same log.csv as a spawned run, without two context switches a step.
             options = runner.RunOptions(out_dir=out, build_dir=build or paths.CPP_BUILD_DIR, progress=False,
-                                        write_figures=task.figures, write_log=LOG_FILE in task.files, cpu=cpu)
+                                        write_figures=task.figures, write_log=LOG_FILE in task.files, cpu=cpu,
+                                        embedded=True)
             result = runner.run(scenario, options)
             files = {n: (out / n).read_bytes() for n in task.files if (out / n).is_file()}
     except ScenarioError as err:

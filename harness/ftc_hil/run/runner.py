@@ -23,6 +23,7 @@ import numpy as np
 from ftc_hil import paths
 from ftc_hil.autopilot import px4, px4_ulog
 from ftc_hil.autopilot.cpu_placement import CpuPlacement
+from ftc_hil.autopilot.embedded import EmbeddedAutopilot, find_library
 from ftc_hil.autopilot.process import AutopilotError, AutopilotProcess, find_binary, free_udp_port, parameter_ranges
 from ftc_hil.judge import verdict
 from ftc_hil.judge.verdict import Judgement
@@ -73,6 +74,7 @@ class RunOptions:
     px4_build: Path | None = None
     write_log: bool = True              # log.csv and junit.xml (a campaign run whose log is not kept: neither)
     cpu: int | None = None              # the CPU the lockstep pair starts on (a campaign worker's); None: the idlest
+    embedded: bool = False              # ftppc_sitl inside this process (autopilot.embedded), not spawned
 
 
 @dataclass(frozen=True)
@@ -152,7 +154,7 @@ class _Session:
 
     def __init__(self, scenario: Scenario, options: RunOptions, step_frames: StepFrames, initial_state: PlantState,
                  initial_command: Command, clock: PhaseClock | None = None) -> None:
-        self.transport: TcpServerTransport | UnixServerTransport | SerialTransport | None = None
+        self.transport: TcpServerTransport | UnixServerTransport | SerialTransport | EmbeddedAutopilot | None = None
         self.autopilot: AutopilotProcess | None = None
         self.gcs: Gcs | None = None
         self._step_frames = step_frames
@@ -160,11 +162,13 @@ class _Session:
         self.placement = CpuPlacement(options.cpu)
         clock = clock or PhaseClock()
         try:
+            if options.embedded and not options.spawn:
+                raise RunNotPossible("--embedded runs ftppc_sitl in the harness: it cannot wait for an external one")
             if options.serial_device is not None:
                 if options.spawn:
                     raise RunNotPossible("a serial (HITL) link needs --no-spawn: the autopilot is the board")
                 self.transport = SerialTransport(options.serial_device, options.serial_baud)
-            else:
+            elif not options.embedded:
                 # A spawned autopilot on a Unix socket (the lockstep's two sends a step cost less
                 # than over TCP) unless a TCP port is asked for; an external one over TCP.
                 if options.spawn and options.sim_port == 0:
@@ -172,16 +176,30 @@ class _Session:
                 else:
                     self.transport = TcpServerTransport("127.0.0.1" if options.spawn else "0.0.0.0",
                                                         options.sim_port)
-            self.link = SimLink(self.transport, step_frames.specs, options.step_timeout_s)
             gcs_port = options.gcs_port or free_udp_port()
             url = options.gcs_url or f"udpin://{'127.0.0.1' if options.spawn else '0.0.0.0'}:{gcs_port}"
             self.gcs = Gcs(GcsConfig(url, options.connect_timeout_s))
             clock.lap("links")
-            if options.spawn:
+            if options.embedded:
+                # Opened once the GCS listens: its first heartbeat goes out at once, the next a second later.
+                check_ranges(scenario, parameter_ranges(find_binary(options.build_dir)))
+                self.transport = EmbeddedAutopilot(find_library(options.build_dir), gcs_port)
+                clock.lap("autopilot_spawn")
+            assert self.transport is not None
+            self.link = SimLink(self.transport, step_frames.specs, options.step_timeout_s)
+            if options.embedded:
+                self.gcs.wait_autopilot()
+                clock.lap("autopilot_discovery")
+                _configure_autopilot(scenario, self.gcs)
+                clock.lap("autopilot_parameters")
+                self.placement.pin()
+                clock.lap("cpu_pin")
+            elif options.spawn:
                 # The autopilot's own link timeout is generous: simulated time is held (no HIL_SENSOR)
                 # while faults are injected; a harness that dies takes it along anyway (PDEATHSIG).
                 server = self.transport
-                assert not isinstance(server, SerialTransport)   # a serial link never spawns (refused above)
+                # a serial link never spawns (refused above), the embedded autopilot took the branch before
+                assert isinstance(server, TcpServerTransport | UnixServerTransport)
                 binary = find_binary(options.build_dir)
                 check_ranges(scenario, parameter_ranges(binary))
                 if isinstance(server, UnixServerTransport):
@@ -408,7 +426,8 @@ def run(scenario: Scenario, options: RunOptions) -> RunResult:
     # The spawned autopilot's share of the loop alone (its start-up and parameter set-up left out).
     summary["loop_autopilot_cpu_time_s"] = (autopilot_cpu1_s - autopilot_cpu0_s
                                             if autopilot_cpu0_s is not None and autopilot_cpu1_s is not None
-                                            else None)
+                                            else 0.0 if options.embedded else None)
+    summary["autopilot_embedded"] = options.embedded   # then the autopilot's CPU is in loop_cpu_time_s
     plant_phases = ("dialect", "jsbsim_load", "trim")
     summary["setup_plant_wall_time_s"] = sum(ready.clock.phases_s.get(p, 0.0) for p in plant_phases)
     _write_outputs(options.out_dir, scenario, columns, summary, judgement, options.write_figures,
