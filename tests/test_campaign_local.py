@@ -6,6 +6,7 @@ a real SIGINT leaves a store that --resume completes.
 """
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import signal
@@ -15,7 +16,7 @@ from pathlib import Path
 
 import pyarrow.dataset as ds
 import pytest
-from test_hil_support import FTC_HIL, CliResult, alive, build_dir, children, command_line, ftc_hil
+from test_hil_support import FTC_HIL, CliResult, alive, build_dir, children, ftc_hil
 
 from ftc_hil import paths
 from ftc_hil.campaign.task import LOG_FILE, RunTask, build_hash, execute, run_key, scenario_ref
@@ -142,10 +143,19 @@ def test_resume_skips_every_stored_run(small: tuple[Path, Path], build: Path) ->
     assert again.code == 2 and "--resume" in again.stderr, again.stderr
 
 
+def _thread_names(pid: int) -> dict[int, str]:
+    names = {}
+    with contextlib.suppress(OSError):
+        for tid in os.listdir(f"/proc/{pid}/task"):
+            with contextlib.suppress(OSError), open(f"/proc/{pid}/task/{tid}/comm") as f:
+                names[int(tid)] = f.read().strip()
+    return names
+
+
 def _flying(pid: int) -> list[tuple[int, int]]:
-    """(worker, autopilot) for each of the campaign's workers that has an autopilot running."""
-    return [(w, c) for w in children(pid) for c in children(w)
-            if command_line(c)[:1] and command_line(c)[0].endswith("ftppc_sitl")]
+    """(worker, autopilot) for each of the campaign's workers flying a run: the embedded
+    ftppc_sitl's GCS thread, one per run (px4_module/sitl/sitl_embedded.cpp names it)."""
+    return [(w, tid) for w in children(pid) for tid, name in _thread_names(w).items() if name == "ftppc_sitl_gcs"]
 
 
 def _start(path: Path, out: Path, build: Path, *extra: str) -> subprocess.Popen[str]:

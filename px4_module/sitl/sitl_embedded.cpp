@@ -53,7 +53,8 @@ namespace
 
 using namespace ftppc_sitl;
 
-std::atomic<bool> g_open{false};  // one instance per process: the MAVLink channels are global
+std::atomic<bool> g_open{false};
+constexpr char kGcsThreadName[] = "ftppc_sitl_gcs";  // at most 15 characters (pthread_setname_np)  // one instance per process: the MAVLink channels are global
 
 // The command line's words, kept for the instance's life (SitlOptions points into them).
 struct Arguments {
@@ -181,7 +182,11 @@ extern "C" ftppc_sitl_embedded *ftppc_sitl_embedded_open(int argc, const char *c
 	sigset_t all, previous;
 	sigfillset(&all);
 	pthread_sigmask(SIG_BLOCK, &all, &previous);
-	sitl->gcs = std::thread([sitl] { sitl->loop->runGcs(sitl->stop, sitl->wake[0]); });
+	sitl->gcs = std::thread([sitl] {
+		// Named, so that `top -H` and /proc/PID/task/*/comm show an open instance (one per run).
+		pthread_setname_np(pthread_self(), kGcsThreadName);
+		sitl->loop->runGcs(sitl->stop, sitl->wake[0]);
+	});
 	pthread_sigmask(SIG_SETMASK, &previous, nullptr);
 	return sitl;
 }
