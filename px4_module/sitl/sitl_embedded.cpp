@@ -54,7 +54,8 @@ namespace
 using namespace ftppc_sitl;
 
 std::atomic<bool> g_open{false};
-constexpr char kGcsThreadName[] = "ftppc_sitl_gcs";  // at most 15 characters (pthread_setname_np)  // one instance per process: the MAVLink channels are global
+constexpr char kGcsThreadName[] =
+	"ftppc_sitl_gcs";  // at most 15 characters (pthread_setname_np)  // one instance per process: the MAVLink channels are global
 
 // The command line's words, kept for the instance's life (SitlOptions points into them).
 struct Arguments {

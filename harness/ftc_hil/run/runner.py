@@ -119,15 +119,16 @@ def _configure_autopilot(scenario: Scenario, gcs: Gcs) -> None:
 
 def _write_outputs(out_dir: Path, scenario: Scenario, columns: dict[str, np.ndarray], summary: dict[str, Any],
                    judgement: Judgement, figures: bool, log: bool = True) -> None:
-    # matplotlib loads only when figures are drawn: about a second of CPU a run without them saves
-    from ftc_hil.report import figures as fig
-
     out_dir.mkdir(parents=True, exist_ok=True)
     if log:
         log_csv.write(out_dir / "log.csv", columns, LOG_ORDER)
         junit.write(out_dir / "junit.xml", f"ftc_hil.{scenario.run.name}.{scenario.run.controller}",
                     judgement, summary["sim_time_s"])
     if figures:
+        # matplotlib loads only when figures are drawn: a process (a campaign's worker) that
+        # draws none saves about a second of CPU
+        from ftc_hil.report import figures as fig
+
         fig.plot(out_dir, scenario, [(scenario.run.controller, columns)])
     # summary.json last: its presence means the run's outputs are complete.
     tmp = out_dir / "summary.json.tmp"
