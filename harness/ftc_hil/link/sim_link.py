@@ -217,6 +217,7 @@ class _StreamServerTransport:
         self._server.listen(1)
         self._conn: socket.socket | None = None
         self._recv_timeout_ms = 0
+        self._recv_timeout_s = 0.0
 
     def accept(self, timeout_s: float, alive: Callable[[], bool] = lambda: True) -> None:
         """Wait for the autopilot; alive() is polled so a dead autopilot ends the wait early."""
@@ -236,6 +237,7 @@ class _StreamServerTransport:
                 conn.setsockopt(socket.SOL_SOCKET, socket.SO_SNDTIMEO, _timeval(math.ceil(SEND_TIMEOUT_S * 1000.0)))
                 self._conn = conn
                 self._recv_timeout_ms = 0
+                self._recv_timeout_s = 0.0
                 return
 
     def send(self, data: bytes) -> None:
@@ -250,11 +252,14 @@ class _StreamServerTransport:
     def _set_recv_timeout(self, timeout_s: float) -> None:
         """SO_RCVTIMEO in whole milliseconds, rounded up; set only when it changes (a step's
         wait is the same every step, so this costs nothing per step)."""
+        if timeout_s == self._recv_timeout_s:
+            return
         assert self._conn is not None
         timeout_ms = max(1, math.ceil(timeout_s * 1000.0))
         if timeout_ms != self._recv_timeout_ms:
             self._conn.setsockopt(socket.SOL_SOCKET, socket.SO_RCVTIMEO, _timeval(timeout_ms))
             self._recv_timeout_ms = timeout_ms
+        self._recv_timeout_s = timeout_s
 
     def recv(self, timeout_s: float) -> bytes:
         assert self._conn is not None
@@ -430,22 +435,26 @@ class SimLink:
         """Send, then wait for HIL_ACTUATOR_CONTROLS; returns (last FTPPC_STATUS payload before it, its payload)."""
         self._t.send(outgoing)
         status: bytes | None = None
-        pending = self._pending
+        status_id, actuator_id = self._status_id, self._actuator_id
+        wait_s = self._timeout_s   # the first wait is the whole step timeout: no clock read for it
         deadline = 0.0
         while True:
-            while pending:
-                msg_id, payload = pending.pop(0)
-                if msg_id == self._status_id:
+            pending = self._pending
+            for i, (msg_id, payload) in enumerate(pending):
+                if msg_id == status_id:
                     status = payload
-                elif msg_id == self._actuator_id:
+                elif msg_id == actuator_id:
+                    del pending[:i + 1]   # what came after it belongs to the next step
                     return status, payload
-            if deadline == 0.0:
-                deadline = time.monotonic() + self._timeout_s
-            left = deadline - time.monotonic()
-            if left <= 0.0:
-                raise LinkError(f"no HIL_ACTUATOR_CONTROLS from the autopilot within {self._timeout_s:g} s")
+            pending.clear()
+            if deadline:
+                wait_s = deadline - time.monotonic()
+                if wait_s <= 0.0:
+                    raise LinkError(f"no HIL_ACTUATOR_CONTROLS from the autopilot within {self._timeout_s:g} s")
+            else:
+                deadline = time.monotonic() + wait_s
             try:
-                pending.extend(self._decoder.feed(self._t.recv(left)))
+                self._pending = self._decoder.feed(self._t.recv(wait_s))
             except LinkSilent:
                 # The transport saw only the rest of the wait; name the whole step timeout.
                 raise LinkSilent(f"no answer from the autopilot within {self._timeout_s:g} s (link silent)") from None

@@ -95,29 +95,42 @@ class NoiseConfig:
 DEFAULT_NOISE = NoiseConfig()
 
 
-def ned_to_body(q: tuple[float, float, float, float], v: tuple[float, float, float]) -> tuple[float, float, float]:
-    """v in body axes for a body-to-NED quaternion (w, x, y, z): R^T v."""
+Matrix3 = tuple[float, float, float, float, float, float, float, float, float]
+
+
+def ned_to_body_matrix(q: tuple[float, float, float, float]) -> Matrix3:
+    """R^T for a body-to-NED quaternion (w, x, y, z), row by row (v_body = R^T v_ned); one per
+    step serves every vector the sensors turn into body axes."""
     w, x, y, z = q
     n = w * w + x * x + y * y + z * z
     s = 2.0 / n if n > 0.0 else 0.0
-    r00 = 1.0 - s * (y * y + z * z)
-    r01 = s * (x * y - w * z)
-    r02 = s * (x * z + w * y)
-    r10 = s * (x * y + w * z)
-    r11 = 1.0 - s * (x * x + z * z)
-    r12 = s * (y * z - w * x)
-    r20 = s * (x * z - w * y)
-    r21 = s * (y * z + w * x)
-    r22 = 1.0 - s * (x * x + y * y)
+    return (1.0 - s * (y * y + z * z), s * (x * y + w * z), s * (x * z - w * y),
+            s * (x * y - w * z), 1.0 - s * (x * x + z * z), s * (y * z + w * x),
+            s * (x * z + w * y), s * (y * z - w * x), 1.0 - s * (x * x + y * y))
+
+
+def rotate(m: Matrix3, v: tuple[float, float, float]) -> tuple[float, float, float]:
+    """m v for a row-by-row 3x3 matrix m."""
+    m00, m01, m02, m10, m11, m12, m20, m21, m22 = m
     a, b, c = v
-    return (r00 * a + r10 * b + r20 * c, r01 * a + r11 * b + r21 * c, r02 * a + r12 * b + r22 * c)
+    return (m00 * a + m01 * b + m02 * c, m10 * a + m11 * b + m12 * c, m20 * a + m21 * b + m22 * c)
+
+
+def ned_to_body(q: tuple[float, float, float, float], v: tuple[float, float, float]) -> tuple[float, float, float]:
+    """v in body axes for a body-to-NED quaternion (w, x, y, z): R^T v."""
+    return rotate(ned_to_body_matrix(q), v)
+
+
+def earth_rate_ned_radps(lat_deg: float, rate_radps: float) -> tuple[float, float, float]:
+    """The Earth's rotation at this latitude in NED axes: (Omega cos(lat), 0, -Omega sin(lat))."""
+    lat = math.radians(lat_deg)
+    return (rate_radps * math.cos(lat), 0.0, -rate_radps * math.sin(lat))
 
 
 def earth_rate_body_radps(q: tuple[float, float, float, float], lat_deg: float,
                           rate_radps: float) -> tuple[float, float, float]:
-    """The Earth's rotation at this latitude in body axes (NED: Omega cos(lat), 0, -Omega sin(lat))."""
-    lat = math.radians(lat_deg)
-    return ned_to_body(q, (rate_radps * math.cos(lat), 0.0, -rate_radps * math.sin(lat)))
+    """The Earth's rotation at this latitude in body axes."""
+    return ned_to_body(q, earth_rate_ned_radps(lat_deg, rate_radps))
 
 
 def gyro_counts_sent(w: tuple[float, float, float], count: float) -> tuple[float, float, float]:
@@ -159,9 +172,10 @@ def hil_sensor_fields(st: PlantState, cfg: SensorConfig = DEFAULT_CONFIG, rng: r
     With rng, white noise of `noise` is added (pressure altitude follows the noisy pressure)."""
     (_t, q, w, _v, f, lat_deg, _lon, _alt, _vt, _a, _b, _g, _e, _s, _thr,
      p_pa, t_k, _rho, qbar_pa, _wind, _vb, _vbd) = st
-    m = ned_to_body(q, cfg.mag_field_ned_gauss)
+    to_body = ned_to_body_matrix(q)
+    m = rotate(to_body, cfg.mag_field_ned_gauss)
     if cfg.earth_rate_radps:
-        e = earth_rate_body_radps(q, lat_deg, cfg.earth_rate_radps)
+        e = rotate(to_body, earth_rate_ned_radps(lat_deg, cfg.earth_rate_radps))
         w = (w[0] + e[0], w[1] + e[1], w[2] + e[2])
     if rng is not None:
         g = rng.gauss

@@ -12,12 +12,12 @@ import struct
 import sys
 import threading
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from types import ModuleType
 from typing import Protocol
 
-from ftc_hil.link.sim_link import Encoder, FrameLayout, Link, LinkError, Specs
+from ftc_hil.link.sim_link import Encoder, FrameLayout, Link, LinkError, MessageSpec, Specs
 from ftc_hil.plant.sensors import DEFAULT_CONFIG as DEFAULT_SENSORS
 from ftc_hil.plant.sensors import hil_gps_fields, hil_sensor_fields, hil_state_quaternion_fields
 from ftc_hil.plant.state import Plant, PlantError, PlantState
@@ -82,6 +82,15 @@ class StepFrames:
         w = st.wind_ned_mps if self.true_wind else self.wind
         wind = (t_us, w[0], w[1], w[2], 0.0, 0.0, st.alt_msl_m, 0.0, 0.0)
         return self.enc.pack(self.gps_layout, attitude, reference, wind, (t_us, *hil_gps_fields(st)), sensor)
+
+
+def actuator_controls(spec: MessageSpec) -> tuple[Callable[[bytes, int], tuple[float, ...]], int]:
+    """An unpack of a HIL_ACTUATOR_CONTROLS payload's first four controls (aileron, elevator,
+    rudder, throttle) and where they start: after time_usec and flags, uint64 each."""
+    if not spec.payload.format.startswith("<QQ16f"):
+        raise ValueError(f"HIL_ACTUATOR_CONTROLS has the wire format {spec.payload.format}, not time_usec, "
+                         "flags, controls[16], ...")
+    return struct.Struct("<4f").unpack_from, struct.calcsize("<QQ")
 
 
 def diverged(st: PlantState) -> str | None:
@@ -172,7 +181,7 @@ def fly(plan: FlightPlan, plant: Plant, link: Link, autopilot: Autopilot) -> Fli
     fault_steps: dict[int, list[Fault]] = {}
     for f in scenario.faults:
         fault_steps.setdefault(step_at(f.time_s, scenario.run.controller_rate_hz), []).append(f)
-    act = struct.Struct(step_frames.specs.actuator_controls.payload.format).unpack_from
+    controls, controls_at = actuator_controls(step_frames.specs.actuator_controls)
     raw_plant: list[tuple[float, ...]] = []
     status: list[bytes | None] = []
     bar = None
@@ -193,9 +202,13 @@ def fly(plan: FlightPlan, plant: Plant, link: Link, autopilot: Autopilot) -> Fli
     t0 = t_window = time.perf_counter()
     cpu0_s = time.process_time()
     k = 0
+    # Bound once: the loop body runs 250 times per simulated second.
+    state, frames_of, exchange, set_controls, step = (plant.state, step_frames.frames, link.exchange,
+                                                      plant.set_controls, plant.step)
+    log_row, log_status = raw_plant.append, status.append
     try:
         for k in range(n):
-            st = plant.state()
+            st = state()
             reason = diverged(st)
             if reason is not None:
                 end_reason = reason
@@ -205,19 +218,18 @@ def fly(plan: FlightPlan, plant: Plant, link: Link, autopilot: Autopilot) -> Fli
                 # The plant waits here until each COMMAND_ACK: the fault acts from this step on.
                 for f in faults_now:
                     inject(f, st, commands[k])
-            frames = step_frames.frames(k, st, commands[k])
+            frames = frames_of(k, st, commands[k])
             if strict:
-                status_payload, actuators = link.exchange(frames)
+                status_payload, actuators = exchange(frames)
             else:
                 status_payload, actuators = lenient_exchange(link, frames, step_frames.time_usec, silence)
-            raw_plant.append(plant_row(st))
-            status.append(status_payload)
+            log_row(plant_row(st))
+            log_status(status_payload)
             on_step(k, st)
             if actuators is not None:
-                c = act(actuators)  # time_usec, flags, controls[16], mode
-                plant.set_controls(c[2], c[3], c[4], c[5])
+                set_controls(*controls(actuators, controls_at))
             try:
-                plant.step(sub)
+                step(sub)
             except PlantError as err:  # JSBSim went non-finite: a judged failure, like diverged()
                 end_reason = f"diverged: {err}"
                 break
