@@ -17,6 +17,7 @@ from pathlib import Path
 
 from ftc_hil.autopilot.process import AutopilotError, find_binary, parameter_ranges
 from ftc_hil.autopilot.px4 import BUILD_ENV, Px4Error, px4_binary
+from ftc_hil.autopilot.settings import check_ranges
 from ftc_hil.scenario.spec import CONTROLLERS, Scenario, ScenarioError, clip
 
 PORT_RANGE = (0, 65535)         # 0: a free port
@@ -146,10 +147,7 @@ def distinct_names(scenarios: Iterable[Scenario]) -> None:
 
 
 def check_parameter_ranges(scenarios: Iterable[Scenario], build: Path) -> None:
-    """Every setting against the spawned ftppc_sitl's own table, before any run starts."""
-    # the runner loads JSBSim and MAVSDK: bad options are refused before it is loaded
-    from ftc_hil.run.runner import check_ranges
-
+    """Every setting against ftppc_sitl's own table, before any run starts."""
     try:
         ranges = parameter_ranges(find_binary(build))
     except AutopilotError as err:

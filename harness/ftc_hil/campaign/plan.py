@@ -12,6 +12,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from ftc_hil.autopilot.settings import autopilot_settings
 from ftc_hil.campaign import axes
 from ftc_hil.campaign.envelope import RaySearch
 from ftc_hil.campaign.spec import Campaign
@@ -85,10 +86,7 @@ class Planner:
     def _check_autopilot(self, scenario: Scenario, where: str) -> None:
         if self.params is None:
             return      # no local build (Dask): the workers' autopilots check their own tables
-        # the runner loads JSBSim and MAVSDK: the planner needs it only with a local build
-        from ftc_hil.run.runner import _autopilot_settings
-
-        for name, value, key in _autopilot_settings(scenario):
+        for name, value, key in autopilot_settings(scenario):
             row = self.params.get(name)
             if row is None:
                 raise ScenarioError(str(self.campaign.path), where, f"{key}: the autopilot has no parameter {name}")

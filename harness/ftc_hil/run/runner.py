@@ -25,6 +25,7 @@ from ftc_hil.autopilot import px4, px4_ulog
 from ftc_hil.autopilot.cpu_placement import CpuPlacement
 from ftc_hil.autopilot.embedded import EmbeddedAutopilot, find_library
 from ftc_hil.autopilot.process import AutopilotError, AutopilotProcess, find_binary, free_udp_port, parameter_ranges
+from ftc_hil.autopilot.settings import autopilot_settings, check_ranges
 from ftc_hil.judge import verdict
 from ftc_hil.judge.verdict import Judgement
 from ftc_hil.link import mavlink_dialect
@@ -41,13 +42,11 @@ from ftc_hil.run.run_log import LOG_ORDER, assemble, status_columns
 from ftc_hil.scenario import reference
 from ftc_hil.scenario.spec import (
     AXES,
-    CONTROLLERS,
     Command,
     Fault,
     Scenario,
     ScenarioError,
     check_flyable,
-    performance_params,
     reference_commands,
 )
 
@@ -85,32 +84,9 @@ class RunResult:
 
 
 
-def _autopilot_settings(scenario: Scenario) -> list[tuple[str, float, str]]:
-    """(parameter, value, scenario key it comes from): controller, prescribed performance, params, faults."""
-    settings = [("FTC_CTRL", float(CONTROLLERS.index(scenario.run.controller)), "scenario.controller")]
-    settings += [(n, v, "performance") for n, v in performance_params(scenario.performance)]
-    settings += [(n, v, f"params.{n}") for n, v in scenario.params]
-    if all(n != reference.OMEGA_PARAM for n, _ in scenario.params):
-        # The shaper the judge's reference uses (ftc_hil.scenario.reference), asked of the controller too.
-        settings.append((reference.OMEGA_PARAM, reference.omega_radps(scenario), "reference"))
-    if scenario.faults:
-        settings.append(("SYS_FAILURE_EN", 1.0, "fault"))
-    return settings
-
-
-def check_ranges(scenario: Scenario, ranges: dict[str, tuple[float, float]]) -> None:
-    """Bad input before anything starts: a value the autopilot's table would refuse (names it lacks
-    are left to the GCS, which asks the autopilot itself)."""
-    for name, value, key in _autopilot_settings(scenario):
-        lo, hi = ranges.get(name, (-math.inf, math.inf))
-        if not lo <= value <= hi:
-            raise ScenarioError(str(scenario.path), key,
-                                f"{name} = {value:g} is outside the autopilot's range {lo:g}..{hi:g}")
-
-
 def _configure_autopilot(scenario: Scenario, gcs: Gcs) -> None:
-    """Every setting of _autopilot_settings, by MAVLink."""
-    for name, value, key in _autopilot_settings(scenario):
+    """Every setting of autopilot_settings, by MAVLink."""
+    for name, value, key in autopilot_settings(scenario):
         try:
             gcs.set_param(name, value)
         except (UnknownParamError, ParamValueError) as err:
@@ -451,7 +427,7 @@ def _run_px4(scenario: Scenario, options: RunOptions) -> RunResult:
         px4.px4_binary(options.px4_build)
     except px4.Px4Error as err:
         raise ScenarioError("--px4-build", str(options.px4_build), str(err)) from None
-    settings = px4_run.px4_settings(scenario, _autopilot_settings(scenario))
+    settings = px4_run.px4_settings(scenario, autopilot_settings(scenario))
     dialect = mavlink_dialect.load()
     plant, trim = _start_plant(scenario)
     check_flyable(scenario, trim.alpha_rad)
