@@ -41,7 +41,8 @@ def _load(library: str) -> ctypes.CDLL:
     lib.ftppc_sitl_embedded_open.argtypes = [ctypes.c_int, ctypes.POINTER(ctypes.c_char_p), ctypes.c_char_p,
                                              ctypes.c_size_t]
     lib.ftppc_sitl_embedded_open.restype = handle
-    lib.ftppc_sitl_embedded_exchange.argtypes = [handle, ctypes.c_char_p, ctypes.c_size_t, ctypes.c_char_p,
+    # out by address: a bytearray's, converted once (from_param on every call costs microseconds)
+    lib.ftppc_sitl_embedded_exchange.argtypes = [handle, ctypes.c_char_p, ctypes.c_size_t, ctypes.c_void_p,
                                                  ctypes.c_size_t]
     lib.ftppc_sitl_embedded_exchange.restype = ctypes.c_long
     lib.ftppc_sitl_embedded_error.argtypes = [handle]
@@ -69,17 +70,18 @@ class EmbeddedAutopilot:
         if not handle:
             raise AutopilotError(f"embedded ftppc_sitl: {error.value.decode(errors='replace')}")
         self._handle: int | None = handle
-        self._out = ctypes.create_string_buffer(ANSWER_CAPACITY)
+        self._out = bytearray(ANSWER_CAPACITY)
+        self._out_address = ctypes.addressof((ctypes.c_char * ANSWER_CAPACITY).from_buffer(self._out))
         self._exchange = self._lib.ftppc_sitl_embedded_exchange
         self._answer = b""
 
     def send(self, data: bytes) -> None:
         if self._handle is None:
             raise LinkError("the embedded autopilot is closed")
-        n = self._exchange(self._handle, data, len(data), self._out, ANSWER_CAPACITY)
+        n = self._exchange(self._handle, data, len(data), self._out_address, ANSWER_CAPACITY)
         if n < 0:
             raise LinkError(f"embedded ftppc_sitl: {self._lib.ftppc_sitl_embedded_error(self._handle).decode()}")
-        self._answer = ctypes.string_at(self._out, n)
+        self._answer = bytes(self._out[:n])
 
     def recv(self, timeout_s: float) -> bytes:
         """The answer to the last send(); an autopilot that answered nothing there never will."""
