@@ -38,6 +38,7 @@ class Script:
     arm_text: str = ""                   # STATUSTEXT sent with a refused arm
     inject_result: int = 0
     inject_acks: int = 1                 # ACKs sent per MAV_CMD_INJECT_FAILURE
+    wind_result: int = 0                 # MAV_RESULT for MAV_CMD_EXTERNAL_WIND_ESTIMATE
     params: dict[str, list[float]] = field(default_factory=lambda: {"SYS_FAILURE_EN": [0.0, INT32]})
     controls: list[float] = field(default_factory=lambda: [0.0, 0.0, 0.0, 0.5])
 
@@ -45,7 +46,7 @@ class Script:
 @dataclass
 class Record:
     params_set: dict[str, float] = field(default_factory=dict)
-    commands: list[list[float]] = field(default_factory=list)      # [t_s, command, p1, p2, p3]
+    commands: list[list[float]] = field(default_factory=list)      # [t_s, command, p1, p2, p3, p4, armed]
     setpoint_times_s: list[float] = field(default_factory=list)
     first_sensor_s: float | None = None
     steps: int = 0
@@ -110,7 +111,8 @@ class FakePx4:
             self.rec.setpoint_times_s.append(self.t_s)
         elif kind == "COMMAND_LONG":
             c = msg.command  # type: ignore[attr-defined]
-            self.rec.commands.append([self.t_s, c, msg.param1, msg.param2, msg.param3])  # type: ignore[attr-defined]
+            self.rec.commands.append([self.t_s, c, msg.param1, msg.param2, msg.param3,  # type: ignore[attr-defined]
+                                      msg.param4, float(self.armed)])  # type: ignore[attr-defined]
             if c == 176:
                 recent = [t for t in self.rec.setpoint_times_s if t > self.t_s - 1.0]
                 ok = len(recent) >= 10 and int(msg.param2) == 6  # type: ignore[attr-defined]
@@ -123,6 +125,8 @@ class FakePx4:
                 if self.script.arm_result == 0:
                     self.armed = msg.param1 == 1.0  # type: ignore[attr-defined]
                 self._ack(c, self.script.arm_result)
+            elif c == 43004:
+                self._ack(c, self.script.wind_result)
             elif c == 420:
                 for _ in range(self.script.inject_acks):
                     self._ack(c, self.script.inject_result)

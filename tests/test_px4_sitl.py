@@ -7,7 +7,8 @@ step"); CI has none, so these tests are skipped unless FTPPC_PX4_BUILD names tha
 
 The paper's scenario goes the way every scenario goes through PX4: PX4 boots on the held plant,
 the harness sets the parameters over MAVLink, selects OFFBOARD with attitude set-points
-streaming on simulated time, arms at the hand-over, and injects the three faults with
+streaming on simulated time, tells EKF2 the scenario's wind before arming, arms at the
+hand-over, and injects the three faults with
 MAV_CMD_INJECT_FAILURE. The run is then held to the criteria the judge holds every scenario
 run to, and to the airframe's own airspeed limits around the hand-over.
 """
@@ -53,16 +54,6 @@ def paper(tmp_path_factory: pytest.TempPathFactory) -> tuple[subprocess.Complete
     return p, out
 
 
-OPEN_SIDESLIP = ("open: inside PX4 the module's sideslip reads about 0.75 deg below the plant's: EKF2's yaw and its "
-                 "wind across the track, which straight flight without a sideslip measurement does not observe "
-                 "(px4_module/README.md), so the +-0.17 deg sideslip bound is left by a factor of about 6")
-
-
-OPEN_BANK_AT_FAULT = ("and the bank bound at the aileron fault (15.2 s) by a factor 1.2-1.8, the module's bank "
-                      "agreeing with the plant's")
-
-
-@pytest.mark.xfail(reason=f"{OPEN_SIDESLIP}; {OPEN_BANK_AT_FAULT}", strict=False)
 def test_paper_through_px4_holds_every_criterion_of_a_scenario_run(paper: tuple) -> None:
     p, out = paper
     s = json.loads((out / "summary.json").read_text())
@@ -94,19 +85,21 @@ def test_each_fault_is_acknowledged_once_and_accepted(paper: tuple) -> None:
 def test_the_modules_sideslip_error_is_ekf2s_yaw_and_wind(paper: tuple) -> None:
     """Where the module's sideslip error comes from: EKF2's heading and its wind across the
     track, from PX4's ULog against JSBSim's truth, make the same error. The gyro PX4 integrates
-    is unbiased (ftc_hil.plant.sensors), so EKF2's yaw no longer runs off at the turn rate."""
+    is unbiased (ftc_hil.plant.sensors), so EKF2's yaw does not run off at the turn rate, and
+    EKF2's wind starts from the scenario's (MAV_CMD_EXTERNAL_WIND_ESTIMATE before arming), not
+    from its zero-sideslip reset at take-off, which turned the release's sideslip into a wind
+    error across the track (0.5 m/s by the first fault, 0.75 deg of sideslip error)."""
     _, out = paper
     s = json.loads((out / "summary.json").read_text())
+    assert "WIND" in [e["phase"] for e in s["px4_startup"]]
     module, ekf2 = s["controller_angle_error_deg"]["beta"], s["px4_estimator_error"]
     assert ekf2["beta_deg"]["median"] == pytest.approx(module["median"], abs=0.1), (module, ekf2)
-    assert ekf2["yaw_deg"]["p99_abs"] < 1.0 and ekf2["wind_lateral_mps"]["p99_abs"] < 1.0, ekf2
+    assert ekf2["yaw_deg"]["p99_abs"] < 0.3 and ekf2["wind_lateral_mps"]["p99_abs"] < 0.1, ekf2
 
 
-@pytest.mark.xfail(reason=OPEN_SIDESLIP, strict=False)
 def test_the_angles_the_module_flies_on_are_the_plants(paper: tuple) -> None:
-    """The estimator's air angles against JSBSim's truth: bank and alpha agree, the sideslip reads
-    EKF2's yaw and lateral wind errors (see the test above), which a truthful judge sees as the
-    sideslip bound left."""
+    """The estimator's air angles against JSBSim's truth: bank, alpha and sideslip agree to well
+    inside the late sideslip bound (+-0.17 deg)."""
     _, out = paper
     errors = json.loads((out / "summary.json").read_text())["controller_angle_error_deg"]
     assert abs(errors["beta"]["median"]) < 0.1 and errors["beta"]["p99_abs"] < 0.3, errors

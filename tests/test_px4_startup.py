@@ -19,6 +19,7 @@ from pathlib import Path
 import pytest
 
 from ftc_hil import paths
+from ftc_hil.autopilot import px4
 
 FTC_HIL = Path(sys.executable).with_name("ftc-hil")
 PAPER = str(paths.SCENARIO_DIR / "paper.toml")
@@ -55,14 +56,18 @@ def test_start_up_reaches_the_release_and_flies_the_scenario(tmp_path: Path) -> 
     s = json.loads((tmp_path / "out" / "summary.json").read_text())
     assert s["autopilot"] == "px4" and s["sim_time_s"] == pytest.approx(3.0)
     phases = [e["phase"] for e in s["px4_startup"]]
-    assert phases == ["PARAMS", "ESTIMATOR", "OFFBOARD", "ARM", "RELEASED"]
+    assert phases == ["PARAMS", "ESTIMATOR", "WIND", "OFFBOARD", "ARM", "RELEASED"]
     # Parameters by their types: the module's from module.yaml, SYS_FAILURE_EN as PX4 reports it.
     assert rec["params_set"]["FTC_K1"] == pytest.approx(20.0)
     assert rec["params_set"]["SYS_FAILURE_EN"] == 1.0 and rec["params_set"]["FTC_CTRL"] == 0.0
     assert rec["params_set"]["FTC_FLT_A_EFF"] == pytest.approx(0.5)
     # OFFBOARD only once set-points stream (the fake, like PX4, refuses it otherwise), then a forced arm.
     cmds = [c[1] for c in rec["commands"]]
-    assert cmds.index(176) < cmds.index(400)
+    assert cmds.index(43004) < cmds.index(176) < cmds.index(400)
+    # The scenario's calm told to EKF2 while disarmed (EKF2 takes it only on the ground): speed 0
+    # to 0.1 m/s, from the north-east (so both components get half the variance), to 10 deg.
+    wind = rec["commands"][cmds.index(43004)]
+    assert wind[2:7] == [0.0, pytest.approx(0.1), 45.0, 10.0, 0.0]
     arm = rec["commands"][cmds.index(400)]
     assert arm[2:4] == [1.0, 21196.0]
     # Set-points at 50 Hz simulated, through the release.
@@ -83,6 +88,7 @@ def test_start_up_reaches_the_release_and_flies_the_scenario(tmp_path: Path) -> 
 @pytest.mark.parametrize(("script", "message"), [
     ({"arm_result": 2, "arm_text": "Arming denied: fake reason"}, "while arming at"),
     ({"heartbeat": False}, "while waiting for PX4's heartbeat"),
+    ({"wind_result": 2}, "while telling EKF2 the wind at"),
 ])
 def test_a_start_up_that_cannot_finish_says_why_in_one_line_and_exits_3(tmp_path: Path, script: dict,
                                                                          message: str) -> None:
@@ -93,6 +99,14 @@ def test_a_start_up_that_cannot_finish_says_why_in_one_line_and_exits_3(tmp_path
     if "arm_text" in script:   # what PX4 said comes along
         assert "arming refused (DENIED)" in lines[0] and "fake reason" in lines[0]
     assert not (tmp_path / "out").exists()
+
+
+def test_the_wind_told_to_ekf2_is_the_scenarios_steady_wind() -> None:
+    # 3 m/s north and 4 m/s east blow toward the north-east, so from 233.13 deg.
+    speed, accuracy, from_deg, from_accuracy = px4.external_wind_params((3.0, 4.0, 0.0), px4.StartupConfig())
+    assert (speed, accuracy, from_deg, from_accuracy) == (pytest.approx(5.0), 0.1, pytest.approx(233.1301), 10.0)
+    # Blowing westward: from the east.
+    assert px4.external_wind_params((0.0, -2.0, 0.0), px4.StartupConfig())[2] == pytest.approx(90.0)
 
 
 def test_a_refused_injection_exits_3(tmp_path: Path) -> None:

@@ -8,8 +8,9 @@ Everything goes through standard MAVLink, as a ground station and a pilot would 
 - the link: PX4's onboard MAVLink instance (UDP 14540 + instance), driven from the lockstep
   loop on simulated time (PX4 counts its timeouts in simulated time: set-points sent on wall
   time arrive too rarely and trip its offboard-loss failsafe);
-- the start-up (`Startup`): heartbeat, parameters, estimator ready on the held plant, OFFBOARD
-  with attitude set-points streaming, arm; then the release: the plant flies PX4's outputs.
+- the start-up (`Startup`): heartbeat, parameters, estimator ready on the held plant, the
+  scenario's steady wind told to EKF2, OFFBOARD with attitude set-points streaming, arm; then the
+  release: the plant flies PX4's outputs.
 
 `Startup` sees PX4 only through `GcsView` and acts only through `GcsLink`, so it runs the same
 against PX4 and against the scripted fake autopilot of tests/test_px4_startup.py.
@@ -53,6 +54,7 @@ LOGGED_TOPICS = (("ftppc_status", 0), ("vehicle_command", 0), ("vehicle_command_
 MAV_CMD_DO_SET_MODE = 176
 MAV_CMD_COMPONENT_ARM_DISARM = 400
 MAV_CMD_INJECT_FAILURE = 420
+MAV_CMD_EXTERNAL_WIND_ESTIMATE = 43004      # MAVLink development.xml; PX4's EKF2 takes it while landed
 MAV_MODE_FLAG_SAFETY_ARMED = 128
 MAV_MODE_FLAG_CUSTOM_MODE_ENABLED = 1
 PX4_MAIN_MODE_OFFBOARD = 6
@@ -352,6 +354,7 @@ class Phase(enum.Enum):
     CONNECT = "waiting for PX4's heartbeat"
     PARAMS = "setting parameters"
     ESTIMATOR = "waiting for PX4's estimator on the held plant"
+    WIND = "telling EKF2 the wind"
     OFFBOARD = "selecting OFFBOARD"
     ARM = "arming"
     RELEASED = "released"
@@ -363,12 +366,32 @@ class StartupConfig:
     connect_s: float = 30.0
     params_s: float = 30.0
     estimator_s: float = 120.0
+    wind_s: float = 10.0
     offboard_s: float = 10.0
     arm_s: float = 10.0
     min_boot_s: float = 8.0                 # no arming before the estimator has had this long
     velocity_tolerance_mps: float = 0.5     # estimator velocity within this of the truth...
     velocity_settled_s: float = 3.0         # ...for this long
     retry_s: float = 1.0                    # an unanswered request goes out again after this
+    # How well the ground station knows the scenario's steady wind (a forecast, not the plant's
+    # gusts): EKF2 starts its wind states there instead of on its zero-sideslip guess.
+    wind_speed_accuracy_mps: float = 0.1
+    wind_direction_accuracy_deg: float = 10.0
+
+
+CALM_FROM_DEG = 45.0
+
+
+def external_wind_params(wind_ned_mps: tuple[float, float, float], config: StartupConfig) -> tuple[float, ...]:
+    """MAV_CMD_EXTERNAL_WIND_ESTIMATE's params 1-4: speed [m/s], its accuracy [m/s], the direction
+    the wind blows from [deg, 0 = north] and its accuracy [deg]. EKF2 makes the speed's variance
+    the one along the direction and the direction's times the speed squared the one across it, so
+    a calm has nothing across: it goes in as from the north-east, which gives north and east half
+    the speed's variance each (from the north, EKF2 would take the east component as exact)."""
+    north, east = wind_ned_mps[0], wind_ned_mps[1]
+    speed = math.hypot(north, east)
+    from_deg = math.degrees(math.atan2(-east, -north)) % 360.0 if speed > 0.0 else CALM_FROM_DEG
+    return (speed, config.wind_speed_accuracy_mps, from_deg, config.wind_direction_accuracy_deg)
 
 
 class StartupFailed(Exception):
@@ -377,9 +400,10 @@ class StartupFailed(Exception):
 
 @dataclass
 class Startup:
-    """Boot -> parameters -> estimator -> OFFBOARD -> arm -> released, driven once per step."""
+    """Boot -> parameters -> estimator -> wind -> OFFBOARD -> arm -> released, driven once per step."""
     gcs: Any                                            # GcsLink plus the message helpers of Px4Gcs
     settings: list[tuple[str, float, int | None]]       # (name, value, type or None to ask PX4)
+    wind_ned_mps: tuple[float, float, float] = (0.0, 0.0, 0.0)     # the scenario's steady wind
     config: StartupConfig = field(default_factory=StartupConfig)
     phase: Phase = Phase.CONNECT
     phase_since_s: float = 0.0
@@ -396,7 +420,7 @@ class Startup:
     def _limit(self) -> float:
         c = self.config
         return {Phase.CONNECT: c.connect_s, Phase.PARAMS: c.params_s, Phase.ESTIMATOR: c.estimator_s,
-                Phase.OFFBOARD: c.offboard_s, Phase.ARM: c.arm_s}.get(self.phase, math.inf)
+                Phase.WIND: c.wind_s, Phase.OFFBOARD: c.offboard_s, Phase.ARM: c.arm_s}.get(self.phase, math.inf)
 
     def _due(self, t_s: float) -> bool:
         if t_s - self._sent_at_s >= self.config.retry_s:
@@ -428,6 +452,8 @@ class Startup:
             self._params(t_s)
         elif self.phase is Phase.ESTIMATOR:
             self._estimator(t_s, truth_velocity_ned_mps)
+        elif self.phase is Phase.WIND:
+            self._wind(t_s)
         elif self.phase is Phase.OFFBOARD:
             if self._due(t_s):
                 self._acks_before = len(v.acks.get(MAV_CMD_DO_SET_MODE, []))
@@ -485,6 +511,21 @@ class Startup:
         # armed in; the arm is forced, so a settled estimate alone suffices after a longer wait.
         ready = bool(v.sensors_health & MAV_SYS_STATUS_PREARM_CHECK) or settled_s >= 3.0 * c.velocity_settled_s
         if t_s >= c.min_boot_s and settled_s >= c.velocity_settled_s and ready:
-            self._enter(Phase.OFFBOARD, t_s)
+            self._enter(Phase.WIND, t_s)
+
+    def _wind(self, t_s: float) -> None:
+        """EKF2 takes an external wind only while landed (disarmed), and keeps it at the in-air
+        start instead of resetting the wind to make the sideslip zero: without it, whatever
+        sideslip the aircraft has at the release becomes a wind error across the track, which the
+        module then flies as a sideslip error."""
+        if self._due(t_s):
+            self._acks_before = len(self.gcs.view.acks.get(MAV_CMD_EXTERNAL_WIND_ESTIMATE, []))
+            self.gcs.command(MAV_CMD_EXTERNAL_WIND_ESTIMATE, *external_wind_params(self.wind_ned_mps, self.config))
+        result = self._ack(MAV_CMD_EXTERNAL_WIND_ESTIMATE)
+        if result is None:
+            return
+        if result != MAV_RESULT_ACCEPTED:
+            raise self._fail(t_s, f"external wind estimate refused ({MAV_RESULT_NAMES.get(result, result)})")
+        self._enter(Phase.OFFBOARD, t_s)
 
 

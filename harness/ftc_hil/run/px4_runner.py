@@ -333,7 +333,7 @@ def fly_px4(scenario: Scenario, plant: JsbsimPlant, commands: list[Command], thr
         session.process.start()
         assert session.transport is not None and session.gcs is not None   # both made by _Px4Session()
         session.transport.accept(60.0, session.process.alive)
-        startup = px4.Startup(session.gcs, list(settings))
+        startup = px4.Startup(session.gcs, list(settings), scenario.environment.wind_ned_mps)
         held = HeldPlant(plant.state(), step_frames.dt_us * 1e-6)
         held_steps = _hold(session, step_frames, held, startup, commands[0], throttle, boot_silence)
         at = held.state(held_steps)
