@@ -38,7 +38,9 @@ class Script:
     arm_text: str = ""                   # STATUSTEXT sent with a refused arm
     inject_result: int = 0
     inject_acks: int = 1                 # ACKs sent per MAV_CMD_INJECT_FAILURE
-    wind_result: int = 0                 # MAV_RESULT for MAV_CMD_EXTERNAL_WIND_ESTIMATE
+    # ACKs for MAV_CMD_EXTERNAL_WIND_ESTIMATE, in order: PX4 of 2026-03 sends EKF2's ACCEPTED and
+    # commander's UNSUPPORTED (it does not list the command among those others handle)
+    wind_results: list[int] = field(default_factory=lambda: [0, 3])
     params: dict[str, list[float]] = field(default_factory=lambda: {"SYS_FAILURE_EN": [0.0, INT32]})
     controls: list[float] = field(default_factory=lambda: [0.0, 0.0, 0.0, 0.5])
 
@@ -126,7 +128,8 @@ class FakePx4:
                     self.armed = msg.param1 == 1.0  # type: ignore[attr-defined]
                 self._ack(c, self.script.arm_result)
             elif c == 43004:
-                self._ack(c, self.script.wind_result)
+                for result in self.script.wind_results:
+                    self._ack(c, result)
             elif c == 420:
                 for _ in range(self.script.inject_acks):
                     self._ack(c, self.script.inject_result)

@@ -104,3 +104,20 @@ def test_the_angles_the_module_flies_on_are_the_plants(paper: tuple) -> None:
     errors = json.loads((out / "summary.json").read_text())["controller_angle_error_deg"]
     assert abs(errors["beta"]["median"]) < 0.1 and errors["beta"]["p99_abs"] < 0.3, errors
     assert abs(errors["alpha"]["median"]) < 0.3, errors
+
+
+def test_the_plant_applies_the_surfaces_the_module_computed_for_the_same_step(paper: tuple) -> None:
+    """No step of delay through PX4 (torque set-point -> control_allocator -> actuator outputs ->
+    HIL_ACTUATOR_CONTROLS): on the steps whose ftppc_status PX4's logger kept, the surfaces the
+    plant applies are the module's to PX4's output quantisation (0.05 deg steps), and one step
+    earlier or later they differ several times more."""
+    _, out = paper
+    log = _columns(out)
+    logged = np.flatnonzero(np.diff(log["ctrl_bound_time_s"]) > 0) + 1    # a new sample at this step
+    logged = logged[(log["time_s"][logged] > 1.0) & (logged < len(log["time_s"]) - 1)]
+    assert logged.size > 0.6 * len(log["time_s"]), logged.size          # the logger keeps most samples
+    for surface in ("da", "de", "dr"):
+        module, applied = log[f"{surface}_autopilot_rad"], log[f"{surface}_applied_rad"]
+        rms_deg = {lag: float(np.degrees(np.sqrt(np.mean((module[logged] - applied[logged + lag]) ** 2))))
+                   for lag in (-1, 0, 1)}
+        assert rms_deg[0] < 0.03 and rms_deg[0] < 0.5 * min(rms_deg[-1], rms_deg[1]), (surface, rms_deg)

@@ -88,7 +88,7 @@ def test_start_up_reaches_the_release_and_flies_the_scenario(tmp_path: Path) -> 
 @pytest.mark.parametrize(("script", "message"), [
     ({"arm_result": 2, "arm_text": "Arming denied: fake reason"}, "while arming at"),
     ({"heartbeat": False}, "while waiting for PX4's heartbeat"),
-    ({"wind_result": 2}, "while telling EKF2 the wind at"),
+    ({"wind_results": [3]}, "while telling EKF2 the wind at"),
 ])
 def test_a_start_up_that_cannot_finish_says_why_in_one_line_and_exits_3(tmp_path: Path, script: dict,
                                                                          message: str) -> None:

@@ -517,15 +517,16 @@ class Startup:
         """EKF2 takes an external wind only while landed (disarmed), and keeps it at the in-air
         start instead of resetting the wind to make the sideslip zero: without it, whatever
         sideslip the aircraft has at the release becomes a wind error across the track, which the
-        module then flies as a sideslip error."""
-        if self._due(t_s):
+        module then flies as a sideslip error. EKF2 answers ACCEPTED; a commander that does not
+        list the command among those other modules handle (PX4 main of 2026-03) answers
+        UNSUPPORTED beside it, in either order, so any ACCEPTED within the wait counts."""
+        results = self.gcs.view.acks.get(MAV_CMD_EXTERNAL_WIND_ESTIMATE, [])[self._acks_before:]
+        if MAV_RESULT_ACCEPTED in results:
+            self._enter(Phase.OFFBOARD, t_s)
+        elif results and t_s - self._sent_at_s >= self.config.retry_s:
+            raise self._fail(t_s, f"external wind estimate refused ({MAV_RESULT_NAMES.get(results[0], results[0])})")
+        elif not results and self._due(t_s):
             self._acks_before = len(self.gcs.view.acks.get(MAV_CMD_EXTERNAL_WIND_ESTIMATE, []))
             self.gcs.command(MAV_CMD_EXTERNAL_WIND_ESTIMATE, *external_wind_params(self.wind_ned_mps, self.config))
-        result = self._ack(MAV_CMD_EXTERNAL_WIND_ESTIMATE)
-        if result is None:
-            return
-        if result != MAV_RESULT_ACCEPTED:
-            raise self._fail(t_s, f"external wind estimate refused ({MAV_RESULT_NAMES.get(result, result)})")
-        self._enter(Phase.OFFBOARD, t_s)
 
 
