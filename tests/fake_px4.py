@@ -8,6 +8,10 @@ once the script's estimator is ready), LOCAL_POSITION_NED (the simulator's veloc
 answers PARAM_REQUEST_READ, PARAM_SET, MAV_CMD_DO_SET_MODE (only with attitude set-points
 streaming, as PX4), MAV_CMD_COMPONENT_ARM_DISARM and MAV_CMD_INJECT_FAILURE.
 
+As a board in HITL (`fake_px4.py --hitl-sim-fd FD --hitl-gcs HOST:PORT`): the simulator link is
+the inherited fd (a pty's master end, whose other end the harness opens as its serial port) and
+the onboard link sends from a UDP port of its own to HOST:PORT, with system id 1.
+
 The script is JSON in $FAKE_PX4_SCRIPT (see Script); what the fake saw goes to
 $FAKE_PX4_RECORD as JSON when it ends.
 """
@@ -64,17 +68,55 @@ def _decode(raw: float, ptype: int) -> float:
     return float(struct.unpack("<i", struct.pack("<f", raw))[0]) if ptype == INT32 else raw
 
 
+class _TcpSim:
+    """PX4 SITL's simulator link: PX4 connects to the simulator's TCP port."""
+
+    def __init__(self, port: int) -> None:
+        self.sock = socket.create_connection(("127.0.0.1", port), timeout=30.0)
+        self.sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+
+    def fileno(self) -> int:
+        return self.sock.fileno()
+
+    def read(self) -> bytes:
+        return self.sock.recv(65536)
+
+    def write(self, data: bytes) -> None:
+        self.sock.sendall(data)
+
+
+class _SerialSim:
+    """A board's USB serial port in HITL: here the master end of a pty (its fd inherited)."""
+
+    def __init__(self, fd: int) -> None:
+        self.fd = fd
+
+    def fileno(self) -> int:
+        return self.fd
+
+    def read(self) -> bytes:
+        try:
+            return os.read(self.fd, 65536)
+        except OSError:         # EIO: the harness closed its end
+            return b""
+
+    def write(self, data: bytes) -> None:
+        view = memoryview(data)
+        while view:
+            view = view[os.write(self.fd, view):]
+
+
 class FakePx4:
-    def __init__(self, instance: int, script: Script) -> None:
+    def __init__(self, sim: _TcpSim | _SerialSim, gcs_bind: tuple[str, int], gcs: tuple[str, int], sysid: int,
+                 script: Script) -> None:
         self.d = mavlink_dialect.load()
         self.script, self.rec = script, Record()
-        self.sysid = instance + 1
-        self.sim = socket.create_connection(("127.0.0.1", 4560 + instance), timeout=30.0)
-        self.sim.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+        self.sysid = sysid
+        self.sim = sim
         self.udp = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        self.udp.bind(("127.0.0.1", 14580 + instance))
+        self.udp.bind(gcs_bind)
         self.udp.setblocking(False)
-        self.gcs = ("127.0.0.1", 14540 + instance)
+        self.gcs = gcs
         self.sim_mav = self.d.MAVLink(None, srcSystem=self.sysid, srcComponent=1)
         self.gcs_mav = self.d.MAVLink(None, srcSystem=self.sysid, srcComponent=1)
         for m in (self.sim_mav, self.gcs_mav):
@@ -165,7 +207,7 @@ class FakePx4:
                     for msg in self.gcs_mav.parse_buffer(data) or []:
                         self._gcs_message(msg)
             if self.sim in ready:
-                data = self.sim.recv(65536)
+                data = self.sim.read()
                 if not data:
                     return
                 for msg in self.sim_mav.parse_buffer(data) or []:
@@ -185,16 +227,28 @@ class FakePx4:
             controls = list(self.script.controls) + [0.0] * (16 - len(self.script.controls))
             mode = 128 if self.armed else 0
             out = self.d.MAVLink_hil_actuator_controls_message(t_us, controls, mode, 1)
-            self.sim.sendall(out.pack(self.sim_mav))
+            self.sim.write(out.pack(self.sim_mav))
+
+
+def _endpoint(text: str) -> tuple[str, int]:
+    host, port = text.rsplit(":", 1)
+    return host, int(port)
 
 
 def main() -> int:
     args = sys.argv[1:]
-    instance = int(args[args.index("-i") + 1])
     script = Script(**json.loads(os.environ.get("FAKE_PX4_SCRIPT", "{}")))
-    # PX4 boots for a moment before it connects to the simulator.
-    time.sleep(0.2)
-    fake = FakePx4(instance, script)
+    if "--hitl-sim-fd" in args:
+        # A board in HITL: the simulator link on the inherited pty fd, the ground station on UDP
+        # from a port of its own to the harness's --gcs-url (as a radio behind a router), MAV_SYS_ID 1.
+        sim: _TcpSim | _SerialSim = _SerialSim(int(args[args.index("--hitl-sim-fd") + 1]))
+        fake = FakePx4(sim, ("127.0.0.1", 0), _endpoint(args[args.index("--hitl-gcs") + 1]), 1, script)
+    else:
+        instance = int(args[args.index("-i") + 1])
+        # PX4 boots for a moment before it connects to the simulator.
+        time.sleep(0.2)
+        fake = FakePx4(_TcpSim(4560 + instance), ("127.0.0.1", 14580 + instance), ("127.0.0.1", 14540 + instance),
+                       instance + 1, script)
     signal.signal(signal.SIGTERM, lambda *_: (_ for _ in ()).throw(SystemExit(0)))
     try:
         fake.run()

@@ -57,8 +57,9 @@ def _common(p: argparse.ArgumentParser) -> None:
                    help="override a scenario key, e.g. scenario.duration_s=10, params.FTC_K1=15, fault[0].time_s=20")
     p.add_argument("--build", type=Path, default=paths.CPP_BUILD_DIR, help="C++ build dir holding ftppc_sitl")
     p.add_argument("--autopilot", choices=AUTOPILOTS, default=AUTOPILOTS[0],
-                   help="ftppc_sitl (the host build, default) or px4 (PX4 SITL from --px4-build, "
-                        "px4_module/README.md)")
+                   help="ftppc_sitl (the host build, default) or px4: PX4 SITL from --px4-build, or with "
+                        "--serial a Pixhawk in HITL (SYS_HITL 1) with --gcs-url; the harness sets parameters, "
+                        "holds the plant, selects OFFBOARD, arms, releases, injects faults (px4_module/README.md)")
     p.add_argument("--px4-build", type=Path, default=_px4_build_default(), metavar="DIR",
                    help="PX4 SITL build dir holding bin/px4 with ftppc_control (default: $FTPPC_PX4_BUILD)")
     p.add_argument("--embedded", action="store_true",
@@ -71,11 +72,15 @@ def _common(p: argparse.ArgumentParser) -> None:
                         "4560 with --no-spawn)")
     p.add_argument("--gcs-port", type=int, default=None,
                    help="UDP port the harness listens on as GCS (default: free port; 14540 with --no-spawn)")
-    p.add_argument("--serial", default=None, metavar="DEVICE", help="HITL: simulator link on this serial port")
+    p.add_argument("--serial", default=None, metavar="DEVICE",
+                   help="HITL: simulator link on this serial port (the board's USB); with --autopilot px4 the "
+                        "board is flown as PX4 SITL is (tested against a scripted fake PX4 over a pty only), "
+                        "else with --no-spawn")
     p.add_argument("--baud", type=int, default=921600, choices=BAUD_RATES, help="serial baud rate")
     p.add_argument("--gcs-url", default=None, metavar="URL",
-                   help="MAVSDK connection for params and faults instead of udpin on --gcs-port "
-                        "(HITL: e.g. serial:///dev/ttyUSB1:57600 for a telemetry radio)")
+                   help="ground-station connection for params and faults instead of udpin on --gcs-port "
+                        "(HITL: e.g. serial:///dev/ttyUSB1:57600 for a telemetry radio, udpin://0.0.0.0:14550 "
+                        "behind a MAVLink router; --autopilot px4 --serial needs it)")
     p.add_argument("--connect-timeout-s", type=float, default=10.0)
     p.add_argument("--step-timeout-s", type=float, default=2.0)
     p.add_argument("--no-progress", action="store_true")

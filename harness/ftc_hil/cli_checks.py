@@ -16,8 +16,10 @@ from collections.abc import Iterable
 from pathlib import Path
 
 from ftc_hil.autopilot.process import AutopilotError, find_binary, parameter_ranges
-from ftc_hil.autopilot.px4 import BUILD_ENV, Px4Error, px4_binary
+from ftc_hil.autopilot.px4 import BUILD_ENV, HITL_NEEDS_GCS, SITL_SPAWNS, Px4Error, px4_binary
 from ftc_hil.autopilot.settings import check_ranges
+from ftc_hil.link.gcs_transport import parse_url
+from ftc_hil.link.sim_link import BAUD_RATES
 from ftc_hil.scenario.spec import CONTROLLERS, Scenario, ScenarioError, clip
 
 PORT_RANGE = (0, 65535)         # 0: a free port
@@ -95,11 +97,16 @@ def check_options(args: argparse.Namespace) -> None:
     _timeout("--step-timeout-s", args.step_timeout_s)
     if args.gcs_url is not None:
         check_gcs_url(args.gcs_url)
+    px4 = getattr(args, "autopilot", "ftppc_sitl") == "px4"
     if args.serial is not None:
-        _serial(args.serial, not args.no_spawn)
+        _serial(args.serial, not args.no_spawn and not px4)
     if args.embedded:
         _embedded(args)
-    if getattr(args, "autopilot", "ftppc_sitl") == "px4":
+    if px4 and args.serial is not None:
+        _px4_hitl(args.gcs_url)
+    elif px4:
+        if args.no_spawn:
+            raise OptionError("--no-spawn", "with --autopilot px4", SITL_SPAWNS)
         _px4_build(args.px4_build)
 
 
@@ -111,6 +118,19 @@ def _embedded(args: argparse.Namespace) -> None:
         if given:
             raise OptionError("--embedded", f"with {option}",
                               "ftppc_sitl runs inside the harness, with no simulator socket to name")
+
+
+def _px4_hitl(gcs_url: str | None) -> None:
+    """--autopilot px4 --serial: the board's second link, one PX4's ground station can open."""
+    if gcs_url is None:
+        raise OptionError("--gcs-url", "(missing)", HITL_NEEDS_GCS)
+    try:
+        endpoint = parse_url(gcs_url)
+    except ValueError as err:
+        raise OptionError("--gcs-url", gcs_url, str(err)) from None
+    if endpoint.scheme == "serial" and endpoint.baud not in BAUD_RATES:
+        raise OptionError("--gcs-url", gcs_url, f"baud rate {endpoint.baud} is not one of "
+                                                f"{', '.join(map(str, BAUD_RATES))}")
 
 
 def _px4_build(build: Path | None) -> None:

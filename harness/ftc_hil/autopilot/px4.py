@@ -1,13 +1,14 @@
-"""PX4 SITL as the autopilot: its process, its ground-station link, and the start-up to the release.
+"""PX4 as the autopilot: the SITL process, the ground-station link, and the start-up to the release.
 
 Everything goes through standard MAVLink, as a ground station and a pilot would do it:
 
 - the process: PX4 SITL from a build dir (`--px4-build`, `FTPPC_PX4_BUILD`), in a working dir of
   its own with a copy of the build's `etc/` plus this project's airframe, on a free instance
   (so free ports), in lockstep with the harness as its simulator;
-- the link: PX4's onboard MAVLink instance (UDP 14540 + instance), driven from the lockstep
-  loop on simulated time (PX4 counts its timeouts in simulated time: set-points sent on wall
-  time arrive too rarely and trip its offboard-loss failsafe);
+- the link: PX4's onboard MAVLink instance (UDP 14540 + instance), or for a board in HITL a
+  second link by URL (ftc_hil.link.gcs_transport), driven from the lockstep loop on simulated
+  time (PX4 SITL counts its timeouts in simulated time: set-points sent on wall time arrive too
+  rarely and trip its offboard-loss failsafe);
 - the start-up (`Startup`): heartbeat, parameters, estimator ready on the held plant, the
   scenario's steady wind told to EKF2, OFFBOARD with attitude set-points streaming, arm; then the
   release: the plant flies PX4's outputs.
@@ -32,11 +33,16 @@ from pathlib import Path
 from typing import Any, Protocol
 
 from ftc_hil import paths
+from ftc_hil.link.gcs_transport import GcsTransport, UdpGcsTransport
 
 SIM_MODEL = "ftc_aerosonde"
 AIRFRAME_GLOB = "22100_ftc_aerosonde*"          # the airframe and its .post file
 AIRFRAME_DIR = paths.REPO_ROOT / "px4_module" / "airframes"
 BUILD_ENV = "FTPPC_PX4_BUILD"
+SITL_SPAWNS = ("--autopilot px4 starts PX4 SITL itself (a PX4 started by hand: --no-spawn without --autopilot px4; "
+               "a board in HITL: --autopilot px4 --serial DEVICE --gcs-url URL)")
+HITL_NEEDS_GCS = ("--autopilot px4 --serial (a board in HITL) needs a ground-station link beside the serial "
+                  "simulator link: --gcs-url URL, e.g. serial:///dev/ttyUSB1:57600 or udpin://0.0.0.0:14550")
 # PX4 SITL instances 0..9 have ports of their own (above 9 the onboard link's remote port is
 # shared); 0 is left to a user's own PX4.
 INSTANCES = range(1, 10)
@@ -271,42 +277,47 @@ def decode_param(raw: float, param_type: int) -> float:
 
 
 class Px4Gcs:
-    """A MAVLink ground station on UDP, non-blocking: the lockstep loop polls it every step."""
+    """A MAVLink ground station on a non-blocking byte link: the lockstep loop polls it every step.
 
-    def __init__(self, dialect: Any, listen_port: int, px4_port: int, target_system: int,
-                 host: str = "127.0.0.1") -> None:
+    target_system None: the first autopilot whose heartbeat arrives (a board behind a router or a
+    radio, whatever its MAV_SYS_ID); until then nothing from any other system is taken."""
+
+    def __init__(self, dialect: Any, transport: GcsTransport, target_system: int | None) -> None:
         self.dialect = dialect
         self.view = GcsView()
         self.target_system = target_system
-        self._sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        self._sock.bind((host, listen_port))
-        self._sock.setblocking(False)
-        self._peer = (host, px4_port)
+        self._t = transport
         self._mav = dialect.MAVLink(None, srcSystem=GCS_SYS_ID, srcComponent=GCS_COMP_ID)
         self._mav.robust_parsing = True
+
+    @classmethod
+    def udp(cls, dialect: Any, listen_port: int, px4_port: int, target_system: int,
+            host: str = "127.0.0.1") -> Px4Gcs:
+        """PX4 SITL's onboard link: listen on listen_port, send to px4_port (then where PX4 sends from)."""
+        return cls(dialect, UdpGcsTransport((host, listen_port), (host, px4_port)), target_system)
 
     def send(self, msg: Any) -> None:
         data = msg.pack(self._mav)
         self._mav.seq = (self._mav.seq + 1) % 256
-        try:
-            self._sock.sendto(data, self._peer)
-        except OSError:
-            pass   # nobody listening yet: PX4 still booting
+        self._t.send(data)
 
     def poll(self) -> None:
+        """Take everything that has arrived; raises LinkError if a stream link is lost."""
         while True:
-            try:
-                data, addr = self._sock.recvfrom(65536)
-            except (BlockingIOError, InterruptedError):
+            data = self._t.receive()
+            if not data:
                 return
-            except OSError:
-                return
-            self._peer = addr   # answer where PX4 sends from
             for msg in self._mav.parse_buffer(data) or []:
                 self._take(msg)
 
+    def _is_target(self, msg: Any) -> bool:
+        if self.target_system is None and msg.get_type() == "HEARTBEAT" and msg.get_srcComponent() == 1 \
+                and msg.autopilot != self.dialect.MAV_AUTOPILOT_INVALID:
+            self.target_system = msg.get_srcSystem()
+        return bool(msg.get_srcSystem() == self.target_system)
+
     def _take(self, msg: Any) -> None:
-        if msg.get_srcSystem() != self.target_system:
+        if not self._is_target(msg):
             return
         v, kind = self.view, msg.get_type()
         if kind == "HEARTBEAT" and msg.get_srcComponent() == 1:
@@ -324,6 +335,10 @@ class Px4Gcs:
         elif kind == "STATUSTEXT":
             v.texts.append(msg.text.rstrip("\x00"))
 
+    @property
+    def _target(self) -> int:
+        return self.target_system or 0      # 0: broadcast, before the autopilot is known
+
     # ---- messages
     def heartbeat(self) -> None:
         d = self.dialect
@@ -331,21 +346,21 @@ class Px4Gcs:
 
     def command(self, command: int, *params: float) -> None:
         p = list(params) + [0.0] * (7 - len(params))
-        self.send(self.dialect.MAVLink_command_long_message(self.target_system, 1, command, 0, *p))
+        self.send(self.dialect.MAVLink_command_long_message(self._target, 1, command, 0, *p))
 
     def request_param(self, name: str) -> None:
-        self.send(self.dialect.MAVLink_param_request_read_message(self.target_system, 1, name.encode(), -1))
+        self.send(self.dialect.MAVLink_param_request_read_message(self._target, 1, name.encode(), -1))
 
     def set_param(self, name: str, value: float, param_type: int) -> None:
-        self.send(self.dialect.MAVLink_param_set_message(self.target_system, 1, name.encode(),
+        self.send(self.dialect.MAVLink_param_set_message(self._target, 1, name.encode(),
                                                          encode_param(value, param_type), param_type))
 
     def attitude_target(self, time_boot_ms: int, q: tuple[float, float, float, float], thrust: float) -> None:
         self.send(self.dialect.MAVLink_set_attitude_target_message(
-            time_boot_ms, self.target_system, 1, ATTITUDE_TARGET_IGNORE_RATES, list(q), 0.0, 0.0, 0.0, thrust))
+            time_boot_ms, self._target, 1, ATTITUDE_TARGET_IGNORE_RATES, list(q), 0.0, 0.0, 0.0, thrust))
 
     def close(self) -> None:
-        self._sock.close()
+        self._t.close()
 
 
 # ---------------------------------------------------------------- start-up state machine

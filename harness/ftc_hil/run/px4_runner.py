@@ -1,4 +1,5 @@
-"""One scenario through PX4 SITL: boot on the held plant, hand over, fly, judge like any run.
+"""One scenario through PX4 (SITL, or a board in HITL): boot on the held plant, hand over, fly,
+judge like any run.
 
 Before the release the plant is held at the scenario's initial condition (trimmed, with its
 initial offsets): JSBSim is not stepped, the harness sends that state moving on at its constant
@@ -11,6 +12,12 @@ the plant flies PX4's outputs, the ground station streams SET_ATTITUDE_TARGET fr
 scenario's commands in step with simulated time, and faults go in as MAV_CMD_INJECT_FAILURE at
 their times. The judge is the same as for ftppc_sitl: truth from the plant, bounds and
 reference from the scenario.
+
+All of that is shared; what differs is the session (Px4Session): SitlSession starts PX4 SITL in
+a work dir of its own and runs it in lockstep (simulator link TCP, ground station PX4's onboard
+UDP link, ULog from the work dir); HitlSession starts nothing, talks to a board over its serial
+port and a second ground-station link, and paces simulated time to wall time (the board's
+clock is its own; its ULog stays on its SD card).
 """
 from __future__ import annotations
 
@@ -21,14 +28,15 @@ import time
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from types import ModuleType
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 import yaml
 
 from ftc_hil.autopilot import px4, px4_ulog
+from ftc_hil.link import gcs_transport
 from ftc_hil.link.gcs import GcsError
-from ftc_hil.link.sim_link import LinkError, SimLink, TcpServerTransport
+from ftc_hil.link.sim_link import LinkError, SerialTransport, SimLink, TcpServerTransport
 from ftc_hil.plant.airframe import STANDARD_GRAVITY_MPS2
 from ftc_hil.plant.jsbsim_plant import JsbsimPlant
 from ftc_hil.plant.sensors import ned_to_body
@@ -202,6 +210,132 @@ def px4_settings(scenario: Scenario, base: list[tuple[str, float, str]]) -> list
     return out
 
 
+# ---------------------------------------------------------------- the sessions
+
+@dataclass(frozen=True)
+class Px4Outputs:
+    """What a session leaves beside the harness's own files: PX4's ULog (or why there is none)
+    and its console log; work_dir goes once they are copied."""
+    ulog: Path | None
+    ulog_missing: str | None
+    console_log: Path | None
+    work_dir: Path | None
+
+
+class Px4Session(Protocol):
+    """One PX4 to fly, as the hold, the start-up, the pilot and the disarm see it: a simulator link
+    and a ground-station link. SITL starts its PX4 and runs it in lockstep; HITL finds a board
+    that runs on its own clock."""
+
+    link: SimLink
+    gcs: px4.Px4Gcs
+
+    def connect(self) -> None:
+        """Bring the simulator link up (raises px4.Px4Error, LinkError)."""
+
+    def pace(self, sim_time_s: float) -> None:
+        """Called every step with the simulator's clock: keep it in step with PX4's."""
+
+    def lost_reason(self) -> str:
+        """Why PX4 went away, " (...)" appended to an error, or ""."""
+
+    def close(self) -> None:
+        """Close both links, stop what the session started; the outputs stay."""
+
+    def outputs(self) -> Px4Outputs:
+        """After close(): PX4's logs."""
+
+
+class SitlSession:
+    """PX4 SITL from a build dir in a work dir of its own, on a free instance, in lockstep: the
+    simulator link is TCP (PX4 connects), the ground station PX4's onboard UDP link."""
+
+    def __init__(self, build_dir: Path, dialect: ModuleType, step_frames: StepFrames, step_timeout_s: float) -> None:
+        px4.px4_binary(build_dir)                   # before anything is made
+        instance = px4.free_instance()
+        self.work_dir = Path(tempfile.mkdtemp(prefix="ftc_hil_px4_"))
+        self.process = px4.Px4Process(build_dir, self.work_dir, instance)
+        self.transport: TcpServerTransport | None = None
+        try:
+            self.transport = TcpServerTransport("127.0.0.1", self.process.sim_port)
+            self.link = SimLink(self.transport, step_frames.specs, step_timeout_s)
+            self.gcs = px4.Px4Gcs.udp(dialect, self.process.gcs_port, self.process.px4_gcs_port,
+                                      self.process.system_id)
+        except BaseException:
+            if self.transport is not None:
+                self.transport.close()
+            shutil.rmtree(self.work_dir, ignore_errors=True)
+            raise
+
+    def connect(self) -> None:
+        assert self.transport is not None
+        self.process.start()
+        self.transport.accept(60.0, self.process.alive)
+
+    def pace(self, sim_time_s: float) -> None:
+        """Nothing: PX4 SITL runs on the harness's clock (lockstep)."""
+
+    def lost_reason(self) -> str:
+        return "" if self.process.alive() else f" ({self.process.exit_description()})"
+
+    def close(self) -> None:
+        self.gcs.close()
+        self.process.stop()
+        if self.transport is not None:
+            self.transport.close()
+            self.transport = None
+
+    def outputs(self) -> Px4Outputs:
+        ulogs = self.process.ulog_files()
+        return Px4Outputs(ulogs[-1] if ulogs else None, None if ulogs else "PX4 SITL wrote no ULog",
+                          self.process.log_path, self.work_dir)
+
+
+HITL_ULOG_MISSING = "HITL: PX4 logs to the board's SD card (its log/ directory), not read over the link"
+
+
+class HitlSession:
+    """A Pixhawk in HITL (SYS_HITL = 1): nothing is started, the board is the autopilot. The
+    simulator link is its USB serial port, the ground station a second link by URL (a telemetry
+    radio, or a MAVLink router's UDP or TCP port). The board runs on its own clock, so the
+    simulator keeps simulated time at most in step with wall time."""
+
+    def __init__(self, device: str, baud: int, gcs_url: str, dialect: ModuleType, step_frames: StepFrames,
+                 step_timeout_s: float) -> None:
+        self.where = f"{device} and {gcs_url}"
+        self.transport = SerialTransport(device, baud)
+        try:
+            self.link = SimLink(self.transport, step_frames.specs, step_timeout_s)
+            self.gcs = px4.Px4Gcs(dialect, gcs_transport.open_url(gcs_url), None)
+        except BaseException:
+            self.transport.close()
+            raise
+        self._wall0_s: float | None = None
+        self._sim0_s = 0.0
+
+    def connect(self) -> None:
+        """Nothing to accept: the serial port is open, the board answers once it reads sensors."""
+
+    def pace(self, sim_time_s: float) -> None:
+        now = time.monotonic()
+        if self._wall0_s is None:
+            self._wall0_s, self._sim0_s = now, sim_time_s
+            return
+        ahead_s = (sim_time_s - self._sim0_s) - (now - self._wall0_s)
+        if ahead_s > 0.0:
+            time.sleep(ahead_s)
+
+    def lost_reason(self) -> str:
+        return f" (the board on {self.where})"
+
+    def close(self) -> None:
+        self.gcs.close()
+        self.transport.close()
+
+    def outputs(self) -> Px4Outputs:
+        return Px4Outputs(None, HITL_ULOG_MISSING, None, None)
+
+
 # ---------------------------------------------------------------- the run
 
 @dataclass
@@ -211,9 +345,11 @@ class Px4Flight:
     held_steps: int
     startup_log: list[tuple[float, str]]
     injections: list[Injection]
-    work_dir: Path
-    ulog: Path | None
-    px4_log: Path
+    outputs: Px4Outputs
+
+    @property
+    def ulog(self) -> Path | None:
+        return self.outputs.ulog
 
 
 def _noisy(scenario: Scenario) -> Scenario:
@@ -222,41 +358,10 @@ def _noisy(scenario: Scenario) -> Scenario:
     return replace(scenario, sensors=SensorsSection(noise=True, seed=scenario.sensors.seed))
 
 
-class _Px4Session:
-    def __init__(self, build_dir: Path, dialect: ModuleType, step_frames: StepFrames, step_timeout_s: float) -> None:
-        self.work_dir = Path(tempfile.mkdtemp(prefix="ftc_hil_px4_"))
-        self.process = px4.Px4Process(build_dir, self.work_dir, px4.free_instance())
-        self.transport: TcpServerTransport | None = None
-        self.gcs: px4.Px4Gcs | None = None
-        try:
-            self.transport = TcpServerTransport("127.0.0.1", self.process.sim_port)
-            self.link = SimLink(self.transport, step_frames.specs, step_timeout_s)
-            self.gcs = px4.Px4Gcs(dialect, self.process.gcs_port, self.process.px4_gcs_port,
-                                  self.process.system_id)
-        except BaseException:
-            self.close(keep=False)
-            raise
-
-    def lost_reason(self) -> str:
-        return "" if self.process.alive() else f" ({self.process.exit_description()})"
-
-    def close(self, keep: bool = True) -> None:
-        if self.gcs is not None:
-            self.gcs.close()
-            self.gcs = None
-        self.process.stop()
-        if self.transport is not None:
-            self.transport.close()
-            self.transport = None
-        if not keep:
-            shutil.rmtree(self.work_dir, ignore_errors=True)
-
-
-def _hold(session: _Px4Session, step_frames: StepFrames, held: HeldPlant, startup: px4.Startup,
+def _hold(session: Px4Session, step_frames: StepFrames, held: HeldPlant, startup: px4.Startup,
           command: Command, throttle: float, silence: Silence) -> int:
     """Steps of the held plant until the release; returns how many were sent."""
     gcs = session.gcs
-    assert gcs is not None
     unpack = step_frames.specs.actuator_controls.payload.unpack_from
     next_hb = next_sp = 0.0
     k = 0
@@ -275,15 +380,15 @@ def _hold(session: _Px4Session, step_frames: StepFrames, held: HeldPlant, startu
             gcs.attitude_target(step_frames.time_usec // 1000, attitude_setpoint(command, st), throttle)
             next_sp += SETPOINT_PERIOD_S
         k += 1
+        session.pace(t_s)
         if startup.advance(t_s, st.vel_ned_mps, armed):
             return k
 
 
-def _disarm(session: _Px4Session, step_frames: StepFrames, plant: JsbsimPlant, silence: Silence,
+def _disarm(session: Px4Session, step_frames: StepFrames, plant: JsbsimPlant, silence: Silence,
             command: Command) -> None:
     """Disarm (forced) so that the logger closes the ULog; the plant keeps flying meanwhile."""
     gcs = session.gcs
-    assert gcs is not None
     n = int(DISARM_S / (step_frames.dt_us * 1e-6))
     for k in range(n):
         if k % 50 == 0 and gcs.view.armed:
@@ -291,14 +396,16 @@ def _disarm(session: _Px4Session, step_frames: StepFrames, plant: JsbsimPlant, s
         st = plant.state()
         lenient_exchange(session.link, step_frames.frames(k, st, command), step_frames.time_usec, silence)
         gcs.poll()
+        session.pace(step_frames.time_usec * 1e-6)
         plant.step(1)
 
 
 @dataclass(frozen=True)
 class _InFlight:
-    """PX4 as the lockstep loop sees it: the pilot on simulated time, the session's process."""
+    """PX4 as the lockstep loop sees it: the pilot on simulated time, the session's PX4."""
     pilot: Pilot
-    session: _Px4Session
+    session: Px4Session
+    step_frames: StepFrames
 
     def inject(self, fault: Fault, state: PlantState, command: Command) -> None:
         try:
@@ -311,6 +418,7 @@ class _InFlight:
             self.pilot.step(k, state)
         except GcsError as err:
             raise RunNotPossible(f"{err}{self.session.lost_reason()}") from None
+        self.session.pace(self.step_frames.time_usec * 1e-6)
 
     def lost_reason(self) -> str:
         return self.session.lost_reason()
@@ -319,20 +427,44 @@ class _InFlight:
         """Nothing: PX4's threads are its own to place."""
 
 
+@dataclass(frozen=True)
+class Px4Link:
+    """Which PX4 a run flies: SITL from build_dir, or (serial set) a board in HITL."""
+    build_dir: Path | None = None
+    serial: str | None = None
+    baud: int = 921600
+    gcs_url: str | None = None
+
+
+def _open_session(where: Px4Link, dialect: ModuleType, step_frames: StepFrames, step_timeout_s: float) -> Px4Session:
+    if where.serial is None:
+        assert where.build_dir is not None       # the command line checked it (cli_checks)
+        try:
+            return SitlSession(where.build_dir, dialect, step_frames, step_timeout_s)
+        except (px4.Px4Error, OSError, LinkError) as err:
+            raise RunNotPossible(f"PX4 SITL cannot be set up: {err}") from None
+    assert where.gcs_url is not None             # the command line checked it (cli_checks)
+    try:
+        return HitlSession(where.serial, where.baud, where.gcs_url, dialect, step_frames, step_timeout_s)
+    except (OSError, LinkError) as err:
+        raise RunNotPossible(f"PX4 HITL cannot be set up: {err}") from None
+
+
+def _discard(session: Px4Session) -> None:
+    work_dir = session.outputs().work_dir
+    if work_dir is not None:
+        shutil.rmtree(work_dir, ignore_errors=True)
+
+
 def fly_px4(scenario: Scenario, plant: JsbsimPlant, commands: list[Command], throttle: float,
-            settings: list[tuple[str, float, int | None]], build_dir: Path, dialect: ModuleType,
+            settings: list[tuple[str, float, int | None]], where: Px4Link, dialect: ModuleType,
             step_timeout_s: float, progress: bool) -> tuple[Px4Flight, StepFrames]:
     step_frames = StepFrames(dialect, _noisy(scenario))
-    try:
-        session = _Px4Session(build_dir, dialect, step_frames, step_timeout_s)
-    except (px4.Px4Error, OSError) as err:
-        raise RunNotPossible(f"PX4 SITL cannot be set up: {err}") from None
+    session = _open_session(where, dialect, step_frames, step_timeout_s)
     silence = Silence(step_timeout_s)
     boot_silence = Silence(BOOT_SILENCE_S)
     try:
-        session.process.start()
-        assert session.transport is not None and session.gcs is not None   # both made by _Px4Session()
-        session.transport.accept(60.0, session.process.alive)
+        session.connect()
         startup = px4.Startup(session.gcs, list(settings), scenario.environment.wind_ned_mps)
         held = HeldPlant(plant.state(), step_frames.dt_us * 1e-6)
         held_steps = _hold(session, step_frames, held, startup, commands[0], throttle, boot_silence)
@@ -341,21 +473,20 @@ def fly_px4(scenario: Scenario, plant: JsbsimPlant, commands: list[Command], thr
         release_us = step_frames.time_usec + step_frames.dt_us
         pilot = Pilot(session.gcs, scenario, commands, throttle, release_us, step_frames.dt_us)
         plan = FlightPlan(scenario, commands, step_frames, strict=False, silence=silence, progress=progress)
-        flight = fly(plan, plant, session.link, _InFlight(pilot, session))
+        flight = fly(plan, plant, session.link, _InFlight(pilot, session, step_frames))
         _disarm(session, step_frames, plant, silence, commands[-1])
         time.sleep(0.5)    # the logger writes on wall time
     except (px4.StartupFailed, LinkError, GcsError, px4.Px4Error) as err:
         session.close()
         why = f"{err}{session.lost_reason()}"
-        shutil.rmtree(session.work_dir, ignore_errors=True)   # nothing is written for a run not carried out
+        _discard(session)   # nothing is written for a run not carried out
         raise RunNotPossible(why) from None
     except BaseException:
-        session.close(keep=False)
+        session.close()
+        _discard(session)
         raise
     session.close()
-    ulogs = session.process.ulog_files()
-    return Px4Flight(flight, release_us, held_steps, startup.log, pilot.injections, session.work_dir,
-                     ulogs[-1] if ulogs else None, session.process.log_path), step_frames
+    return Px4Flight(flight, release_us, held_steps, startup.log, pilot.injections, session.outputs()), step_frames
 
 
 def status_from_ulog(result: Px4Flight, n_steps: int, dt_us: int,

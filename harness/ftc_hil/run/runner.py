@@ -412,14 +412,15 @@ def run(scenario: Scenario, options: RunOptions) -> RunResult:
     return RunResult(EXIT_PASSED if judgement.passed else EXIT_FAILED, summary, columns)
 
 
-def _run_px4(scenario: Scenario, options: RunOptions) -> RunResult:
-    """The scenario through PX4 SITL (ftc_hil.run.px4_runner); the same outputs plus PX4's ULog and console log."""
-
-    t_start = time.perf_counter()
-    if options.serial_device is not None or not options.spawn:
-        raise ScenarioError("--autopilot px4", "--serial/--no-spawn",
-                            "--autopilot px4 starts PX4 SITL itself; a Pixhawk in HITL runs with --no-spawn --serial "
-                            "(px4_module/README.md)")
+def _px4_link(options: RunOptions) -> px4_run.Px4Link:
+    """PX4 SITL from --px4-build, or with --serial a board in HITL (needs --gcs-url); the command
+    line checks the same (cli_checks), this for callers of run() that bypass it."""
+    if options.serial_device is not None:
+        if options.gcs_url is None:
+            raise ScenarioError("--gcs-url", "(missing)", px4.HITL_NEEDS_GCS)
+        return px4_run.Px4Link(serial=options.serial_device, baud=options.serial_baud, gcs_url=options.gcs_url)
+    if not options.spawn:
+        raise ScenarioError("--autopilot px4", "--no-spawn", px4.SITL_SPAWNS)
     if options.px4_build is None:
         raise ScenarioError("--px4-build", "(missing)", f"--autopilot px4 needs a PX4 SITL build dir "
                                                         f"(--px4-build DIR or {px4.BUILD_ENV})")
@@ -427,12 +428,21 @@ def _run_px4(scenario: Scenario, options: RunOptions) -> RunResult:
         px4.px4_binary(options.px4_build)
     except px4.Px4Error as err:
         raise ScenarioError("--px4-build", str(options.px4_build), str(err)) from None
+    return px4_run.Px4Link(build_dir=options.px4_build)
+
+
+def _run_px4(scenario: Scenario, options: RunOptions) -> RunResult:
+    """The scenario through PX4 (ftc_hil.run.px4_runner), SITL or a board in HITL; the same outputs
+    plus, from SITL, PX4's ULog and console log."""
+
+    t_start = time.perf_counter()
+    where = _px4_link(options)
     settings = px4_run.px4_settings(scenario, autopilot_settings(scenario))
     dialect = mavlink_dialect.load()
     plant, trim = _start_plant(scenario)
     check_flyable(scenario, trim.alpha_rad)
     commands = reference_commands(scenario, trim.alpha_rad)
-    result, step_frames = px4_run.fly_px4(scenario, plant, commands, trim.throttle, settings, options.px4_build,
+    result, step_frames = px4_run.fly_px4(scenario, plant, commands, trim.throttle, settings, where,
                                           dialect, options.step_timeout_s, options.progress)
     n = len(result.flight.raw_plant)
     try:
@@ -443,6 +453,7 @@ def _run_px4(scenario: Scenario, options: RunOptions) -> RunResult:
             raise RunNotPossible(str(err)) from None
         columns, judgement, summary = _judged(scenario, result.flight, status, commands, step_frames.dt_us, trim)
         summary["autopilot"] = "px4"
+        summary["px4_hitl"] = where.serial is not None
         summary["held_steps_before_run"] = result.held_steps
         summary["px4_release_time_us"] = result.release_time_us   # PX4's clock (and its ULog's) at t = 0
         summary["px4_startup"] = [{"t_s": round(t, 3), "phase": name} for t, name in result.startup_log]
@@ -454,11 +465,15 @@ def _run_px4(scenario: Scenario, options: RunOptions) -> RunResult:
         _reference_summary(scenario, columns, summary)
         summary["px4_estimator_error"] = px4_run.estimator_summary(result, columns, step_frames.dt_us)
         summary["setup_and_judge_wall_time_s"] = time.perf_counter() - t_start - result.flight.wall_time_s
+        summary["px4_ulog"] = "px4.ulg" if info["ulog"] is not None else None
+        summary["px4_ulog_missing"] = result.outputs.ulog_missing     # why px4_ulog is null
         options.out_dir.mkdir(parents=True, exist_ok=True)
-        shutil.copy(result.px4_log, options.out_dir / "px4.log")
+        if result.outputs.console_log is not None:
+            shutil.copy(result.outputs.console_log, options.out_dir / "px4.log")
         if info["ulog"] is not None:
             shutil.copy(info["ulog"], options.out_dir / "px4.ulg")
         _write_outputs(options.out_dir, scenario, columns, summary, judgement, options.write_figures)
     finally:
-        shutil.rmtree(result.work_dir, ignore_errors=True)
+        if result.outputs.work_dir is not None:
+            shutil.rmtree(result.outputs.work_dir, ignore_errors=True)
     return RunResult(EXIT_PASSED if judgement.passed else EXIT_FAILED, summary, columns)
