@@ -119,15 +119,29 @@ def test_hitl_start_up_that_cannot_finish_says_why_in_one_line_and_exits_3(tmp_p
     assert not (tmp_path / "out").exists()
 
 
-def test_hitl_without_a_ground_station_link_is_bad_input(tmp_path: Path) -> None:
+@pytest.mark.parametrize(("extra", "message"), [
+    ([], "needs a ground-station link"),
+    (["--gcs-url", "tcpin://127.0.0.1:5760"], "the PX4 ground station opens udpin://"),
+    (["--gcs-url", "serial://{tty}:38400"], "baud rate 38400 is not one of"),
+])
+def test_hitl_without_a_ground_station_link_it_can_open_is_bad_input(tmp_path: Path, extra: list[str],
+                                                                      message: str) -> None:
     master, slave = os.openpty()
+    tty_name = os.ttyname(slave)
     try:
-        p = subprocess.run([str(FTC_HIL), "run", PAPER, "--autopilot", "px4", "--serial", os.ttyname(slave),
-                            "--out", str(tmp_path / "out")], capture_output=True, text=True, timeout=60,
-                           cwd=paths.REPO_ROOT, check=False)
+        p = subprocess.run([str(FTC_HIL), "run", PAPER, "--autopilot", "px4", "--serial", tty_name,
+                            *(a.format(tty=tty_name) for a in extra), "--out", str(tmp_path / "out")],
+                           capture_output=True, text=True, timeout=60, cwd=paths.REPO_ROOT, check=False)
     finally:
         os.close(master)
         os.close(slave)
     assert p.returncode == 2 and len(p.stderr.strip().splitlines()) == 1, p.stderr
-    assert "--gcs-url" in p.stderr and "needs a ground-station link" in p.stderr
+    assert "--gcs-url" in p.stderr and message in p.stderr, p.stderr
     assert not (tmp_path / "out").exists()
+
+
+def test_px4_sitl_with_no_spawn_is_bad_input(tmp_path: Path) -> None:
+    p = subprocess.run([str(FTC_HIL), "run", PAPER, "--autopilot", "px4", "--no-spawn", "--out", str(tmp_path / "out")],
+                       capture_output=True, text=True, timeout=60, cwd=paths.REPO_ROOT, check=False)
+    assert p.returncode == 2 and len(p.stderr.strip().splitlines()) == 1, p.stderr
+    assert "--no-spawn" in p.stderr and "starts PX4 SITL itself" in p.stderr
