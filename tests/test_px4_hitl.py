@@ -23,6 +23,7 @@ from pathlib import Path
 import pytest
 
 from ftc_hil import paths
+from ftc_hil.autopilot import px4
 from ftc_hil.autopilot.process import free_udp_port
 
 FTC_HIL = Path(sys.executable).with_name("ftc-hil")
@@ -85,7 +86,8 @@ def test_hitl_start_up_reaches_the_release_and_flies_the_scenario(tmp_path: Path
     assert p.returncode in (0, 1), p.stderr
     s = json.loads((tmp_path / "out" / "summary.json").read_text())
     assert s["autopilot"] == "px4" and s["px4_hitl"] is True and s["sim_time_s"] == pytest.approx(2.0)
-    assert [e["phase"] for e in s["px4_startup"]] == ["PARAMS", "ESTIMATOR", "OFFBOARD", "ARM", "RELEASED"]
+    # The same start-up as SITL's, every phase after the heartbeat in order.
+    assert [e["phase"] for e in s["px4_startup"]] == [p.name for p in px4.Phase if p is not px4.Phase.CONNECT]
     # Every step of the flight went over the pty and was answered there.
     assert s["steps"] == 500 and rec["steps"] >= s["steps"] + s["held_steps_before_run"]
     # The ground station found the board by its heartbeat (system id 1) and set it up over UDP.
