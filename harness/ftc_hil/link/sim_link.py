@@ -80,9 +80,10 @@ def message_spec(dialect: ModuleType, name: str) -> MessageSpec:
 class Encoder:
     """Frames payloads as MAVLink 2 messages from one system/component, with its own sequence.
 
-    Encoder.pack frames a FrameLayout's messages (a lockstep step's) in the layout's own buffer,
-    where the headers stay written: a frame costs one pack of its payload in place, its sequence
-    byte and one CRC call."""
+    A FrameLayout (a fixed run of message types, e.g. a lockstep step's) packs its frames in
+    one struct call into a reused buffer: the caller passes each frame's header, taken here
+    with its sequence number (claim), before the frame's payload fields; seal then writes the
+    CRCs. Encoder.frame does that for a single frame."""
 
     _HEADER_AFTER_MAGIC = struct.Struct("<BBBBBBHB")  # len incompat compat seq sys comp msgid(lo16, hi8)
 
@@ -92,60 +93,67 @@ class Encoder:
         self._seq = 0
         self._single: dict[int, FrameLayout] = {}
 
-    def header(self, spec: MessageSpec) -> bytes:
-        """Magic byte and header of spec's frames, sequence number 0."""
-        return bytes((MAGIC_V2,)) + self._HEADER_AFTER_MAGIC.pack(spec.payload.size, 0, 0, 0, self._sys, self._comp,
-                                                                  spec.msg_id & 0xFFFF, spec.msg_id >> 16)
+    def headers(self, spec: MessageSpec) -> tuple[bytes, ...]:
+        """Magic byte and header of spec's frames, by sequence number."""
+        return tuple(bytes((MAGIC_V2,)) + self._HEADER_AFTER_MAGIC.pack(spec.payload.size, 0, 0, seq, self._sys,
+                                                                         self._comp, spec.msg_id & 0xFFFF,
+                                                                         spec.msg_id >> 16)
+                     for seq in range(256))
+
+    def claim(self, layout: FrameLayout) -> tuple[bytes, ...]:
+        """The headers of layout's frames with the next sequence numbers, which they take."""
+        seq = self._seq
+        self._seq = (seq + len(layout.specs)) & 0xFF
+        return layout.headers[seq]
 
     def frame(self, spec: MessageSpec, *values: float | int) -> bytes:
         """One frame of spec from its payload's fields."""
         layout = self._single.get(spec.msg_id)
         if layout is None:
             layout = self._single[spec.msg_id] = FrameLayout(self, (spec,))
-        return self.pack(layout, values)
-
-    def pack(self, layout: FrameLayout, *payloads: tuple[float | int, ...]) -> bytes:
-        """layout's frames, in order, one payload's fields each."""
-        buf = layout.buffer
-        seq = self._seq
-        crc16 = _crc16
-        for frame, values in zip(layout.frames, payloads, strict=True):
-            pack_into, payload_at, seq_at, crc_at, crc_extra, covered = frame
-            pack_into(buf, payload_at, *values)
-            buf[seq_at] = seq
-            # The CRC covers the header after the magic byte, the payload and the CRC extra, which
-            # sits where the CRC goes until the CRC replaces it.
-            buf[crc_at] = crc_extra
-            crc = crc16(covered, 0xFFFF)
-            buf[crc_at] = crc & 0xFF
-            buf[crc_at + 1] = crc >> 8
-            seq = (seq + 1) & 0xFF
-        self._seq = seq
-        return bytes(buf)
+        layout.pack(layout.buffer, 0, self.claim(layout)[0], *values)
+        return layout.seal()
 
 
 HEADER_LEN = 10   # magic, len, incompat and compat flags, seq, sysid, compid, 3-byte msgid
-SEQ_OFFSET = 4
 CRC_LEN = 2
 
 
 class FrameLayout:
-    """A fixed run of message types framed in one reused buffer: each frame's header is written
-    once, a step packs the payloads in place and sets the sequence numbers and CRCs."""
+    """A fixed run of message types framed in one reused buffer by one struct: each frame is
+    its header (10s, from Encoder.claim), its payload's fields and two bytes for its CRC.
+
+    pack(buffer, 0, header_0, *fields_0, header_1, *fields_1, ...) fills it; seal() writes the
+    CRCs and returns the frames. A step spells its pack call out: building the argument list in
+    a loop costs more than everything else here."""
 
     def __init__(self, encoder: Encoder, specs: tuple[MessageSpec, ...]) -> None:
-        self.buffer = bytearray(sum(HEADER_LEN + s.payload.size + CRC_LEN for s in specs))
+        self.specs = specs
+        payloads = struct.Struct("<" + "".join(f"{HEADER_LEN}s{s.payload.format.lstrip('<')}{CRC_LEN}x"
+                                               for s in specs))   # "<": no alignment padding
+        self.pack: Callable[..., None] = payloads.pack_into
+        self.buffer = bytearray(payloads.size)
+        tables = [encoder.headers(s) for s in specs]
+        self.headers = tuple(tuple(t[(seq + i) & 0xFF] for i, t in enumerate(tables)) for seq in range(256))
         view = memoryview(self.buffer)
-        frames = []
+        slots = []
         start = 0
         for s in specs:
             crc_at = start + HEADER_LEN + s.payload.size
-            self.buffer[start:start + HEADER_LEN] = encoder.header(s)
-            frames.append((s.payload.pack_into, start + HEADER_LEN, start + SEQ_OFFSET, crc_at, s.crc_extra_byte[0],
-                           view[start + 1:crc_at + 1]))
+            # The CRC covers the header after the magic byte and the payload, then the CRC extra.
+            slots.append((view[start + 1:crc_at], s.crc_extra_byte, crc_at))
             start = crc_at + CRC_LEN
-        self.frames: tuple[tuple[Callable[..., None], int, int, int, int, memoryview], ...] = tuple(frames)
-        self.specs = specs
+        self._crc_slots = tuple(slots)
+
+    def seal(self) -> bytes:
+        """The packed frames with their CRCs."""
+        buf = self.buffer
+        crc16 = _crc16
+        for covered, crc_extra, crc_at in self._crc_slots:
+            crc = crc16(crc_extra, crc16(covered, 0xFFFF))
+            buf[crc_at] = crc & 0xFF
+            buf[crc_at + 1] = crc >> 8
+        return bytes(buf)
 
 
 class Decoder:

@@ -7,7 +7,7 @@ them as they are:
 
 - HIL_SENSOR: accelerometer = specific force (what an IMU at the CG reads), gyro = body
   rates against inertial space (the plant's Earth-relative rates plus the Earth's rotation),
-  sent so that PX4's count of it is the rounded one (gyro_counts_sent), magnetometer = a
+  sent so that PX4's count of it is the rounded one (see hil_sensor_fields), magnetometer = a
   fixed Earth field at the home location rotated into the body,
   absolute pressure [hPa], differential pressure = dynamic pressure qbar [hPa] (what a pitot
   tube reads at these speeds), ISA pressure altitude, temperature [degC], fields_updated;
@@ -29,6 +29,7 @@ from __future__ import annotations
 import math
 import random
 from dataclasses import dataclass
+from math import copysign
 
 from ftc_hil.plant.airframe import STANDARD_GRAVITY_MPS2 as G0_MPS2
 from ftc_hil.plant.state import PlantState
@@ -133,15 +134,6 @@ def earth_rate_body_radps(q: tuple[float, float, float, float], lat_deg: float,
     return ned_to_body(q, earth_rate_ned_radps(lat_deg, rate_radps))
 
 
-def gyro_counts_sent(w: tuple[float, float, float], count: float) -> tuple[float, float, float]:
-    """Each rate moved half a count away from zero: PX4's truncation of it to a count is then
-    the rounded count (an unbiased reading, as an IMU's converter gives)."""
-    if count <= 0.0:
-        return w
-    h = 0.5 * count
-    return (w[0] + math.copysign(h, w[0]), w[1] + math.copysign(h, w[1]), w[2] + math.copysign(h, w[2]))
-
-
 def isa_pressure_altitude_m(pressure_pa: float) -> float:
     """Altitude of the ISA troposphere at this static pressure."""
     ratio: float = (pressure_pa / ISA_P0_PA) ** ISA_EXPONENT  # a positive base: a float, not complex
@@ -169,25 +161,36 @@ def hil_sensor_fields(st: PlantState, cfg: SensorConfig = DEFAULT_CONFIG, rng: r
                       noise: NoiseConfig = DEFAULT_NOISE) -> tuple[float | int, ...]:
     """HIL_SENSOR after time_usec: xacc yacc zacc xgyro ygyro zgyro xmag ymag zmag
     abs_pressure diff_pressure pressure_alt temperature fields_updated id.
-    With rng, white noise of `noise` is added (pressure altitude follows the noisy pressure)."""
-    (_t, q, w, _v, f, lat_deg, _lon, _alt, _vt, _a, _b, _g, _e, _s, _thr,
+    With rng, white noise of `noise` is added (pressure altitude follows the noisy pressure).
+
+    The vectors stay in scalars and the rotations are written out (rotate's products, in its
+    order): this runs every step, where each call and each small tuple costs more than the math."""
+    (_t, q, (wx, wy, wz), _v, (fx, fy, fz), lat_deg, _lon, _alt, _vt, _a, _b, _g, _e, _s, _thr,
      p_pa, t_k, _rho, qbar_pa, _wind, _vb, _vbd) = st
-    to_body = ned_to_body_matrix(q)
-    m = rotate(to_body, cfg.mag_field_ned_gauss)
+    m00, m01, m02, m10, m11, m12, m20, m21, m22 = ned_to_body_matrix(q)
+    a, b, c = cfg.mag_field_ned_gauss
+    mx, my, mz = m00 * a + m01 * b + m02 * c, m10 * a + m11 * b + m12 * c, m20 * a + m21 * b + m22 * c
     if cfg.earth_rate_radps:
-        e = rotate(to_body, earth_rate_ned_radps(lat_deg, cfg.earth_rate_radps))
-        w = (w[0] + e[0], w[1] + e[1], w[2] + e[2])
+        a, b, c = earth_rate_ned_radps(lat_deg, cfg.earth_rate_radps)
+        wx += m00 * a + m01 * b + m02 * c
+        wy += m10 * a + m11 * b + m12 * c
+        wz += m20 * a + m21 * b + m22 * c
     if rng is not None:
         g = rng.gauss
         na, ng, nm = noise.accel_mps2, noise.gyro_radps, noise.mag_gauss
-        f = (f[0] + g(0.0, na), f[1] + g(0.0, na), f[2] + g(0.0, na))
-        w = (w[0] + g(0.0, ng), w[1] + g(0.0, ng), w[2] + g(0.0, ng))
-        m = (m[0] + g(0.0, nm), m[1] + g(0.0, nm), m[2] + g(0.0, nm))
+        fx, fy, fz = fx + g(0.0, na), fy + g(0.0, na), fz + g(0.0, na)
+        wx, wy, wz = wx + g(0.0, ng), wy + g(0.0, ng), wz + g(0.0, ng)
+        mx, my, mz = mx + g(0.0, nm), my + g(0.0, nm), mz + g(0.0, nm)
         p_pa += g(0.0, noise.abs_pressure_pa)
         qbar_pa += g(0.0, noise.diff_pressure_pa)
         t_k += g(0.0, noise.temperature_k)
-    w = gyro_counts_sent(w, cfg.gyro_count_radps)
-    return (f[0], f[1], f[2], w[0], w[1], w[2], m[0], m[1], m[2],
+    count = cfg.gyro_count_radps
+    if count > 0.0:
+        # Each rate moved half a count away from zero: PX4's truncation of it to a count is then
+        # the rounded count (an unbiased reading, as an IMU's converter gives).
+        h = 0.5 * count
+        wx, wy, wz = wx + copysign(h, wx), wy + copysign(h, wy), wz + copysign(h, wz)
+    return (fx, fy, fz, wx, wy, wz, mx, my, mz,
             p_pa * 0.01, qbar_pa * 0.01, isa_pressure_altitude_m(p_pa),
             t_k - 273.15, FIELDS_ALL, cfg.sensor_id)
 

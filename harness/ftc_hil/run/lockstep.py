@@ -69,19 +69,28 @@ class StepFrames:
     def frames(self, k: int, st: PlantState, cmd: Command) -> bytes:
         """Step k's frames; time_usec counts every step sent (held steps included, see HoldFeeder)."""
         self.sent_steps += 1
-        t_us = self.sent_steps * self.dt_us
-        attitude = (t_us, *hil_state_quaternion_fields(st))
-        reference = (t_us, *cmd)
-        sensor = (t_us, *hil_sensor_fields(st, DEFAULT_SENSORS, self.rng))
+        t = self.sent_steps * self.dt_us
+        a = hil_state_quaternion_fields(st)
+        s = hil_sensor_fields(st, DEFAULT_SENSORS, self.rng)
+        # Each frame: its header, then its payload (time_usec first), in one pack (FrameLayout).
         if k % self.gps_every:
+            layout = self.layout
             if self.true_wind:
                 w = st.wind_ned_mps
-                wind = (t_us, w[0], w[1], w[2], 0.0, 0.0, st.alt_msl_m, 0.0, 0.0)
-                return self.enc.pack(self.layout, attitude, reference, wind, sensor)
-            return self.enc.pack(self.layout, attitude, reference, sensor)
-        w = st.wind_ned_mps if self.true_wind else self.wind
-        wind = (t_us, w[0], w[1], w[2], 0.0, 0.0, st.alt_msl_m, 0.0, 0.0)
-        return self.enc.pack(self.gps_layout, attitude, reference, wind, (t_us, *hil_gps_fields(st)), sensor)
+                h_a, h_r, h_w, h_s = self.enc.claim(layout)
+                layout.pack(layout.buffer, 0, h_a, t, *a, h_r, t, *cmd,
+                            h_w, t, w[0], w[1], w[2], 0.0, 0.0, st.alt_msl_m, 0.0, 0.0, h_s, t, *s)
+            else:
+                h_a, h_r, h_s = self.enc.claim(layout)
+                layout.pack(layout.buffer, 0, h_a, t, *a, h_r, t, *cmd, h_s, t, *s)
+        else:
+            layout = self.gps_layout
+            w = st.wind_ned_mps if self.true_wind else self.wind
+            h_a, h_r, h_w, h_g, h_s = self.enc.claim(layout)
+            layout.pack(layout.buffer, 0, h_a, t, *a, h_r, t, *cmd,
+                        h_w, t, w[0], w[1], w[2], 0.0, 0.0, st.alt_msl_m, 0.0, 0.0,
+                        h_g, t, *hil_gps_fields(st), h_s, t, *s)
+        return layout.seal()
 
 
 def actuator_controls(spec: MessageSpec) -> tuple[Callable[[bytes, int], tuple[float, ...]], int]:
