@@ -140,8 +140,9 @@ class FrameLayout:
         start = 0
         for s in specs:
             crc_at = start + HEADER_LEN + s.payload.size
-            # The CRC covers the header after the magic byte and the payload, then the CRC extra.
-            slots.append((view[start + 1:crc_at], s.crc_extra_byte, crc_at))
+            # The CRC covers the header after the magic byte, the payload and the CRC extra, which
+            # seal puts where the CRC goes until the CRC replaces it (one CRC call a frame).
+            slots.append((view[start + 1:crc_at + 1], s.crc_extra_byte[0], crc_at))
             start = crc_at + CRC_LEN
         self._crc_slots = tuple(slots)
 
@@ -150,7 +151,8 @@ class FrameLayout:
         buf = self.buffer
         crc16 = _crc16
         for covered, crc_extra, crc_at in self._crc_slots:
-            crc = crc16(crc_extra, crc16(covered, 0xFFFF))
+            buf[crc_at] = crc_extra
+            crc = crc16(covered, 0xFFFF)
             buf[crc_at] = crc & 0xFF
             buf[crc_at + 1] = crc >> 8
         return bytes(buf)
