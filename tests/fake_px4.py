@@ -47,6 +47,7 @@ class Script:
     wind_results: list[int] = field(default_factory=lambda: [0, 3])
     params: dict[str, list[float]] = field(default_factory=lambda: {"SYS_FAILURE_EN": [0.0, INT32]})
     controls: list[float] = field(default_factory=lambda: [0.0, 0.0, 0.0, 0.5])
+    vanish_armed_s: float | None = None  # this long after arming the fake exits (both links gone)
 
 
 @dataclass
@@ -123,6 +124,7 @@ class FakePx4:
             m.robust_parsing = True
         self.t_s = 0.0
         self.armed = False
+        self.armed_at_s = 0.0
         self.main_mode = 4
         self.velocity = (0.0, 0.0, 0.0)
         self.next_hb = self.next_status = self.next_pos = 0.0
@@ -168,6 +170,7 @@ class FakePx4:
                     self._to_gcs(self.d.MAVLink_statustext_message(3, self.script.arm_text.encode()))
                 if self.script.arm_result == 0:
                     self.armed = msg.param1 == 1.0  # type: ignore[attr-defined]
+                    self.armed_at_s = self.t_s
                 self._ack(c, self.script.arm_result)
             elif c == 43004:
                 for result in self.script.wind_results:
@@ -223,6 +226,9 @@ class FakePx4:
             if self.rec.first_sensor_s is None:
                 self.rec.first_sensor_s = self.t_s
             self.rec.steps += 1
+            vanish = self.script.vanish_armed_s
+            if vanish is not None and self.armed and self.t_s - self.armed_at_s >= vanish:
+                raise SystemExit(0)
             self._periodic()
             controls = list(self.script.controls) + [0.0] * (16 - len(self.script.controls))
             mode = 128 if self.armed else 0

@@ -121,6 +121,17 @@ def test_hitl_start_up_that_cannot_finish_says_why_in_one_line_and_exits_3(tmp_p
     assert not (tmp_path / "out").exists()
 
 
+@pytest.mark.parametrize("board", [{"vanish_armed_s": 0.5}], indirect=True)
+def test_a_board_that_goes_away_in_flight_is_a_lost_link_in_one_line_and_exit_3(tmp_path: Path,
+                                                                                board: Board) -> None:
+    p = _run(tmp_path, board)
+    assert p.returncode == 3, p.stderr
+    lines = [line for line in p.stderr.splitlines() if line.startswith("ftc-hil")]
+    assert len(lines) == 1, p.stderr
+    assert f"serial link {board.device}" in lines[0] and "at t = 0." in lines[0], lines[0]
+    assert not (tmp_path / "out").exists()
+
+
 @pytest.mark.parametrize(("extra", "message"), [
     ([], "needs a ground-station link"),
     (["--gcs-url", "tcpin://127.0.0.1:5760"], "the PX4 ground station opens udpin://"),
