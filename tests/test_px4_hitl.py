@@ -90,6 +90,7 @@ def test_hitl_start_up_reaches_the_release_and_flies_the_scenario(tmp_path: Path
     assert [e["phase"] for e in s["px4_startup"]] == [p.name for p in px4.Phase if p is not px4.Phase.CONNECT]
     # Every step of the flight went over the pty and was answered there.
     assert s["steps"] == 500 and rec["steps"] >= s["steps"] + s["held_steps_before_run"]
+    assert s["unanswered_steps"] == 0
     # The ground station found the board by its heartbeat (system id 1) and set it up over UDP.
     assert rec["params_set"]["FTC_K1"] == pytest.approx(20.0) and rec["params_set"]["SYS_FAILURE_EN"] == 1.0
     cmds = [c[1] for c in rec["commands"]]

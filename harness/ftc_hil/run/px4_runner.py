@@ -346,6 +346,7 @@ class Px4Flight:
     startup_log: list[tuple[float, str]]
     injections: list[Injection]
     outputs: Px4Outputs
+    unanswered_steps: int           # steps of the flight PX4 did not answer (the previous controls stayed)
 
     @property
     def ulog(self) -> Path | None:
@@ -474,6 +475,7 @@ def fly_px4(scenario: Scenario, plant: JsbsimPlant, commands: list[Command], thr
         pilot = Pilot(session.gcs, scenario, commands, throttle, release_us, step_frames.dt_us)
         plan = FlightPlan(scenario, commands, step_frames, strict=False, silence=silence, progress=progress)
         flight = fly(plan, plant, session.link, _InFlight(pilot, session, step_frames))
+        unanswered = silence.unanswered
         _disarm(session, step_frames, plant, silence, commands[-1])
         time.sleep(0.5)    # the logger writes on wall time
     except (px4.StartupFailed, LinkError, GcsError, px4.Px4Error) as err:
@@ -486,7 +488,8 @@ def fly_px4(scenario: Scenario, plant: JsbsimPlant, commands: list[Command], thr
         _discard(session)
         raise
     session.close()
-    return Px4Flight(flight, release_us, held_steps, startup.log, pilot.injections, session.outputs()), step_frames
+    return Px4Flight(flight, release_us, held_steps, startup.log, pilot.injections, session.outputs(),
+                     unanswered), step_frames
 
 
 def status_from_ulog(result: Px4Flight, n_steps: int, dt_us: int,

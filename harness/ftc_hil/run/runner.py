@@ -455,6 +455,7 @@ def _run_px4(scenario: Scenario, options: RunOptions) -> RunResult:
         summary["autopilot"] = "px4"
         summary["px4_hitl"] = where.serial is not None
         summary["held_steps_before_run"] = result.held_steps
+        summary["unanswered_steps"] = result.unanswered_steps
         summary["px4_release_time_us"] = result.release_time_us   # PX4's clock (and its ULog's) at t = 0
         summary["px4_startup"] = [{"t_s": round(t, 3), "phase": name} for t, name in result.startup_log]
         summary["px4_engaged_at_s"] = info["engaged_at_s"]
