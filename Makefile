@@ -8,7 +8,7 @@ STAMP   := $(VENV)/.installed
 OUT     := out
 APT_PKGS := cmake ninja-build g++ libgtest-dev valgrind astyle chromium
 
-.PHONY: all deps venv cpp lint test test-cpp test-py run docs open-loop bench bench-docs campaigns envelope experiments format format-check clean fuzz-deps fuzz-build fuzz-ci fuzz fuzz-seeds
+.PHONY: all deps venv cpp lint test test-cpp test-py run docs open-loop bench bench-campaign-long bench-docs campaigns envelope experiments format format-check clean fuzz-deps fuzz-build fuzz-ci fuzz fuzz-seeds
 
 all: cpp
 
@@ -127,6 +127,10 @@ experiments: cpp
 
 bench: cpp
 	$(PY) -m ftc_hil.bench --build $(CPPDIR)
+
+# The campaign goal as the issue states it: 1,000 sixty-second runs, 2 local workers (about 15 min).
+bench-campaign-long: cpp
+	$(PY) -m ftc_hil.bench --build $(CPPDIR) --only campaign_long
 
 # README's Speed table and DESIGN.md's cost table: `make bench`'s figures kept in docs/results/bench.json.
 bench-docs: bench

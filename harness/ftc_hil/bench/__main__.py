@@ -1,7 +1,8 @@
 """`make bench`: run every benchmark part, print `NAME VALUE UNIT` lines, save JSON under build/bench/.
 
-Each part is a module `ftc_hil.bench.<part>` with `run(build_dir: Path) -> list[tuple[str, float, str]]`,
-listed in PARTS.
+Each part is a function `(build_dir: Path) -> list[tuple[str, float, str]]` of a module
+`ftc_hil.bench.<module>`, listed in PARTS; `make bench` runs DEFAULT_PARTS, the long ones run
+alone (`--only`).
 """
 from __future__ import annotations
 
@@ -17,7 +18,8 @@ from ftc_hil.bench import campaign, core, hil, plant, setup
 
 Part = Callable[[Path], list[tuple[str, float, str]]]
 PARTS: dict[str, Part] = {"plant": plant.run, "core": core.run, "hil": hil.run, "setup": setup.run,
-                          "campaign": campaign.run}
+                          "campaign": campaign.run, "campaign_long": campaign.run_long}
+DEFAULT_PARTS = ("plant", "core", "hil", "setup", "campaign")
 
 
 def _run_part(part: str, build_dir: Path) -> list[tuple[str, float, str]]:
@@ -33,7 +35,7 @@ def main(argv: list[str] | None = None) -> int:
     everything: dict[str, dict[str, float | str]] = {}
     # The machine is shared: the load around the run says how far its wall-clock figures can be read.
     everything["load_average_1min_start"] = {"value": os.getloadavg()[0], "unit": "runnable"}
-    for part in args.only or PARTS:
+    for part in args.only or DEFAULT_PARTS:
         rows = _run_part(part, args.build)
         for name, value, unit in rows:
             print(f"{name} {value:.6g} {unit}", flush=True)

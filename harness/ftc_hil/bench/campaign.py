@@ -8,6 +8,9 @@ and Dask (a real scheduler and 2 worker processes on this machine) over 2 local 
 Each figure comes with the 1-minute load average at its end (`*_loadavg_1min`): the machine is
 shared, and a campaign's own 2 workers and their autopilots count about 2 of it.
 Run alone: `.venv/bin/python -m ftc_hil.bench --only campaign`.
+
+The issue's own yardstick, 1,000 sixty-second runs with 2 local workers, is its own part,
+`campaign_long` (`make bench-campaign-long`, about a quarter of an hour here), outside `make bench`.
 """
 from __future__ import annotations
 
@@ -25,6 +28,7 @@ from ftc_hil.campaign.driver import CampaignOptions, run_campaign
 
 RUNS = 40
 SCALING_RUNS = 12
+LONG_RUNS = 1000
 TARGET_RUNS_PER_MIN = 100.0
 
 
@@ -87,4 +91,19 @@ def run(build_dir: Path) -> list[tuple[str, float, str]]:
         ("campaign_dask_2_workers_loadavg_1min", dask2_load, "1"),
         ("campaign_scaling_local_2_vs_1", two / one, "x"),
         ("campaign_scaling_dask_2_vs_local_2", dask2 / two, "x"),
+    ]
+
+
+def run_long(build_dir: Path) -> list[tuple[str, float, str]]:
+    """1,000 paper runs with 2 local workers, from the command's start to its end."""
+    with tempfile.TemporaryDirectory(prefix="ftc_hil_bench_campaign_long_") as tmp:
+        folder = Path(tmp)
+        t0 = time.perf_counter()
+        rate = _runs_per_min(_campaign_file(folder, "bench1000", LONG_RUNS), folder / "c1000", build_dir, workers=2)
+        wall_s = time.perf_counter() - t0
+    return [
+        ("campaign_1000_runs_wall_s", wall_s, "s"),
+        ("campaign_1000_runs_per_min", rate, "runs/min"),
+        ("campaign_1000_runs_loadavg_1min", _load_1min(), "1"),
+        ("campaign_1000_runs_wall_s_target", 600.0, "s"),
     ]
