@@ -127,10 +127,13 @@ int SitlLoop::openGcs()
 		return kExitLinkFailure;
 	}
 
-	std::fprintf(stderr, "ftppc_sitl: controller %s, simulator %s, GCS udp %s:%u -> %s:%u%s\n",
-		     ftppc::controllerName(static_cast<ftppc::ControllerType>(_params.controller)), _sim_address,
-		     _opt.gcs_host, _opt.gcs_local_port, _opt.gcs_remote_host, _opt.gcs_remote_port,
-		     _opt.gcs_signing_key != nullptr ? ", signed" : "");
+	if (!_embedded) {  // embedded, the simulator's process speaks for the run (one open per run)
+		std::fprintf(stderr, "ftppc_sitl: controller %s, simulator %s, GCS udp %s:%u -> %s:%u%s\n",
+			     ftppc::controllerName(static_cast<ftppc::ControllerType>(_params.controller)), _sim_address,
+			     _opt.gcs_host, _opt.gcs_local_port, _opt.gcs_remote_host, _opt.gcs_remote_port,
+			     _opt.gcs_signing_key != nullptr ? ", signed" : "");
+	}
+
 	const double now_s = monotonicSeconds();
 	_connect_deadline_s = now_s + static_cast<double>(_opt.connect_timeout_s);
 	_next_connect_s = _next_heartbeat_s = _next_attitude_s = _last_sim_rx_s = now_s;
