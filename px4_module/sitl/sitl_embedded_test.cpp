@@ -45,6 +45,7 @@
 #include <vector>
 
 #include "links.hpp"
+#include "loopback_port.hpp"
 #include "sitl_embedded.h"
 #include "sitl_mavlink.hpp"
 
@@ -52,19 +53,6 @@ using namespace ftppc_sitl;
 
 namespace
 {
-
-uint16_t freeUdpPort()
-{
-	const int fd = socket(AF_INET, SOCK_DGRAM, 0);
-	sockaddr_in addr{};
-	addr.sin_family = AF_INET;
-	addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-	bind(fd, reinterpret_cast<sockaddr *>(&addr), sizeof(addr));
-	socklen_t len = sizeof(addr);
-	getsockname(fd, reinterpret_cast<sockaddr *>(&addr), &len);
-	close(fd);
-	return ntohs(addr.sin_port);
-}
 
 class Embedded
 {

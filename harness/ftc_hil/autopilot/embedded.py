@@ -47,8 +47,6 @@ def _load(library: str) -> ctypes.CDLL:
     lib.ftppc_sitl_embedded_exchange.restype = ctypes.c_long
     lib.ftppc_sitl_embedded_error.argtypes = [handle]
     lib.ftppc_sitl_embedded_error.restype = ctypes.c_char_p
-    lib.ftppc_sitl_embedded_steps.argtypes = [handle]
-    lib.ftppc_sitl_embedded_steps.restype = ctypes.c_uint64
     lib.ftppc_sitl_embedded_close.argtypes = [handle]
     lib.ftppc_sitl_embedded_close.restype = None
     return lib
@@ -89,10 +87,6 @@ class EmbeddedAutopilot:
         if not answer:
             raise LinkSilent("no answer from the embedded autopilot (link silent)")
         return answer
-
-    @property
-    def steps(self) -> int:
-        return 0 if self._handle is None else int(self._lib.ftppc_sitl_embedded_steps(self._handle))
 
     def close(self) -> None:
         if self._handle is not None:

@@ -58,37 +58,20 @@
 #include <vector>
 
 #include "links.hpp"
+#include "loopback_port.hpp"
 #include "sitl_mavlink.hpp"
 
 namespace
 {
 
 using Clock = std::chrono::steady_clock;
+using ftppc_sitl::boundPort;
+using ftppc_sitl::freeUdpPort;
 
 int fail(const char *what)
 {
 	std::fprintf(stderr, "ftppc_sitl_bench: %s\n", what);
 	return 1;
-}
-
-uint16_t boundPort(int fd)
-{
-	sockaddr_in a{};
-	socklen_t len = sizeof(a);
-	getsockname(fd, reinterpret_cast<sockaddr *>(&a), &len);
-	return ntohs(a.sin_port);
-}
-
-uint16_t freeUdpPort()
-{
-	const int fd = socket(AF_INET, SOCK_DGRAM, 0);
-	sockaddr_in a{};
-	a.sin_family = AF_INET;
-	a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-	bind(fd, reinterpret_cast<sockaddr *>(&a), sizeof(a));
-	const uint16_t port = boundPort(fd);
-	close(fd);
-	return port;
 }
 
 void appendStep(ftppc_sitl::TxBuffer &tx, uint64_t time_usec, int k)
