@@ -5,10 +5,12 @@ turns them into columns once, after the run.
 """
 from __future__ import annotations
 
+import re
 import struct
 from typing import Any
 
 import numpy as np
+from numpy.lib import recfunctions
 
 from ftc_hil.plant.state import PlantState
 from ftc_hil.scenario.spec import AXES
@@ -48,15 +50,45 @@ def plant_row(st: PlantState) -> tuple[float, ...]:
 
 
 
+_NUMPY_CODES = {"B": "u1", "b": "i1", "H": "u2", "h": "i2", "I": "u4", "i": "i4", "Q": "u8", "q": "i8",
+                "f": "f4", "d": "f8"}
+
+
+def _record_dtype(fmt: str) -> np.dtype[Any] | None:
+    """The numpy record of a little-endian struct format ("<Qf3f..."), one field per format item;
+    None for a format with anything else (a char array)."""
+    if not fmt.startswith("<"):
+        return None
+    fields = []
+    for i, (count, code) in enumerate(re.findall(r"(\d*)(\D)", fmt[1:])):
+        if code not in _NUMPY_CODES:
+            return None
+        fields.append((f"f{i}", f"<{_NUMPY_CODES[code]}", (int(count),) if count else ()))
+    return np.dtype(fields)
+
+
 def status_columns(dialect: Any, payloads: list[bytes | None]) -> dict[str, np.ndarray]:
     """Decode every FTPPC_STATUS payload at once into named columns (NaN where one was missing)."""
     cls = dialect.MAVLink_ftppc_status_message
-    unpack = struct.Struct(cls.unpacker.format).unpack
+    layout = struct.Struct(cls.unpacker.format)
     width = sum(max(1, n) for n in cls.array_lengths)
-    rows = np.full((len(payloads), width), np.nan)
-    for k, payload in enumerate(payloads):
-        if payload is not None:
-            rows[k] = unpack(payload)
+    present = [k for k, p in enumerate(payloads) if p is not None]
+    whole = [p for p in payloads if p is not None]
+    record = _record_dtype(cls.unpacker.format)
+    if record is not None and record.itemsize == layout.size and all(len(p) == layout.size for p in whole):
+        # One read of every payload as a record array: the same numbers as unpacking each
+        # (every field is exact in float64), many times faster.
+        packed = np.frombuffer(b"".join(whole), dtype=record)
+        values = recfunctions.structured_to_unstructured(packed, dtype=np.float64)
+        if len(present) == len(payloads):
+            rows = values.reshape(len(payloads), width)
+        else:
+            rows = np.full((len(payloads), width), np.nan)
+            rows[np.asarray(present, dtype=np.intp)] = values
+    else:
+        rows = np.full((len(payloads), width), np.nan)
+        for k, payload in zip(present, whole, strict=True):
+            rows[k] = layout.unpack(payload)
     col, out = 0, {}
     for name, n in zip(cls.ordered_fieldnames, cls.array_lengths, strict=True):
         out[name] = rows[:, col:col + max(1, n)]
