@@ -7,6 +7,7 @@ keeps every finished run in all cases, and `--resume` continues from it.
 """
 from __future__ import annotations
 
+import importlib
 import json
 import math
 import os
@@ -37,6 +38,7 @@ MAX_ATTEMPTS = 2                     # a run whose worker died, or whose autopil
 FIGURE_FILES = ("angles.png", "errors.png", "deflections.png", "summary.json")
 WORST_DIR = "worst"
 RUNS_DIR = "runs"
+REPORT_MODULE = "ftc_hil.campaign.report"
 
 
 @dataclass(frozen=True)
@@ -221,6 +223,14 @@ def _progress(enabled: bool, name: str, initial: int, total: int) -> Any:
                 dynamic_ncols=True, smoothing=0.1)
 
 
+def _load_report_when_a_worker_idles(engine: Engine) -> None:
+    """Import the report (matplotlib: about half a second of CPU) once a worker has nothing left to
+    fly: then it takes a CPU no run needs, where at the start it would hold up the workers' own
+    start-up, and at the end it would add to the campaign's wall time."""
+    if engine.spare_workers > 0 and REPORT_MODULE not in sys.modules:
+        importlib.import_module(REPORT_MODULE)
+
+
 def _fly(flight: _Flight, grid: list[PlannedRun], searches: _Searches, progress: bool, name: str) -> None:
     for run in grid:
         if flight.want(run) is not None and run.label.key not in flight.counted:
@@ -241,6 +251,7 @@ def _fly(flight: _Flight, grid: list[PlannedRun], searches: _Searches, progress:
         flight.bar.total = max(flight.tally.done + len(flight.in_flight) + searches.remaining(), flight.tally.done)
         flight.bar.set_postfix(failed=flight.tally.failed, not_run=flight.tally.not_run, refresh=False)
         flight.bar.update(1 + replayed)
+        _load_report_when_a_worker_idles(flight.engine)
     flight.bar.close()
 
 
@@ -275,22 +286,21 @@ def _fly_worst(flight: _Flight, runs: dict[str, PlannedRun], worst: list[dict[st
 
 
 def run_campaign(options: CampaignOptions) -> int:
-    # the report draws with matplotlib (about a second to load): only a campaign that runs loads it
-    from ftc_hil.campaign import report
-
     campaign = spec.load(options.campaign)
     out_dir = options.out_dir or Path("out") / "campaigns" / campaign.name
     out_dir = _check_out_dir(out_dir, options.resume)
     if not options.scheduler:
         _check_build(options.build_dir)
-    params = _param_table(options.build_dir) if not options.scheduler else None
     t0 = time.perf_counter()
+    # The engine first: local workers load the runner while this process plans (an engine that
+    # is closed again on bad input has flown nothing and written nothing).
     try:
         engine = _engine(options)
     except EngineError as err:
         print(f"ftc-hil: campaign not possible: {err}", file=sys.stderr)
         return EXIT_NOT_RUN
     try:
+        params = _param_table(options.build_dir) if not options.scheduler else None
         try:
             bhash = engine.build_hash(options.build_dir)
         except Exception as err:
@@ -321,11 +331,14 @@ def run_campaign(options: CampaignOptions) -> int:
                   f"--resume continues", file=sys.stderr, flush=True)
             return EXIT_NOT_RUN
         wall_s = time.perf_counter() - t0
-        html = report.write(report.ReportInput(
-            campaign=campaign, planner=planner, rows=rows, searches=searches.all, worst=worst, out_dir=out_dir,
-            engine=engine.describe(), wall_time_s=wall_s, flown=flight.tally.flown, version=flight.version))
+        engine_text = engine.describe()
     finally:
-        engine.close()
+        engine.close()                   # before the report: the workers exit while it is drawn
+    from ftc_hil.campaign import report
+
+    html = report.write(report.ReportInput(
+        campaign=campaign, planner=planner, rows=rows, searches=searches.all, worst=worst, out_dir=out_dir,
+        engine=engine_text, wall_time_s=wall_s, flown=flight.tally.flown, version=flight.version))
     not_run = sum(r["status"] == "not_run" for r in rows)
     passed = sum(r["status"] == "passed" for r in rows)
     print(f"campaign {campaign.name}: {len(rows)} runs ({passed} passed, {len(rows) - passed - not_run} failed, "

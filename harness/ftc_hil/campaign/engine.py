@@ -37,6 +37,11 @@ class Engine(Protocol):
     @property
     def pending(self) -> int: ...
 
+    @property
+    def spare_workers(self) -> int:
+        """Workers with nothing to fly and nothing queued for them."""
+        ...
+
     def build_hash(self, build_dir: Path | None) -> str: ...
 
     def describe(self) -> str: ...
@@ -122,6 +127,10 @@ class LocalEngine:
     def pending(self) -> int:
         return len(self._queue) + len(self._done) + sum(s.task is not None for s in self._slots)
 
+    @property
+    def spare_workers(self) -> int:
+        return 0 if self._queue else sum(s.task is None for s in self._slots)
+
     def _dispatch(self) -> None:
         for i, slot in enumerate(self._slots):
             if slot.task is None and self._queue:
@@ -160,6 +169,7 @@ class LocalEngine:
             if slot.conn.poll():
                 self._done.append(slot.conn.recv())
                 slot.task = None
+                self._dispatch()             # its next run at once, before the driver stores this one
                 return
         except (EOFError, OSError):
             pass
@@ -190,8 +200,38 @@ class LocalEngine:
         self._slots = []
 
 
-def _worker_build_hash(build_dir: str | None) -> str:
+# A Dask worker's CPU for its runs (dask_execute), set as the campaign starts (build_hash); None: the idlest.
+_dask_cpu: int | None = None
+
+
+def host_cpus(index: int, on_host: int) -> int | None:
+    """The CPU of the index-th of on_host workers on this machine: as worker_cpus gives local ones."""
+    cpus = worker_cpus(on_host)
+    return cpus[index] if 0 <= index < len(cpus) else None
+
+
+def _prepare_dask_worker(build_dir: str | None, places: dict[str, tuple[int, int]],
+                         dask_worker: Any = None) -> str:
+    """On every Dask worker as the campaign starts (Client.run): take this worker's CPU from its
+    place among its host's workers (without one, the runs of two workers that start together
+    would both take the same idlest CPU and fly at half speed); the worker's ftppc_sitl hash."""
+    global _dask_cpu
+    index, on_host = places.get(dask_worker.address if dask_worker is not None else "", (-1, 0))
+    _dask_cpu = host_cpus(index, on_host)
     return build_hash(Path(build_dir) if build_dir else None)
+
+
+def dask_execute(task: RunTask) -> RunOutcome:
+    """execute() on a Dask worker, on the CPU the campaign gave it."""
+    return execute(task, _dask_cpu)
+
+
+def dask_places(workers: dict[str, dict[str, Any]]) -> dict[str, tuple[int, int]]:
+    """address -> (place among the workers on its host, how many there are), from scheduler_info()."""
+    hosts: dict[str, list[str]] = {}
+    for address, info in workers.items():
+        hosts.setdefault(str(info.get("host", address)), []).append(address)
+    return {a: (i, len(same)) for same in hosts.values() for i, a in enumerate(sorted(same))}
 
 
 class DaskEngine:
@@ -209,17 +249,22 @@ class DaskEngine:
         self._completed: Any = dist.as_completed(loop=self._client.loop)
         self._tasks: dict[str, tuple[RunTask, Any]] = {}
         self._count = 0
+        self._workers = 0                # as the scheduler last said (build_hash asks every worker)
 
     def submit(self, task: RunTask) -> None:
         self._count += 1
         key = f"ftc-run-{task.key[:16]}-{self._count}"
-        fut = self._client.submit(execute, task, pure=False, key=key)
+        fut = self._client.submit(dask_execute, task, pure=False, key=key)
         self._tasks[key] = (task, fut)
         self._completed.add(fut)
 
     @property
     def pending(self) -> int:
         return len(self._tasks)
+
+    @property
+    def spare_workers(self) -> int:
+        return max(0, self._workers - len(self._tasks))
 
     def next_done(self) -> RunOutcome:
         if not self._tasks:
@@ -236,13 +281,15 @@ class DaskEngine:
     def build_hash(self, build_dir: Path | None) -> str:
         """The workers' ftppc_sitl hash; they must all have the same build."""
         try:
-            hashes = self._client.run(_worker_build_hash, str(build_dir) if build_dir else None)
+            places = dask_places(self._client.scheduler_info().get("workers", {}))
+            hashes = self._client.run(_prepare_dask_worker, str(build_dir) if build_dir else None, places)
         except Exception as err:
             raise EngineError(f"dask workers cannot hash their ftppc_sitl: {type(err).__name__}: {err}") from None
         if not hashes:
             raise EngineError(f"the Dask scheduler at {self._address} has no workers")
         if len(set(hashes.values())) != 1:
             raise EngineError(f"dask workers have different ftppc_sitl builds: {sorted(hashes)}")
+        self._workers = len(hashes)
         return str(next(iter(hashes.values())))
 
     def describe(self) -> str:
