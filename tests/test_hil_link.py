@@ -242,13 +242,15 @@ def test_step_frames_parse_in_pymavlink(dialect, scenario_file: str) -> None:
         names = [m.get_type() for m in msgs]
         gps = k % step_frames.gps_every == 0
         wind = ["WIND_COV"] if gps or step_frames.true_wind else []
-        assert names == ["HIL_STATE_QUATERNION", "FTPPC_REFERENCE", *wind, *(["HIL_GPS"] if gps else []), "HIL_SENSOR"]
+        # HIL_GPS after HIL_SENSOR: PX4 stamps the GPS sample with the clock HIL_SENSOR has set
+        assert names == ["HIL_STATE_QUATERNION", "FTPPC_REFERENCE", *wind, "HIL_SENSOR", *(["HIL_GPS"] if gps else [])]
         assert all(m.time_usec == step_frames.time_usec for m in msgs)
         assert msgs[1].mu_rad == pytest.approx(0.01 * k)
-        sent = [getattr(msgs[-1], name) for name in msgs[-1].ordered_fieldnames[1:]]   # wire order, as packed
+        hil_sensor = msgs[names.index("HIL_SENSOR")]
+        sent = [getattr(hil_sensor, name) for name in hil_sensor.ordered_fieldnames[1:]]   # wire order, as packed
         assert sent == pytest.approx(sensors.hil_sensor_fields(st), rel=1e-6)
         if gps:
-            assert (msgs[3].lat, msgs[3].vel) == sensors.hil_gps_fields(st)[0:6:5]
+            assert (msgs[-1].lat, msgs[-1].vel) == sensors.hil_gps_fields(st)[0:6:5]
         seqs += [m.get_seq() for m in msgs]
         plant.step(4)
     assert mav.total_receive_errors == 0

@@ -36,9 +36,12 @@ class RunNotPossible(Exception):
 class StepFrames:
     """Packs one step's frames from a plant state, pre-resolved (no per-step lookups or numpy).
 
-    A step sends HIL_STATE_QUATERNION, FTPPC_REFERENCE, WIND_COV where due, HIL_GPS on GPS steps
-    and HIL_SENSOR, in that order: two fixed layouts (a GPS step and any other), each framed by
-    one pack of all its payloads (Encoder.pack)."""
+    A step sends HIL_STATE_QUATERNION, FTPPC_REFERENCE, WIND_COV where due, HIL_SENSOR and, on
+    GPS steps, HIL_GPS, in that order: two fixed layouts (a GPS step and any other), each framed
+    by one pack of all its payloads (Encoder.pack). HIL_GPS comes after HIL_SENSOR because PX4's
+    simulator stamps a GPS sample with its clock when it reads it, and in lockstep HIL_SENSOR
+    moves that clock to the step's time: before it, the sample would be stamped one step (4 ms)
+    early, a lead EKF2 turns into a heading error in every turn (yaw rate x lead)."""
 
     def __init__(self, dialect: ModuleType, scenario: Scenario) -> None:
         self.specs = sp = Specs.from_dialect(dialect)
@@ -51,8 +54,8 @@ class StepFrames:
         # GPS rather than every step (the autopilot keeps the latest).
         every_step = (sp.hil_state_quaternion, sp.reference) + ((sp.wind_cov,) if self.true_wind else ())
         self.layout = FrameLayout(self.enc, (*every_step, sp.hil_sensor))
-        self.gps_layout = FrameLayout(self.enc, (sp.hil_state_quaternion, sp.reference, sp.wind_cov, sp.hil_gps,
-                                                 sp.hil_sensor))
+        self.gps_layout = FrameLayout(self.enc, (sp.hil_state_quaternion, sp.reference, sp.wind_cov, sp.hil_sensor,
+                                                 sp.hil_gps))
         dt_s = 1.0 / scenario.run.controller_rate_hz
         self.dt_us = round(dt_s * 1e6)
         self.gps_every = max(1, round(scenario.run.controller_rate_hz / scenario.run.gps_rate_hz))
@@ -86,10 +89,10 @@ class StepFrames:
         else:
             layout = self.gps_layout
             w = st.wind_ned_mps if self.true_wind else self.wind
-            h_a, h_r, h_w, h_g, h_s = self.enc.claim(layout)
+            h_a, h_r, h_w, h_s, h_g = self.enc.claim(layout)
             layout.pack(layout.buffer, 0, h_a, t, *a, h_r, t, *cmd,
                         h_w, t, w[0], w[1], w[2], 0.0, 0.0, st.alt_msl_m, 0.0, 0.0,
-                        h_g, t, *hil_gps_fields(st), h_s, t, *s)
+                        h_s, t, *s, h_g, t, *hil_gps_fields(st))
         return layout.seal()
 
 

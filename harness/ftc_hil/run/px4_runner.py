@@ -54,7 +54,8 @@ from ftc_hil.scenario.spec import (
     SensorsSection,
 )
 
-EARTH_RADIUS_M = 6378137.0
+WGS84_A_M = 6378137.0               # the ellipsoid JSBSim's geodetic position and PX4's GNSS use
+WGS84_E2 = 6.69437999014e-3
 SETPOINT_PERIOD_S = 0.02            # SET_ATTITUDE_TARGET at 50 Hz simulated
 HEARTBEAT_PERIOD_S = 1.0
 FAULT_PARAMS_LEAD_S = 1.0           # a fault's size parameters go out this long before it
@@ -67,6 +68,16 @@ FAILURE_UNIT_SYSTEM_SERVO = 102
 
 # ---------------------------------------------------------------- the held plant
 
+def ellipsoid_radii_m(lat_deg: float, alt_m: float) -> tuple[float, float]:
+    """Meridian and prime-vertical radii of curvature of the WGS-84 ellipsoid, plus the height:
+    metres per radian of latitude, and of longitude times cos(latitude). The held plant's
+    position moves at its velocity on the ellipsoid the GNSS position is read on: on a sphere
+    it would move 0.1-0.2 % slower or faster than its velocity (3-5 cm/s at 25 m/s), which EKF2
+    takes in as a velocity inconsistency before the flight has started."""
+    d = 1.0 - WGS84_E2 * math.sin(math.radians(lat_deg)) ** 2
+    return WGS84_A_M * (1.0 - WGS84_E2) / (d * math.sqrt(d)) + alt_m, WGS84_A_M / math.sqrt(d) + alt_m
+
+
 @dataclass(frozen=True)
 class HeldPlant:
     """The start state moving on at its velocity: what PX4 sees until the release."""
@@ -76,8 +87,11 @@ class HeldPlant:
     def state(self, k: int) -> PlantState:
         st, t = self.start, k * self.dt_s
         vn, ve, vd = st.vel_ned_mps
-        lat = st.lat_deg + math.degrees(vn * t / EARTH_RADIUS_M)
-        lon = st.lon_deg + math.degrees(ve * t / (EARTH_RADIUS_M * math.cos(math.radians(st.lat_deg))))
+        north_m, _ = ellipsoid_radii_m(st.lat_deg, st.alt_msl_m)
+        lat = st.lat_deg + math.degrees(vn * t / north_m)
+        mid_lat_deg = 0.5 * (st.lat_deg + lat)      # a straight track: east radius and cos at mid-way
+        _, east_m = ellipsoid_radii_m(mid_lat_deg, st.alt_msl_m)
+        lon = st.lon_deg + math.degrees(ve * t / (east_m * math.cos(math.radians(mid_lat_deg))))
         f_body = ned_to_body(st.q_body_to_ned, (0.0, 0.0, -STANDARD_GRAVITY_MPS2))
         return st._replace(time_s=st.time_s + t, lat_deg=lat, lon_deg=lon, alt_msl_m=st.alt_msl_m - vd * t,
                            rates_body_radps=(0.0, 0.0, 0.0),
