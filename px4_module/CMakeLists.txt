@@ -21,7 +21,7 @@ set(FTPPC_MODULE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/modules/ftppc_control)
 set(FTPPC_CORE_DIR ${FTPPC_MODULE_DIR}/core)
 
 # Each part owns one cmake file; a part not yet present is skipped.
-foreach(part core fault_injection sitl px4_standin fuzz)
+foreach(part core fault_injection sitl plant_stepper px4_standin fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/${part}.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/${part}.cmake)
   endif()

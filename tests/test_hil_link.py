@@ -1,6 +1,7 @@
 """The simulator-link codec and transports against pymavlink's own encoder/parser, on real fds."""
 from __future__ import annotations
 
+import math
 import os
 import socket
 import threading
@@ -12,7 +13,6 @@ os.environ.setdefault("MAVLINK20", "1")
 from ftc_hil.link import mavlink_dialect
 from ftc_hil.link.sim_link import (
     Decoder,
-    Encoder,
     LinkError,
     SerialTransport,
     SimLink,
@@ -27,18 +27,15 @@ def dialect():
     return mavlink_dialect.load()
 
 
-def test_encoder_frames_parse_in_pymavlink(dialect) -> None:
-    specs = Specs.from_dialect(dialect)
-    enc = Encoder(1, 51)
-    data = (enc.frame(specs.hil_sensor, 4000, 0.1, 0.2, -9.8, 0.01, 0.02, 0.03, 0.2, 0.0, 0.4,
-                      970.0, 3.8, 300.0, 13.0, 0x1FFF, 0)
-            + enc.frame(specs.reference, 4000, 0.01, 0.09, -0.002, 25.0))
-    mav = dialect.MAVLink(None)
-    msgs = mav.parse_buffer(data)
-    assert [m.get_type() for m in msgs] == ["HIL_SENSOR", "FTPPC_REFERENCE"]
-    assert msgs[0].time_usec == 4000 and msgs[0].zacc == pytest.approx(-9.8) and msgs[0].fields_updated == 0x1FFF
-    assert msgs[1].alpha_rad == pytest.approx(0.09) and msgs[1].get_seq() == 1
-    assert mav.total_receive_errors == 0
+def _sensor_frame(dialect, time_usec: int, xacc: float = 0.0) -> bytes:
+    """A HIL_SENSOR frame as a simulator sends it (pymavlink's packing)."""
+    mav = dialect.MAVLink(None, srcSystem=1, srcComponent=51)
+    return dialect.MAVLink_hil_sensor_message(time_usec, xacc, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0).pack(mav)
+
+
+def _reference_frame(dialect, time_usec: int) -> bytes:
+    mav = dialect.MAVLink(None, srcSystem=1, srcComponent=51)
+    return dialect.MAVLink_ftppc_reference_message(time_usec, 0.1, 0.2, 0.3, 25.0).pack(mav)
 
 
 def test_decoder_reads_pymavlink_frames_split_anywhere(dialect) -> None:
@@ -111,15 +108,13 @@ def test_lockstep_exchange_and_lost_link(dialect, kind: str) -> None:
     if isinstance(transport, UnixServerTransport):   # connected: the socket's directory is gone
         assert not os.path.exists(os.path.dirname(transport.path))
     link = SimLink(transport, specs, step_timeout_s=2.0)
-    enc = Encoder(1, 51)
     for k in range(3):
-        frame = enc.frame(specs.hil_sensor, 4000 * (k + 1), float(k), 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0)
-        status, act = link.exchange(frame)
+        status, act = link.exchange(_sensor_frame(dialect, 4000 * (k + 1), float(k)))
         values = specs.actuator_controls.payload.unpack(act)
         assert status is None and values[0] == 4000 * (k + 1) and values[2] == float(k)
     th.join(5)
     with pytest.raises(LinkError, match=r"closed|lost"):
-        link.exchange(enc.frame(specs.hil_sensor, 16000, *([0.0] * 13), 0, 0))
+        link.exchange(_sensor_frame(dialect, 16000))
     link.close()
 
 
@@ -130,7 +125,7 @@ def test_offer_tolerates_silence_but_not_a_closed_link(dialect) -> None:
     peer = socket.create_connection(("127.0.0.1", transport.port), timeout=5)
     transport.accept(5.0)
     link = SimLink(transport, specs, step_timeout_s=2.0)
-    frame = Encoder(1, 51).frame(specs.reference, 4000, 0.1, 0.2, 0.3, 25.0)
+    frame = _reference_frame(dialect, 4000)
     assert link.offer(frame, 4000, 0.05) == (None, None)
     peer.close()
     with pytest.raises(LinkError, match=r"closed|lost"):
@@ -159,11 +154,10 @@ def test_tcp_accept_times_out() -> None:
 
 def test_serial_transport_over_a_pty(dialect) -> None:
     """The HITL transport on a real tty (a pseudo-terminal pair stands in for the USB serial port)."""
-    specs = Specs.from_dialect(dialect)
     master, slave = os.openpty()
     try:
         port = SerialTransport(os.ttyname(slave), 921600)
-        frame = Encoder(1, 51).frame(specs.reference, 8000, 0.1, 0.2, 0.3, 25.0)
+        frame = _reference_frame(dialect, 8000)
         port.send(frame)
         got = os.read(master, 1024)
         assert dialect.MAVLink(None).parse_buffer(got)[0].mu_rad == pytest.approx(0.1)
@@ -205,20 +199,20 @@ def test_plant_gone_non_finite_ends_the_flight_as_diverged(dialect) -> None:
 
     scenario = load(paths.SCENARIO_DIR / "paper.toml", ("scenario.duration_s=1", "fault=[]"))
     plant, trim = _start_plant(scenario)
-    step_frames = StepFrames(dialect, scenario)
+    commands = reference_commands(scenario, trim.alpha_rad)
+    step_frames = StepFrames(dialect, scenario, plant, commands)
     transport = TcpServerTransport("127.0.0.1", 0)
     th = threading.Thread(target=_fake_autopilot, args=(transport.port, dialect, 5, True, float("nan")), daemon=True)
     th.start()
     transport.accept(5.0)
     link = SimLink(transport, step_frames.specs, step_timeout_s=2.0)
     try:
-        plan = FlightPlan(scenario, reference_commands(scenario, trim.alpha_rad), step_frames, strict=True,
-                          silence=Silence(2.0))
-        flight = fly(plan, plant, link, _NoGroundStation())
+        plan = FlightPlan(scenario, commands, step_frames, strict=True, silence=Silence(2.0))
+        flight = fly(plan, link, _NoGroundStation())
     finally:
         link.close()
     assert flight.end_reason.startswith("diverged: ") and "not finite" in flight.end_reason
-    assert len(flight.raw_plant) == 1    # the first answer already made the plant non-finite
+    assert len(flight.plant_rows) == 1    # the first answer already made the plant non-finite
 
 
 @pytest.mark.parametrize("scenario_file", ["paper.toml", "turbulence.toml"])
@@ -226,14 +220,15 @@ def test_step_frames_parse_in_pymavlink(dialect, scenario_file: str) -> None:
     """A step's frames, packed in place into reused buffers, parse in pymavlink with valid CRCs, one
     sequence number after the other across wrap-around, the messages and values of the step."""
     from ftc_hil import paths
-    from ftc_hil.plant import sensors
     from ftc_hil.run.lockstep import StepFrames
     from ftc_hil.run.runner import _start_plant
-    from ftc_hil.scenario.spec import load
+    from ftc_hil.scenario.spec import load, reference_commands
 
     scenario = load(paths.SCENARIO_DIR / scenario_file)
-    plant, _ = _start_plant(scenario)
-    step_frames = StepFrames(dialect, scenario)
+    plant, trim = _start_plant(scenario)
+    step_frames = StepFrames(dialect, scenario, plant, reference_commands(scenario, trim.alpha_rad))
+    env = scenario.environment
+    true_wind = env.wind_estimate == "true" and env.turbulence_severity > 0
     mav = dialect.MAVLink(None)
     seqs: list[int] = []
     for k in range(120):   # 120 steps of 3 to 5 frames: the sequence number wraps
@@ -241,16 +236,19 @@ def test_step_frames_parse_in_pymavlink(dialect, scenario_file: str) -> None:
         msgs = mav.parse_buffer(step_frames.frames(k, st, (0.01 * k, 0.05, -0.01, 25.0)))
         names = [m.get_type() for m in msgs]
         gps = k % step_frames.gps_every == 0
-        wind = ["WIND_COV"] if gps or step_frames.true_wind else []
+        wind = ["WIND_COV"] if gps or true_wind else []
         # HIL_GPS after HIL_SENSOR: PX4 stamps the GPS sample with the clock HIL_SENSOR has set
         assert names == ["HIL_STATE_QUATERNION", "FTPPC_REFERENCE", *wind, "HIL_SENSOR", *(["HIL_GPS"] if gps else [])]
         assert all(m.time_usec == step_frames.time_usec for m in msgs)
         assert msgs[1].mu_rad == pytest.approx(0.01 * k)
         hil_sensor = msgs[names.index("HIL_SENSOR")]
-        sent = [getattr(hil_sensor, name) for name in hil_sensor.ordered_fieldnames[1:]]   # wire order, as packed
-        assert sent == pytest.approx(sensors.hil_sensor_fields(st), rel=1e-6)
+        assert hil_sensor.abs_pressure == pytest.approx(st.pressure_pa / 100.0, rel=1e-6)
+        assert hil_sensor.xacc == pytest.approx(st.specific_force_body_mps2[0], rel=1e-6)
         if gps:
-            assert (msgs[-1].lat, msgs[-1].vel) == sensors.hil_gps_fields(st)[0:6:5]
+            assert msgs[-1].lat == round(st.lat_deg * 1e7)
+            assert msgs[-1].vel == round(math.hypot(*st.vel_ned_mps[:2]) * 100.0)
+        if true_wind:
+            assert [msgs[2].wind_x, msgs[2].wind_y] == pytest.approx(list(st.wind_ned_mps[:2]), rel=1e-6)
         seqs += [m.get_seq() for m in msgs]
         plant.step(4)
     assert mav.total_receive_errors == 0

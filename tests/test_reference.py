@@ -21,6 +21,7 @@ from test_hil_support import CliResult, build_dir, ftc_hil
 from test_sitl_support import sitl_binary
 
 from ftc_hil import paths
+from ftc_hil.plant import stepper
 from ftc_hil.scenario import reference
 from ftc_hil.scenario import spec as scenario
 
@@ -89,6 +90,8 @@ def _lying_build(tmp: Path, real: Path) -> Path:
     proxy = Path(__file__).with_name("lying_status_proxy.py")
     wrapper.write_text(f'#!/bin/sh\nexec "{sys.executable}" "{proxy}" "{real}" "$@"\n')
     wrapper.chmod(wrapper.stat().st_mode | stat.S_IXUSR)
+    # The harness's own compiled plant side comes from the same build dir.
+    (tmp / stepper.LIBRARY_NAME).symlink_to(real.parent / stepper.LIBRARY_NAME)
     return tmp
 
 

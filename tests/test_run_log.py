@@ -42,6 +42,16 @@ def unpacked_one_by_one(data: list[bytes | None]) -> np.ndarray:
     return rows
 
 
+def as_arrays(data: list[bytes | None]) -> tuple[np.ndarray, np.ndarray]:
+    """The payloads as the plant stepper logs them: one zero-filled row a step, and whether it had one."""
+    size = struct.calcsize(mavlink_dialect.load().MAVLink_ftppc_status_message.unpacker.format)
+    rows = np.zeros((len(data), size), dtype=np.uint8)
+    for k, p in enumerate(data):
+        if p is not None:
+            rows[k] = np.frombuffer(p, dtype=np.uint8)
+    return rows, np.array([p is not None for p in data], dtype=np.uint8)
+
+
 def joined(columns: dict[str, np.ndarray]) -> np.ndarray:
     cls = mavlink_dialect.load().MAVLink_ftppc_status_message
     return np.column_stack([columns[name] for name in cls.ordered_fieldnames])
@@ -50,7 +60,7 @@ def joined(columns: dict[str, np.ndarray]) -> np.ndarray:
 def test_status_columns_are_the_payloads_unpacked_one_by_one() -> None:
     for n, missing_every in ((500, 0), (500, 7), (3, 1), (1, 0), (0, 0)):
         data = payloads(n, missing_every, seed=n + missing_every)
-        got = status_columns(mavlink_dialect.load(), data)
+        got = status_columns(mavlink_dialect.load(), *as_arrays(data))
         want = unpacked_one_by_one(data)
         assert joined(got).shape == want.shape
         assert joined(got).tobytes() == want.tobytes(), (n, missing_every)   # bit for bit, NaN rows included
@@ -58,6 +68,6 @@ def test_status_columns_are_the_payloads_unpacked_one_by_one() -> None:
 
 def test_status_columns_name_every_field_with_its_width() -> None:
     cls = mavlink_dialect.load().MAVLink_ftppc_status_message
-    got = status_columns(mavlink_dialect.load(), payloads(4, 0, seed=1))
+    got = status_columns(mavlink_dialect.load(), *as_arrays(payloads(4, 0, seed=1)))
     assert list(got) == list(cls.ordered_fieldnames)
     assert [got[name].shape for name in cls.ordered_fieldnames] == [(4, max(1, n)) for n in cls.array_lengths]

@@ -73,6 +73,22 @@ class EmbeddedAutopilot:
         self._exchange = self._lib.ftppc_sitl_embedded_exchange
         self._answer = b""
 
+    def in_process(self) -> tuple[int, int]:
+        """ftppc_sitl_embedded_exchange's address and this instance's handle: a compiled caller
+        (the plant stepper) exchanges with it directly."""
+        if self._handle is None:
+            raise LinkError("the embedded autopilot is closed")
+        address = ctypes.cast(self._exchange, ctypes.c_void_p).value
+        assert address is not None
+        return address, self._handle
+
+    def error(self) -> str:
+        """Why the last exchange failed."""
+        if self._handle is None:
+            return "closed"
+        why: bytes = self._lib.ftppc_sitl_embedded_error(self._handle)
+        return why.decode(errors="replace")
+
     def send(self, data: bytes) -> None:
         if self._handle is None:
             raise LinkError("the embedded autopilot is closed")

@@ -4,10 +4,11 @@ Transports: a TCP server (the autopilot connects, as PX4 SITL does, default port
 Unix-domain socket (an autopilot spawned on this host) and a serial port (a Pixhawk in HITL;
 plain POSIX termios, so no extra package is needed).
 
-Speed matters here (>= 50x real time at 250 Hz leaves ~80 us per step for everything), so the
-codec does not build pymavlink message objects: each message type gets a pre-compiled
-struct.Struct from the dialect module's own wire format and CRC extra, frames are assembled
-by hand and checked with pymavlink's CRC-16/MCRF4XX (native fastcrc when installed).
+The frames the simulator sends are the plant stepper's (ftc_hil.plant.stepper, compiled); this
+module moves them and decodes the answers. Speed matters here, so the decoder does not build
+pymavlink message objects: each message type it knows gets a pre-compiled struct.Struct from the
+dialect module's own wire format and CRC extra, checked with pymavlink's CRC-16/MCRF4XX (native
+fastcrc when installed).
 """
 from __future__ import annotations
 
@@ -75,87 +76,6 @@ class MessageSpec:
 def message_spec(dialect: ModuleType, name: str) -> MessageSpec:
     cls = getattr(dialect, f"MAVLink_{name.lower()}_message")
     return MessageSpec(cls.id, struct.Struct(cls.unpacker.format), bytes((cls.crc_extra,)))
-
-
-class Encoder:
-    """Frames payloads as MAVLink 2 messages from one system/component, with its own sequence.
-
-    A FrameLayout (a fixed run of message types, e.g. a lockstep step's) packs its frames in
-    one struct call into a reused buffer: the caller passes each frame's header, taken here
-    with its sequence number (claim), before the frame's payload fields; seal then writes the
-    CRCs. Encoder.frame does that for a single frame."""
-
-    _HEADER_AFTER_MAGIC = struct.Struct("<BBBBBBHB")  # len incompat compat seq sys comp msgid(lo16, hi8)
-
-    def __init__(self, system_id: int, component_id: int) -> None:
-        self._sys = system_id
-        self._comp = component_id
-        self._seq = 0
-        self._single: dict[int, FrameLayout] = {}
-
-    def headers(self, spec: MessageSpec) -> tuple[bytes, ...]:
-        """Magic byte and header of spec's frames, by sequence number."""
-        return tuple(bytes((MAGIC_V2,)) + self._HEADER_AFTER_MAGIC.pack(spec.payload.size, 0, 0, seq, self._sys,
-                                                                         self._comp, spec.msg_id & 0xFFFF,
-                                                                         spec.msg_id >> 16)
-                     for seq in range(256))
-
-    def claim(self, layout: FrameLayout) -> tuple[bytes, ...]:
-        """The headers of layout's frames with the next sequence numbers, which they take."""
-        seq = self._seq
-        self._seq = (seq + len(layout.specs)) & 0xFF
-        return layout.headers[seq]
-
-    def frame(self, spec: MessageSpec, *values: float | int) -> bytes:
-        """One frame of spec from its payload's fields."""
-        layout = self._single.get(spec.msg_id)
-        if layout is None:
-            layout = self._single[spec.msg_id] = FrameLayout(self, (spec,))
-        layout.pack(layout.buffer, 0, self.claim(layout)[0], *values)
-        return layout.seal()
-
-
-HEADER_LEN = 10   # magic, len, incompat and compat flags, seq, sysid, compid, 3-byte msgid
-CRC_LEN = 2
-
-
-class FrameLayout:
-    """A fixed run of message types framed in one reused buffer by one struct: each frame is
-    its header (10s, from Encoder.claim), its payload's fields and two bytes for its CRC.
-
-    pack(buffer, 0, header_0, *fields_0, header_1, *fields_1, ...) fills it; seal() writes the
-    CRCs and returns the frames. A step spells its pack call out: building the argument list in
-    a loop costs more than everything else here."""
-
-    def __init__(self, encoder: Encoder, specs: tuple[MessageSpec, ...]) -> None:
-        self.specs = specs
-        payloads = struct.Struct("<" + "".join(f"{HEADER_LEN}s{s.payload.format.lstrip('<')}{CRC_LEN}x"
-                                               for s in specs))   # "<": no alignment padding
-        self.pack: Callable[..., None] = payloads.pack_into
-        self.buffer = bytearray(payloads.size)
-        tables = [encoder.headers(s) for s in specs]
-        self.headers = tuple(tuple(t[(seq + i) & 0xFF] for i, t in enumerate(tables)) for seq in range(256))
-        view = memoryview(self.buffer)
-        slots = []
-        start = 0
-        for s in specs:
-            crc_at = start + HEADER_LEN + s.payload.size
-            # The CRC covers the header after the magic byte, the payload and the CRC extra, which
-            # seal puts where the CRC goes until the CRC replaces it (one CRC call a frame).
-            slots.append((view[start + 1:crc_at + 1], s.crc_extra_byte[0], crc_at))
-            start = crc_at + CRC_LEN
-        self._crc_slots = tuple(slots)
-
-    def seal(self) -> bytes:
-        """The packed frames with their CRCs."""
-        buf = self.buffer
-        crc16 = _crc16
-        for covered, crc_extra, crc_at in self._crc_slots:
-            buf[crc_at] = crc_extra
-            crc = crc16(covered, 0xFFFF)
-            buf[crc_at] = crc & 0xFF
-            buf[crc_at + 1] = crc >> 8
-        return bytes(buf)
 
 
 class Decoder:

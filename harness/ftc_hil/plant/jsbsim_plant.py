@@ -116,8 +116,10 @@ class JsbsimPlant:
         self._fdm["simulation/integrator/rate/rotational"] = INTEGRATOR_AB2
         self._fdm["simulation/integrator/position/rotational"] = INTEGRATOR_AB2
         pm = self._fdm.get_property_manager()
-        self._get = tuple(_node(pm, p).get_double_value for p in _STATE_PROPS)
-        self._set_controls = tuple(_node(pm, p).set_double_value for p in _CONTROL_PROPS)
+        self._state_nodes = tuple(_node(pm, p) for p in _STATE_PROPS)
+        self._control_nodes = tuple(_node(pm, p) for p in _CONTROL_PROPS)
+        self._get = tuple(n.get_double_value for n in self._state_nodes)
+        self._set_controls = tuple(n.set_double_value for n in self._control_nodes)
         self._run = self._fdm.run
         self._vt_node = _node(pm, "velocities/vt-fps")
         self._started = False
@@ -126,6 +128,16 @@ class JsbsimPlant:
     def fdm(self) -> jsbsim.FGFDMExec:
         """The JSBSim executive, for tests and tools that need a property this class does not carry."""
         return self._fdm
+
+    @property
+    def state_nodes(self) -> tuple[jsbsim.FGPropertyNode, ...]:
+        """The nodes state() reads, in its order (_STATE_PROPS): the plant stepper reads them too."""
+        return self._state_nodes
+
+    @property
+    def control_nodes(self) -> tuple[jsbsim.FGPropertyNode, ...]:
+        """The aileron, elevator, rudder and throttle command nodes set_controls sets."""
+        return self._control_nodes
 
     def start(self, ic: InitialCondition) -> TrimResult:
         """Trim at ic (turbulence off), then start there, off trim by ic's offsets."""

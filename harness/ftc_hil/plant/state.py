@@ -1,11 +1,11 @@
-"""The plant as the rest of the harness sees it: one state sample, the plant's error, and the
-Protocol the lockstep loop drives (JsbsimPlant is the one the harness runs). Nothing here needs
-JSBSim, so the loop, the sensors and the log know what a state is without loading it.
+"""The plant as the rest of the harness sees it: one state sample and the plant's error.
+Nothing here needs JSBSim, so the loop, the sensors and the log know what a state is without
+loading it.
 """
 from __future__ import annotations
 
 import math
-from typing import NamedTuple, Protocol
+from typing import NamedTuple
 
 
 class PlantError(RuntimeError):
@@ -62,14 +62,3 @@ class PlantState(NamedTuple):
         ae = cth * sps * dx + (sph * sth * sps + cph * cps) * dy + (cph * sth * sps - sph * cps) * dz
         ad = -sth * dx + sph * cth * dy + cph * cth * dz
         return (an, ae, ad)
-
-
-class Plant(Protocol):
-    """What the lockstep loop needs of a plant: read the state, set the controls, step."""
-
-    def state(self) -> PlantState: ...
-
-    def set_controls(self, aileron_norm: float, elevator_norm: float, rudder_norm: float, throttle: float) -> None: ...
-
-    def step(self, n: int = 1) -> None:
-        """Advance n plant steps; raises PlantError if the state goes non-finite."""

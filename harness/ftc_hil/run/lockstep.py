@@ -1,27 +1,40 @@
 """The lockstep loop: one exchange with the autopilot per controller step, plant stepped between.
 
-The hot loop does only what each step needs: read the plant, pack the step's MAVLink frames
-from pre-resolved structs, one send, wait for HIL_ACTUATOR_CONTROLS, apply, step the plant.
+The step's plant side is compiled (ftc_hil.plant.stepper): it reads the plant, checks it, packs
+the step's MAVLink frames, applies the answer and steps the plant. An autopilot in this process
+is exchanged with from the compiled loop, which returns to Python only at fault steps, window
+ends and the end; any other goes through the link here, step by step.
 """
 from __future__ import annotations
 
 import gc
-import math
-import random
-import struct
 import sys
 import threading
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from pathlib import Path
 from types import ModuleType
-from typing import Protocol
+from typing import Any, Protocol
 
-from ftc_hil.link.sim_link import Encoder, FrameLayout, Link, LinkError, MessageSpec, Specs
-from ftc_hil.plant.sensors import DEFAULT_CONFIG as DEFAULT_SENSORS
-from ftc_hil.plant.sensors import hil_gps_fields, hil_sensor_fields, hil_state_quaternion_fields
-from ftc_hil.plant.state import Plant, PlantError, PlantState
-from ftc_hil.run.run_log import plant_row
+import numpy as np
+
+from ftc_hil import paths
+from ftc_hil.link.sim_link import Link, LinkError, LinkSilent, Specs
+from ftc_hil.plant.jsbsim_plant import JsbsimPlant
+from ftc_hil.plant.state import PlantError, PlantState
+from ftc_hil.plant.stepper import (
+    CRASHED,
+    JSBSIM_ERROR,
+    LINK_ERROR,
+    LINK_SILENT,
+    NON_FINITE,
+    OK,
+    PLANT_DIVERGED,
+    FrameSettings,
+    PlantStepper,
+)
+from ftc_hil.plant.stepper import find_library as find_stepper
 from ftc_hil.scenario.spec import Command, Fault, Scenario, step_at
 
 MAV_SYS_ID, MAV_COMP_ID = 1, 51           # the simulator's own ids on the sim link (not the autopilot's)
@@ -34,92 +47,54 @@ class RunNotPossible(Exception):
 
 
 class StepFrames:
-    """Packs one step's frames from a plant state, pre-resolved (no per-step lookups or numpy).
+    """A flight's frames and plant side: the compiled plant stepper (ftc_hil.plant.stepper) set up
+    from the scenario, which packs every step's frames, held steps' too.
 
     A step sends HIL_STATE_QUATERNION, FTPPC_REFERENCE, WIND_COV where due, HIL_SENSOR and, on
-    GPS steps, HIL_GPS, in that order: two fixed layouts (a GPS step and any other), each framed
-    by one pack of all its payloads (Encoder.pack). HIL_GPS comes after HIL_SENSOR because PX4's
-    simulator stamps a GPS sample with its clock when it reads it, and in lockstep HIL_SENSOR
-    moves that clock to the step's time: before it, the sample would be stamped one step (4 ms)
-    early, a lead EKF2 turns into a heading error in every turn (yaw rate x lead)."""
+    GPS steps, HIL_GPS, in that order. HIL_GPS comes after HIL_SENSOR because PX4's simulator
+    stamps a GPS sample with its clock when it reads it, and in lockstep HIL_SENSOR moves that
+    clock to the step's time: before it, the sample would be stamped one step (4 ms) early, a
+    lead EKF2 turns into a heading error in every turn (yaw rate x lead). The steady wind only,
+    as an estimator would know it, is constant: it goes out with the GPS rather than every step
+    (the autopilot keeps the latest); with turbulence and a true wind estimate the total wind
+    goes out every step. Sensor noise is seeded: a noisy run repeats exactly too (PX4 rejects
+    exactly repeating baro/pitot samples)."""
 
-    def __init__(self, dialect: ModuleType, scenario: Scenario) -> None:
-        self.specs = sp = Specs.from_dialect(dialect)
-        self.enc = Encoder(MAV_SYS_ID, MAV_COMP_ID)
-        self.wind = scenario.environment.wind_ned_mps
-        # With no turbulence the total wind is the steady one: no need to send it every step.
-        env = scenario.environment
-        self.true_wind = env.wind_estimate == "true" and env.turbulence_severity > 0
-        # The steady wind only, as an estimator would know it, is constant: it goes out with the
-        # GPS rather than every step (the autopilot keeps the latest).
-        every_step = (sp.hil_state_quaternion, sp.reference) + ((sp.wind_cov,) if self.true_wind else ())
-        self.layout = FrameLayout(self.enc, (*every_step, sp.hil_sensor))
-        self.gps_layout = FrameLayout(self.enc, (sp.hil_state_quaternion, sp.reference, sp.wind_cov, sp.hil_sensor,
-                                                 sp.hil_gps))
-        dt_s = 1.0 / scenario.run.controller_rate_hz
-        self.dt_us = round(dt_s * 1e6)
-        self.gps_every = max(1, round(scenario.run.controller_rate_hz / scenario.run.gps_rate_hz))
-        self.sent_steps = 0
-        # Seeded: a noisy run repeats exactly too (PX4 rejects exactly repeating baro/pitot samples).
-        self.rng = random.Random(scenario.sensors.seed) if scenario.sensors.noise else None
+    def __init__(self, dialect: ModuleType, scenario: Scenario, plant: JsbsimPlant, commands: Sequence[Command],
+                 build_dir: Path = paths.CPP_BUILD_DIR) -> None:
+        self.specs = Specs.from_dialect(dialect)
+        run, env = scenario.run, scenario.environment
+        self.dt_us = round(1.0 / run.controller_rate_hz * 1e6)
+        self.gps_every = max(1, round(run.controller_rate_hz / run.gps_rate_hz))
+        settings = FrameSettings(
+            dt_us=self.dt_us, gps_every=self.gps_every,
+            wind_every_step=env.wind_estimate == "true" and env.turbulence_severity > 0,
+            steady_wind_ned_mps=env.wind_ned_mps, noise=scenario.sensors.noise, seed=scenario.sensors.seed,
+            system_id=MAV_SYS_ID, component_id=MAV_COMP_ID)
+        self.stepper = PlantStepper(plant, settings, commands, scenario.plant_steps_per_control,
+                                    self.specs.status.payload.size, find_stepper(build_dir))
+
+    @property
+    def sent_steps(self) -> int:
+        """Steps sent so far, held ones included."""
+        return self.stepper.sent_steps
 
     @property
     def time_usec(self) -> int:
         """time_usec of the last step sent; it starts at one step, not zero: PX4 treats a zero
         timestamp as "no data"."""
-        return self.sent_steps * self.dt_us
+        return self.stepper.sent_steps * self.dt_us
 
     def frames(self, k: int, st: PlantState, cmd: Command) -> bytes:
-        """Step k's frames; time_usec counts every step sent (held steps included, see HoldFeeder)."""
-        self.sent_steps += 1
-        t = self.sent_steps * self.dt_us
-        a = hil_state_quaternion_fields(st)
-        s = hil_sensor_fields(st, DEFAULT_SENSORS, self.rng)
-        # Each frame: its header, then its payload (time_usec first), in one pack (FrameLayout).
-        if k % self.gps_every:
-            layout = self.layout
-            if self.true_wind:
-                w = st.wind_ned_mps
-                h_a, h_r, h_w, h_s = self.enc.claim(layout)
-                layout.pack(layout.buffer, 0, h_a, t, *a, h_r, t, *cmd,
-                            h_w, t, w[0], w[1], w[2], 0.0, 0.0, st.alt_msl_m, 0.0, 0.0, h_s, t, *s)
-            else:
-                h_a, h_r, h_s = self.enc.claim(layout)
-                layout.pack(layout.buffer, 0, h_a, t, *a, h_r, t, *cmd, h_s, t, *s)
-        else:
-            layout = self.gps_layout
-            w = st.wind_ned_mps if self.true_wind else self.wind
-            h_a, h_r, h_w, h_s, h_g = self.enc.claim(layout)
-            layout.pack(layout.buffer, 0, h_a, t, *a, h_r, t, *cmd,
-                        h_w, t, w[0], w[1], w[2], 0.0, 0.0, st.alt_msl_m, 0.0, 0.0,
-                        h_s, t, *s, h_g, t, *hil_gps_fields(st))
-        return layout.seal()
-
-
-def actuator_controls(spec: MessageSpec) -> tuple[Callable[[bytes, int], tuple[float, ...]], int]:
-    """An unpack of a HIL_ACTUATOR_CONTROLS payload's first four controls (aileron, elevator,
-    rudder, throttle) and where they start: after time_usec and flags, uint64 each."""
-    if not spec.payload.format.startswith("<QQ16f"):
-        raise ValueError(f"HIL_ACTUATOR_CONTROLS has the wire format {spec.payload.format}, not time_usec, "
-                         "flags, controls[16], ...")
-    return struct.Struct("<4f").unpack_from, struct.calcsize("<QQ")
-
-
-def diverged(st: PlantState) -> str | None:
-    """Why the run must stop here (crash or divergence), or None."""
-    w = st.rates_body_radps
-    # One isfinite on a sum: a NaN or infinity anywhere makes the sum non-finite.
-    if not math.isfinite(st.alt_msl_m + st.airspeed_mps + st.alpha_rad + st.beta_rad + w[0] + w[1] + w[2]):
-        return "diverged: non-finite plant state"
-    if st.alt_msl_m <= 0.0:
-        return "crashed: altitude reached zero"
-    return None
+        """Step k's frames from st; time_usec counts every step sent (held steps included, see HoldFeeder)."""
+        return self.stepper.frames(k, cmd, st)
 
 
 @dataclass(frozen=True)
 class Flight:
-    raw_plant: list[tuple[float, ...]]
-    status: list[bytes | None]
+    plant_rows: np.ndarray       # (steps, run_log.PLANT_COLUMNS)
+    status_rows: np.ndarray      # (steps, FTPPC_STATUS length): each step's payload, zero-extended
+    status_present: np.ndarray   # (steps,): 1 where the step's answer held an FTPPC_STATUS
     sim_time_s: float
     wall_time_s: float
     end_reason: str
@@ -166,7 +141,8 @@ class Autopilot(Protocol):
         """Called after every WINDOW_STEPS steps with the wall time per step."""
 
     def on_step(self, k: int, state: PlantState) -> None:
-        """Called after each step's exchange (a ground station on simulated time); raises
+        """Called after each step's exchange (a ground station on simulated time; never with an
+        InProcess autopilot, whose loop is compiled); raises
         RunNotPossible if the autopilot cannot be reached."""
 
 
@@ -180,22 +156,32 @@ class FlightPlan:
     strict: bool        # one answer per step, else the link is lost (spawned ftppc_sitl); else lenient_exchange
     silence: Silence
     progress: bool = False
+    in_process: InProcess | None = None   # an autopilot the compiled loop calls itself (strict)
 
 
-def fly(plan: FlightPlan, plant: Plant, link: Link, autopilot: Autopilot) -> Flight:
+@dataclass(frozen=True)
+class InProcess:
+    """An autopilot in this process (the embedded ftppc_sitl): the compiled loop calls its
+    exchange itself, Python only at fault steps and window ends. Its session does nothing
+    between steps (Autopilot.on_step is not called)."""
+
+    exchange: int                # ftppc_sitl_embedded_exchange's address
+    handle: int                  # its instance
+    error: Callable[[], str]     # why the last exchange failed
+
+
+_END_REASONS = {CRASHED: "crashed: altitude reached zero", NON_FINITE: "diverged: non-finite plant state"}
+
+
+def fly(plan: FlightPlan, link: Link, autopilot: Autopilot) -> Flight:
     """Fly every step; inject faults at their step; stop early if the plant crashed or diverged."""
-    scenario, commands, step_frames = plan.scenario, plan.commands, plan.step_frames
-    strict, silence = plan.strict, plan.silence
-    inject, on_step = autopilot.inject, autopilot.on_step
+    scenario, step_frames = plan.scenario, plan.step_frames
+    stepper = step_frames.stepper
     n = scenario.n_steps
-    sub = scenario.plant_steps_per_control
     dt_s = 1.0 / scenario.run.controller_rate_hz
     fault_steps: dict[int, list[Fault]] = {}
     for f in scenario.faults:
         fault_steps.setdefault(step_at(f.time_s, scenario.run.controller_rate_hz), []).append(f)
-    controls, controls_at = actuator_controls(step_frames.specs.actuator_controls)
-    raw_plant: list[tuple[float, ...]] = []
-    status: list[bytes | None] = []
     bar = None
     if plan.progress and scenario.run.duration_s > 5.0:
         # tqdm loads only for a bar: it imports logging, whose at-fork hooks run Python code in
@@ -205,54 +191,19 @@ def fly(plan: FlightPlan, plant: Plant, link: Link, autopilot: Autopilot) -> Fli
 
         bar = tqdm(total=n, unit="step", file=sys.stderr, leave=False, mininterval=0.5,
                    desc=f"{scenario.run.name}/{scenario.run.controller}")
-    end_reason = "completed"
-    # The loop makes no reference cycles, but its thousands of small tuples a step would start the
-    # cyclic collector every few steps, each pass walking the growing log: collected after the loop.
+    window = _Window(autopilot, bar)
+    # The loop makes no reference cycles, but its small tuples a step would start the cyclic
+    # collector every few steps, each pass walking the growing log: collected after the loop.
     gc_was_enabled = gc.isenabled()
     gc.disable()
-    actuators: bytes | None
-    t0 = t_window = time.perf_counter()
+    t0 = time.perf_counter()
     cpu0_s = time.process_time()
     k = 0
-    # Bound once: the loop body runs 250 times per simulated second.
-    state, frames_of, exchange, set_controls, step = (plant.state, step_frames.frames, link.exchange,
-                                                      plant.set_controls, plant.step)
-    log_row, log_status = raw_plant.append, status.append
     try:
-        for k in range(n):
-            st = state()
-            reason = diverged(st)
-            if reason is not None:
-                end_reason = reason
-                break
-            faults_now = fault_steps.get(k)
-            if faults_now:
-                # The plant waits here until each COMMAND_ACK: the fault acts from this step on.
-                for f in faults_now:
-                    inject(f, st, commands[k])
-            frames = frames_of(k, st, commands[k])
-            if strict:
-                status_payload, actuators = exchange(frames)
-            else:
-                status_payload, actuators = lenient_exchange(link, frames, step_frames.time_usec, silence)
-            log_row(plant_row(st))
-            log_status(status_payload)
-            on_step(k, st)
-            if actuators is not None:
-                set_controls(*controls(actuators, controls_at))
-            try:
-                step(sub)
-            except PlantError as err:  # JSBSim went non-finite: a judged failure, like diverged()
-                end_reason = f"diverged: {err}"
-                break
-            if (k & WINDOW_MASK) == WINDOW_MASK:
-                now = time.perf_counter()
-                autopilot.on_window((now - t_window) / WINDOW_STEPS * 1e6)
-                t_window = now
-                if bar is not None:
-                    bar.update(k + 1 - bar.n)
+        if plan.in_process is not None:
+            k, event = _fly_in_process(plan, plan.in_process, fault_steps, autopilot, window)
         else:
-            k = n
+            k, event = _fly_stepwise(plan, link, fault_steps, autopilot, window)
     except LinkError as err:
         raise RunNotPossible(f"{err} at t = {k * dt_s:.3f} s{autopilot.lost_reason()}") from None
     finally:
@@ -262,10 +213,110 @@ def fly(plan: FlightPlan, plant: Plant, link: Link, autopilot: Autopilot) -> Fli
             bar.close()
     wall = time.perf_counter() - t0
     cpu_s = time.process_time() - cpu0_s
+    end_reason = "completed"
+    if event == PLANT_DIVERGED:   # JSBSim went non-finite: a judged failure, like a diverged state
+        end_reason = f"diverged: JSBSim state diverged (airspeed not finite) at t = {stepper.sim_time():.3f} s"
+    elif event != OK:
+        end_reason = _END_REASONS[event]
     # The surfaces a state shows were applied during the step before it: the state after the last
-    # logged step closes the series (see run_log.assemble).
-    final = plant.state() if end_reason == "completed" else st
-    return Flight(raw_plant, status, len(raw_plant) * dt_s, wall, end_reason, final.surfaces_rad, cpu_s)
+    # logged step closes the series (see run_log.assemble); a flight ended early closes with the
+    # state it ended at.
+    if event == OK:
+        stepper.read()
+        final = stepper.state()
+    else:
+        final = stepper.last_state()
+    rows = stepper.logged_rows
+    return Flight(stepper.rows[:rows], stepper.status_rows[:rows], stepper.status_present[:rows], rows * dt_s,
+                  wall, end_reason, final.surfaces_rad, cpu_s)
+
+
+class _Window:
+    """Every WINDOW_STEPS steps: the autopilot told the wall time per step, the bar moved on."""
+
+    def __init__(self, autopilot: Autopilot, bar: Any) -> None:
+        self._autopilot, self._bar = autopilot, bar
+        self._t = time.perf_counter()
+
+    def end(self, steps_done: int) -> None:
+        now = time.perf_counter()
+        self._autopilot.on_window((now - self._t) / WINDOW_STEPS * 1e6)
+        self._t = now
+        if self._bar is not None:
+            self._bar.update(steps_done - self._bar.n)
+
+
+def _fly_in_process(plan: FlightPlan, autopilot_in: InProcess, fault_steps: dict[int, list[Fault]],
+                    autopilot: Autopilot, window: _Window) -> tuple[int, int]:
+    """The compiled loop flies from event to event: fault steps (injected first, the plant held)
+    and window ends. Returns (the step it stopped at, the event there)."""
+    stepper, commands, n = plan.step_frames.stepper, plan.commands, plan.scenario.n_steps
+    faults_ahead = sorted(k for k in fault_steps if k < n)
+    k = 0
+    while k < n:
+        faults_now = fault_steps.get(k)
+        if faults_now:
+            event = stepper.read()
+            if event != OK:
+                return k, event
+            st = stepper.state()
+            # The plant waits here until each COMMAND_ACK: the fault acts from this step on.
+            for f in faults_now:
+                autopilot.inject(f, st, commands[k])
+        while faults_ahead and faults_ahead[0] <= k:
+            faults_ahead.pop(0)
+        k_to = min(n, (k | WINDOW_MASK) + 1, faults_ahead[0] if faults_ahead else n)
+        k, event = stepper.fly(k, k_to, autopilot_in.exchange, autopilot_in.handle)
+        if event == LINK_ERROR:
+            raise LinkError(f"embedded ftppc_sitl: {autopilot_in.error()}")
+        if event == LINK_SILENT:
+            raise LinkSilent(f"no answer from the autopilot within {plan.silence.limit_s:g} s (link silent)")
+        _raise_jsbsim_error(event, k)
+        if event != OK:
+            return k, event
+        if (k & WINDOW_MASK) == 0:
+            window.end(k)
+    return n, OK
+
+
+def _fly_stepwise(plan: FlightPlan, link: Link, fault_steps: dict[int, list[Fault]], autopilot: Autopilot,
+                  window: _Window) -> tuple[int, int]:
+    """Each step through Python: the stepper's frames, the exchange over the link, its answer
+    applied by the stepper. Returns (the step it stopped at, the event there)."""
+    step_frames, commands, strict, silence = plan.step_frames, plan.commands, plan.strict, plan.silence
+    stepper = step_frames.stepper
+    # Bound once: the loop body runs 250 times per simulated second.
+    read, state, frames_of, apply, exchange = stepper.read, stepper.state, stepper.frames, stepper.apply, link.exchange
+    inject, on_step = autopilot.inject, autopilot.on_step
+    actuators: bytes | None
+    for k in range(plan.scenario.n_steps):
+        event = read()
+        if event != OK:
+            return k, event
+        st = state()
+        faults_now = fault_steps.get(k)
+        if faults_now:
+            # The plant waits here until each COMMAND_ACK: the fault acts from this step on.
+            for f in faults_now:
+                inject(f, st, commands[k])
+        frames = frames_of(k, commands[k])
+        if strict:
+            status_payload, actuators = exchange(frames)
+        else:
+            status_payload, actuators = lenient_exchange(link, frames, step_frames.time_usec, silence)
+        on_step(k, st)
+        event = apply(k, status_payload, actuators)
+        _raise_jsbsim_error(event, k)
+        if event != OK:
+            return k, event
+        if (k & WINDOW_MASK) == WINDOW_MASK:
+            window.end(k + 1)
+    return plan.scenario.n_steps, OK
+
+
+def _raise_jsbsim_error(event: int, k: int) -> None:
+    if event == JSBSIM_ERROR:
+        raise PlantError(f"JSBSim failed (an exception in FGFDMExec::Run) in step {k}")
 
 
 class HoldFeeder:

@@ -474,7 +474,7 @@ def _discard(session: Px4Session) -> None:
 def fly_px4(scenario: Scenario, plant: JsbsimPlant, commands: list[Command], throttle: float,
             settings: list[tuple[str, float, int | None]], where: Px4Link, dialect: ModuleType,
             step_timeout_s: float, progress: bool) -> tuple[Px4Flight, StepFrames]:
-    step_frames = StepFrames(dialect, _noisy(scenario))
+    step_frames = StepFrames(dialect, _noisy(scenario), plant, commands)
     session = _open_session(where, dialect, step_frames, step_timeout_s)
     silence = Silence(step_timeout_s)
     boot_silence = Silence(BOOT_SILENCE_S)
@@ -488,7 +488,7 @@ def fly_px4(scenario: Scenario, plant: JsbsimPlant, commands: list[Command], thr
         release_us = step_frames.time_usec + step_frames.dt_us
         pilot = Pilot(session.gcs, scenario, commands, throttle, release_us, step_frames.dt_us)
         plan = FlightPlan(scenario, commands, step_frames, strict=False, silence=silence, progress=progress)
-        flight = fly(plan, plant, session.link, _InFlight(pilot, session, step_frames))
+        flight = fly(plan, session.link, _InFlight(pilot, session, step_frames))
         unanswered = silence.unanswered
         _disarm(session, step_frames, plant, silence, commands[-1])
         time.sleep(0.5)    # the logger writes on wall time

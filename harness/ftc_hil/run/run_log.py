@@ -12,7 +12,6 @@ from typing import Any
 import numpy as np
 from numpy.lib import recfunctions
 
-from ftc_hil.plant.state import PlantState
 from ftc_hil.scenario.spec import AXES
 
 PLANT_COLUMNS = ("time_s", "qw", "qx", "qy", "qz", "p_radps", "q_radps", "r_radps",
@@ -40,16 +39,6 @@ LOG_ORDER = [
 ]
 
 
-def plant_row(st: PlantState) -> tuple[float, ...]:
-    """The PLANT_COLUMNS of one state (one unpack of the NamedTuple: this runs every step)."""
-    (time_s, q, w, v, _f, _lat, _lon, alt_m, airspeed_mps, alpha_rad, beta_rad, gamma_rad, _e, s, throttle,
-     _p, _t, _rho, _qbar, wind, _vb, _vbd) = st
-    return (time_s, q[0], q[1], q[2], q[3], w[0], w[1], w[2], v[0], v[1], v[2],
-            alpha_rad, beta_rad, gamma_rad, airspeed_mps, alt_m,
-            s[0], s[1], s[2], throttle, wind[0], wind[1], wind[2])
-
-
-
 _NUMPY_CODES = {"B": "u1", "b": "i1", "H": "u2", "h": "i2", "I": "u4", "i": "i4", "Q": "u8", "q": "i8",
                 "f": "f4", "d": "f8"}
 
@@ -67,28 +56,23 @@ def _record_dtype(fmt: str) -> np.dtype[Any] | None:
     return np.dtype(fields)
 
 
-def status_columns(dialect: Any, payloads: list[bytes | None]) -> dict[str, np.ndarray]:
-    """Decode every FTPPC_STATUS payload at once into named columns (NaN where one was missing)."""
+def status_columns(dialect: Any, payloads: np.ndarray, present: np.ndarray) -> dict[str, np.ndarray]:
+    """Decode every FTPPC_STATUS payload (rows of payloads, zero-extended) at once into named
+    columns, NaN where present is 0 (the step's answer held none)."""
     cls = dialect.MAVLink_ftppc_status_message
     layout = struct.Struct(cls.unpacker.format)
     width = sum(max(1, n) for n in cls.array_lengths)
-    present = [k for k, p in enumerate(payloads) if p is not None]
-    whole = [p for p in payloads if p is not None]
+    n = len(present)
+    data = np.ascontiguousarray(payloads, dtype=np.uint8).reshape(n, layout.size).tobytes()
     record = _record_dtype(cls.unpacker.format)
-    if record is not None and record.itemsize == layout.size and all(len(p) == layout.size for p in whole):
+    if record is not None and record.itemsize == layout.size:
         # One read of every payload as a record array: the same numbers as unpacking each
         # (every field is exact in float64), many times faster.
-        packed = np.frombuffer(b"".join(whole), dtype=record)
-        values = recfunctions.structured_to_unstructured(packed, dtype=np.float64)
-        if len(present) == len(payloads):
-            rows = values.reshape(len(payloads), width)
-        else:
-            rows = np.full((len(payloads), width), np.nan)
-            rows[np.asarray(present, dtype=np.intp)] = values
+        values = recfunctions.structured_to_unstructured(np.frombuffer(data, dtype=record), dtype=np.float64)
+        rows = np.array(values, dtype=np.float64).reshape(n, width)
     else:
-        rows = np.full((len(payloads), width), np.nan)
-        for k, payload in zip(present, whole, strict=True):
-            rows[k] = layout.unpack(payload)
+        rows = np.array(list(layout.iter_unpack(data)), dtype=np.float64).reshape(n, width)
+    rows[np.asarray(present) == 0] = np.nan
     col, out = 0, {}
     for name, n in zip(cls.ordered_fieldnames, cls.array_lengths, strict=True):
         out[name] = rows[:, col:col + max(1, n)]
@@ -96,7 +80,13 @@ def status_columns(dialect: Any, payloads: list[bytes | None]) -> dict[str, np.n
     return out
 
 
-def assemble(raw_plant: list[tuple[float, ...]], status: dict[str, np.ndarray],
+def no_status(dialect: Any, n: int) -> dict[str, np.ndarray]:
+    """status_columns of n steps none of whose answers held an FTPPC_STATUS."""
+    size = struct.calcsize(dialect.MAVLink_ftppc_status_message.unpacker.format)
+    return status_columns(dialect, np.zeros((n, size), dtype=np.uint8), np.zeros(n, dtype=np.uint8))
+
+
+def assemble(raw_plant: np.ndarray, status: dict[str, np.ndarray],
               commands: list[tuple[float, float, float, float]], dt_s: float,
               surfaces_after_rad: tuple[float, float, float], reference_rad: np.ndarray) -> dict[str, np.ndarray]:
     """Named columns. reference_rad (N, 3): the judge's own x1d (ftc_hil.scenario.reference); what the

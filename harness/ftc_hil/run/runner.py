@@ -37,8 +37,8 @@ from ftc_hil.plant.trim import TrimError, TrimResult
 from ftc_hil.report import junit
 from ftc_hil.run import log_csv
 from ftc_hil.run import px4_runner as px4_run
-from ftc_hil.run.lockstep import Flight, FlightPlan, HoldFeeder, RunNotPossible, Silence, StepFrames, fly
-from ftc_hil.run.run_log import LOG_ORDER, assemble, status_columns
+from ftc_hil.run.lockstep import Flight, FlightPlan, HoldFeeder, InProcess, RunNotPossible, Silence, StepFrames, fly
+from ftc_hil.run.run_log import LOG_ORDER, assemble, no_status, status_columns
 from ftc_hil.scenario import reference
 from ftc_hil.scenario.spec import (
     AXES,
@@ -291,17 +291,17 @@ def _start_plant(scenario: Scenario, clock: PhaseClock | None = None) -> tuple[J
 def _judged(scenario: Scenario, flight: Flight, status: dict[str, np.ndarray], commands: list[Command],
             dt_us: int, trim: TrimResult) -> tuple[dict[str, np.ndarray], Judgement, dict[str, Any]]:
     """The flight judged: columns, judgement and the summary's common part."""
-    if not flight.raw_plant:
+    if len(flight.plant_rows) == 0:
         raise RunNotPossible(f"no step was flown ({flight.end_reason})")
-    x1d = reference.scenario_reference(scenario, commands, dt_us, len(flight.raw_plant))
-    columns = assemble(flight.raw_plant, status, commands, 1.0 / scenario.run.controller_rate_hz,
+    x1d = reference.scenario_reference(scenario, commands, dt_us, len(flight.plant_rows))
+    columns = assemble(flight.plant_rows, status, commands, 1.0 / scenario.run.controller_rate_hz,
                        flight.surfaces_after_rad, x1d)
     judgement = verdict.evaluate(scenario, columns, flight.sim_time_s)
     columns.update(judgement.derived)
     summary = verdict.summary(scenario, judgement, flight.sim_time_s, flight.wall_time_s, flight.end_reason)
     summary["trim"] = {"alpha_deg": math.degrees(trim.alpha_rad), "elevator_deg": math.degrees(trim.elevator_rad),
                        "throttle": trim.throttle}
-    summary["steps"] = len(flight.raw_plant)
+    summary["steps"] = len(flight.plant_rows)
     return columns, judgement, summary
 
 
@@ -344,12 +344,13 @@ def set_up(scenario: Scenario, options: RunOptions) -> SetUp:
     """Everything before the first step, each phase timed (PhaseClock); the caller closes the session."""
     clock = PhaseClock()
     dialect = mavlink_dialect.load()
-    step_frames = StepFrames(dialect, scenario)
     clock.lap("dialect")
     plant, trim = _start_plant(scenario, clock)
     check_flyable(scenario, trim.alpha_rad)
     commands = reference_commands(scenario, trim.alpha_rad)
     clock.lap("commands")
+    step_frames = StepFrames(dialect, scenario, plant, commands, options.build_dir)
+    clock.lap("stepper")
     session = _Session(scenario, options, step_frames, plant.state(), commands[0], clock)
     return SetUp(dialect, step_frames, plant, trim, commands, session, clock)
 
@@ -372,7 +373,7 @@ def run(scenario: Scenario, options: RunOptions) -> RunResult:
         return _run_px4(scenario, options)
     t_start = time.perf_counter()
     ready = set_up(scenario, options)
-    step_frames, plant, commands, session = ready.step_frames, ready.plant, ready.commands, ready.session
+    step_frames, commands, session = ready.step_frames, ready.commands, ready.session
     t_setup = time.perf_counter()
     try:
         held_steps = step_frames.sent_steps
@@ -381,17 +382,22 @@ def run(scenario: Scenario, options: RunOptions) -> RunResult:
         silence = Silence(options.step_timeout_s)
         autopilot_pid = session.autopilot.pid if session.autopilot is not None else None
         autopilot_cpu0_s = process_cpu_s(autopilot_pid)
+        in_process = None
+        if isinstance(session.transport, EmbeddedAutopilot):
+            exchange, handle = session.transport.in_process()
+            in_process = InProcess(exchange, handle, session.transport.error)
         plan = FlightPlan(scenario, commands, step_frames, strict=options.spawn, silence=silence,
-                          progress=options.progress)
-        flight = fly(plan, plant, session.link, session)
+                          progress=options.progress, in_process=in_process)
+        flight = fly(plan, session.link, session)
         autopilot_cpu1_s = process_cpu_s(autopilot_pid)
     finally:
         session.close()
 
-    columns, judgement, summary = _judged(scenario, flight, status_columns(ready.dialect, flight.status), commands,
+    status = status_columns(ready.dialect, flight.status_rows, flight.status_present)
+    columns, judgement, summary = _judged(scenario, flight, status, commands,
                                           step_frames.dt_us, ready.trim)
     summary["held_steps_before_run"] = held_steps   # external autopilots only (see HoldFeeder)
-    summary["held_steps_total"] = step_frames.sent_steps - len(flight.raw_plant)
+    summary["held_steps_total"] = step_frames.sent_steps - len(flight.plant_rows)
     summary["unanswered_steps"] = silence.unanswered   # external autopilots only
     summary["cpu_placement_changes"] = session.placement.changes
     _reference_summary(scenario, columns, summary)
@@ -405,7 +411,7 @@ def run(scenario: Scenario, options: RunOptions) -> RunResult:
                                             if autopilot_cpu0_s is not None and autopilot_cpu1_s is not None
                                             else 0.0 if options.embedded else None)
     summary["autopilot_embedded"] = options.embedded   # then the autopilot's CPU is in loop_cpu_time_s
-    plant_phases = ("dialect", "jsbsim_load", "trim")
+    plant_phases = ("dialect", "jsbsim_load", "trim", "stepper")
     summary["setup_plant_wall_time_s"] = sum(ready.clock.phases_s.get(p, 0.0) for p in plant_phases)
     _write_outputs(options.out_dir, scenario, columns, summary, judgement, options.write_figures,
                    options.write_log)
@@ -444,11 +450,11 @@ def _run_px4(scenario: Scenario, options: RunOptions) -> RunResult:
     commands = reference_commands(scenario, trim.alpha_rad)
     result, step_frames = px4_run.fly_px4(scenario, plant, commands, trim.throttle, settings, where,
                                           dialect, options.step_timeout_s, options.progress)
-    n = len(result.flight.raw_plant)
+    n = len(result.flight.plant_rows)
     try:
         try:
             status, info = px4_run.status_from_ulog(result, n, step_frames.dt_us,
-                                                    status_columns(dialect, [None] * n))
+                                                    no_status(dialect, n))
         except px4_ulog.UlogError as err:
             raise RunNotPossible(str(err)) from None
         columns, judgement, summary = _judged(scenario, result.flight, status, commands, step_frames.dt_us, trim)
