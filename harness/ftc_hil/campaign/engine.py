@@ -4,10 +4,12 @@ Both take RunTasks (submit) and hand back RunOutcomes as runs finish (next_done)
 dies loses only the run it held: its outcome says so (retryable), the engine starts another
 worker, and the driver decides on the retry. Local workers keep their Python process (imports,
 the MAVLink dialect, the autopilot's parameter table, the judge's shaped references) from run
-to run, start as the engine is made (their imports overlap the campaign's planning), and each
-has a CPU of its own for its runs' lockstep pairs. Each run still builds its own JSBSim and
-spawns its own autopilot, so its log is the one the same run alone gives; in a warm worker
-those cost milliseconds (`make bench`: run_setup_warm_*).
+to run, start as the engine is made (forked from the campaign, so they begin with its imports,
+and load the runner while it plans), and each has a CPU of its own for its runs. Each run still
+builds its own JSBSim and opens its own autopilot (embedded: it is never open when a worker
+forks), so its log is the one the same run alone gives; in a warm worker those cost
+milliseconds (`make bench`: run_setup_warm_*). Dask workers on one machine take a CPU each
+in the same way.
 """
 from __future__ import annotations
 
@@ -15,6 +17,8 @@ import multiprocessing
 import multiprocessing.connection
 import os
 import signal
+import sys
+import threading
 from collections import deque
 from dataclasses import dataclass
 from pathlib import Path
@@ -58,12 +62,22 @@ def _error_outcome(task: RunTask, why: str) -> RunOutcome:
                       attempt=task.attempt)
 
 
-def _worker_main(conn: multiprocessing.connection.Connection, cpu: int | None) -> None:
-    """A local worker: runs tasks until told to stop (None) or its parent goes away."""
+def _worker_main(conn: multiprocessing.connection.Connection, cpu: int | None,
+                 inherited: tuple[multiprocessing.connection.Connection, ...] = ()) -> None:
+    """A local worker: runs tasks until told to stop (None) or its parent goes away.
+
+    inherited: the campaign's ends of the workers' pipes, which a forked worker holds copies of
+    (closed, so each worker's pipe ends when the campaign closes it)."""
     from ftc_hil.autopilot.process import _die_with_parent
 
     _die_with_parent()                                # never outlive the campaign
+    for other in inherited:
+        other.close()
     signal.signal(signal.SIGINT, signal.SIG_IGN)      # Ctrl-C is the campaign's to handle
+    # A forked worker starts with the campaign's handlers and streams: a spawned one's instead.
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    signal.signal(signal.SIGALRM, signal.SIG_DFL)
+    sys.stdout, sys.stderr = sys.__stdout__, sys.__stderr__
     os.environ.setdefault("MAVLINK20", "1")
     import ftc_hil.run.runner  # noqa: F401  (warm: the imports are paid once per worker)
 
@@ -98,19 +112,51 @@ def worker_cpus(workers: int) -> list[int | None]:
     return [allowed[i] for i in range(workers)]
 
 
+# Threads a fork copies safely: their library's own fork handlers take and reset every lock they
+# use (pyarrow's jemalloc starts its background thread as pyarrow loads).
+FORK_SAFE_THREADS = frozenset({"jemalloc_bg_thd"})
+
+
+def other_threads() -> list[str] | None:
+    """Names of this process's threads besides the calling one, native ones included (/proc);
+    None where /proc cannot say."""
+    me = threading.get_native_id()
+    try:
+        return [Path(f"/proc/self/task/{tid}/comm").read_text().strip()
+                for tid in os.listdir("/proc/self/task") if int(tid) != me]
+    except (OSError, ValueError):
+        return None
+
+
+def start_method() -> str:
+    """fork while the campaign runs no other thread than fork-safe ones, as when the pool starts:
+    the worker begins with the campaign's imports (numpy, pyarrow, the scenario and campaign
+    modules), where a spawned one loads them again, some 0.4 s of CPU per worker as the campaign
+    starts. spawn once other threads exist (a worker replaced after the progress bar's monitor
+    started): a fork copies the locks other threads hold, not the threads that release them."""
+    others = other_threads()
+    return "fork" if others is not None and set(others) <= FORK_SAFE_THREADS else "spawn"
+
+
 class LocalEngine:
     """A pool of warm worker processes (default one per core) fed one task at a time."""
 
     def __init__(self, workers: int) -> None:
-        self._ctx = multiprocessing.get_context("spawn")
         self._n = workers
         self._queue: deque[RunTask] = deque()
         self._done: deque[RunOutcome] = deque()
-        self._slots: list[_Slot] = [self._start(cpu) for cpu in worker_cpus(workers)]
+        self._slots: list[_Slot] = []
+        for cpu in worker_cpus(workers):
+            self._slots.append(self._start(cpu))
 
     def _start(self, cpu: int | None) -> _Slot:
-        parent, child = self._ctx.Pipe()
-        proc = self._ctx.Process(target=_worker_main, args=(child, cpu), daemon=True, name="ftc-campaign-worker")
+        method = start_method()
+        ctx = multiprocessing.get_context("fork") if method == "fork" else multiprocessing.get_context("spawn")
+        parent, child = ctx.Pipe()
+        # What a forked worker must close; a spawned one inherits nothing (and pickles its arguments).
+        inherited = (parent, *(s.conn for s in self._slots)) if method == "fork" else ()
+        proc = ctx.Process(target=_worker_main, args=(child, cpu, inherited), daemon=True,
+                           name="ftc-campaign-worker")
         proc.start()
         child.close()
         return _Slot(proc, parent, cpu)
@@ -150,6 +196,7 @@ class LocalEngine:
         assert task is not None
         how = f"signal {-code}" if code is not None and code < 0 else f"status {code}"
         self._done.append(_error_outcome(task, f"worker {slot.process.pid} died ({how})"))
+        slot.conn.close()
         self._slots[self._slots.index(slot)] = self._start(slot.cpu)
 
     def next_done(self) -> RunOutcome:
