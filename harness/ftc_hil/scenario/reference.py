@@ -43,7 +43,10 @@ _shaped: OrderedDict[tuple[bytes, float, int], np.ndarray] = OrderedDict()
 @cache
 def module_default(name: str, module_yaml: Path = MODULE_YAML) -> float:
     """A parameter's default as the module's parameter file gives it."""
-    doc = yaml.safe_load(module_yaml.read_text(encoding="utf-8"))
+    # libyaml's parser where PyYAML has it (the same document, a tenth of the time: a campaign
+    # worker's first run reads this file), else PyYAML's own
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+    doc = yaml.load(module_yaml.read_text(encoding="utf-8"), Loader=loader)
     for group in doc.get("parameters", []):
         definitions = group.get("definitions", {})
         if name in definitions:
