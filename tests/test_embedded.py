@@ -37,6 +37,19 @@ def test_an_embedded_run_logs_what_a_spawned_run_does(build: Path, tmp_path: Pat
     assert s_em["passed"] == s_sp["passed"]
 
 
+def test_a_flight_that_crashes_ends_embedded_where_it_ends_spawned(build: Path, tmp_path: Path) -> None:
+    """The compiled loop's own end: a descent from 12 m meets the ground mid-window, after a fault."""
+    args = ["run", PAPER, "--no-figures", "--set", "initial.altitude_m=12", "--set", "initial.gamma_deg=-6",
+            "--set", "scenario.duration_s=20", "--set", 'fault=[{time_s = 1.0, surface = "aileron", type = "stuck"}]']
+    spawned = ftc_hil(args, tmp_path / "spawned", build)
+    embedded = ftc_hil([*args, "--embedded"], tmp_path / "embedded", build)
+    assert spawned.code == embedded.code == 1, embedded.stderr
+    assert (tmp_path / "embedded" / "log.csv").read_bytes() == (tmp_path / "spawned" / "log.csv").read_bytes()
+    s_sp, s_em = spawned.summary(), embedded.summary()
+    assert s_em["end_reason"] == s_sp["end_reason"] == "crashed: altitude reached zero"
+    assert 250 < s_em["steps"] == s_sp["steps"] < 5000 and s_em["steps"] % 512 != 0
+
+
 @pytest.mark.parametrize("clash", [["--no-spawn"], ["--sim-port", "4560"], ["--autopilot", "px4", "--px4-build", "."]])
 def test_embedded_with_an_external_autopilot_option_is_bad_input(build: Path, tmp_path: Path,
                                                                   clash: list[str]) -> None:
