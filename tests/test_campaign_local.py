@@ -27,7 +27,7 @@ SHORT = ["scenario.duration_s=5", "fault[0].time_s=1", "fault[1].time_s=2", "fau
 
 
 def campaign_file(tmp_path: Path, name: str, controllers: list[str], values: list[float], extra: str = "",
-                  keep_logs: bool = False) -> Path:
+                  keep_logs: bool = False, settings: list[str] = SHORT) -> Path:
     path = tmp_path / f"{name}.toml"
     path.write_text(f"""
 [campaign]
@@ -35,7 +35,7 @@ name = "{name}"
 description = "test campaign"
 scenario = "{paths.SCENARIO_DIR / 'paper.toml'}"
 controllers = {json.dumps(controllers)}
-set = {json.dumps(SHORT)}
+set = {json.dumps(settings)}
 worst_runs = 1
 keep_logs = {'true' if keep_logs else 'false'}
 
@@ -168,7 +168,9 @@ def test_a_killed_worker_loses_only_its_run(build: Path, tmp_path: Path) -> None
     # One worker, two runs. Kill the worker during the first run; the run goes to the back of
     # the queue, the second run flies on a fresh worker, then the first again: kill it again,
     # and it is recorded as not carried out. The second run is unharmed.
-    path = campaign_file(tmp_path, "kill", ["pidftppc", "bsc"], [0.5])
+    # 30 s runs: the embedded loop flies 5 s in a few tens of milliseconds, which a poll may miss.
+    path = campaign_file(tmp_path, "kill", ["pidftppc", "bsc"], [0.5],
+                         settings=["scenario.duration_s=30", *SHORT[1:]])
     p = _start(path, tmp_path / "out", build, "--workers", "1")
     killed: list[int] = []
     seen: set[int] = set()
