@@ -199,7 +199,9 @@ def test_a_killed_worker_loses_only_its_run(build: Path, tmp_path: Path) -> None
 
 
 def test_ctrl_c_leaves_a_store_that_resume_completes(build: Path, tmp_path: Path) -> None:
-    path = campaign_file(tmp_path, "sigint", ["pidftppc"], [0.9, 0.7, 0.5, 0.3])
+    # Paper-length runs: the embedded loop flies a 5 s run in tens of milliseconds, and all four
+    # could be stored before the interrupt lands.
+    path = campaign_file(tmp_path, "sigint", ["pidftppc"], [0.9, 0.7, 0.5, 0.3], settings=[])
     out = tmp_path / "out"
     p = _start(path, out, build, "--workers", "2")
     deadline = time.monotonic() + 300
