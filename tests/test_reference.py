@@ -55,6 +55,38 @@ def test_constant_command_stays_and_a_step_follows_the_critically_damped_respons
     assert np.all(np.diff(x1d[:, 0]) >= 0.0) and x1d[-1, 0] == pytest.approx(math.radians(20.0), abs=1e-5)
 
 
+def _stepped(cmd: np.ndarray, omega: float, dt_us: int) -> np.ndarray:
+    """The shaper law stepped at every step on 3-vectors, the core's order: what shape() must equal."""
+    out = np.empty(cmd.shape, dtype=np.float64)
+    w = np.float32(omega)
+    w_sq, two_w, dt = w * w, np.float32(2.0) * w, reference.step_dt_s(dt_us)
+    x, v = cmd[0].copy(), np.zeros(3, dtype=np.float32)
+    for k in range(cmd.shape[0]):
+        acc = (cmd[k] - x) * w_sq - v * two_w
+        out[k] = x
+        v = v + acc * dt
+        x = x + v * dt
+    return out
+
+
+def test_shape_is_the_law_stepped_at_every_step_bit_for_bit() -> None:
+    # The shipped scenarios' commands, and held commands at random with signed zeros and steps
+    # too small to settle: held spans filled in without stepping give the stepped law's bits.
+    schedules = []
+    for path in sorted(paths.SCENARIO_DIR.glob("*.toml")):
+        sc = scenario.load(path)
+        schedules.append((np.asarray(scenario.reference_commands(sc, 0.0523), dtype=np.float32)[:, :3],
+                          reference.omega_radps(sc), 4000))
+    rnd = np.random.default_rng(7)
+    for omega, dt_us in ((2.0, 4000), (7.5, 1000), (4.0, 100)):
+        cmd = np.repeat(rnd.normal(0.0, 0.3, (10, 3)).astype(np.float32), 300, axis=0)
+        cmd[:, 2] = np.float32(-0.0)
+        cmd[::7, 1] += np.float32(1e-3)
+        schedules.append((cmd, omega, dt_us))
+    for cmd, omega, dt_us in schedules:
+        assert reference.shape(cmd, omega, dt_us).tobytes() == _stepped(cmd, omega, dt_us).tobytes()
+
+
 def test_omega_comes_from_the_scenario_or_the_module_default(cpp_build_dir: Path) -> None:
     table = json.loads(subprocess.run([str(sitl_binary(cpp_build_dir)), "--list-params=json"], capture_output=True,
                                       text=True, check=True, timeout=10).stdout)

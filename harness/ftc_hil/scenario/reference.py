@@ -9,9 +9,11 @@ update. The arithmetic is single precision in the core's order, so for an autopi
 the core on the same commands (ftppc_sitl) the two agree to float precision
 (tests/test_reference.py checks it against a real ftppc_sitl).
 
-Shaping is a sequential float32 recursion (a tenth of a second for a 60 s run), and the runs
-of a campaign mostly share their commands: a process keeps the last few results, keyed by the
-exact commands, w and step, and hands out copies. x1d at a step depends only on the commands
+Shaping is a sequential float32 recursion (a tenth of a second for 60 s of changing commands);
+once the filter's state is one its step maps to itself, bit for bit, the rest of the held
+command is filled in without stepping. The runs of a campaign mostly share their commands: a
+process keeps the last few results, keyed by the exact commands, w and step, and hands out
+copies. x1d at a step depends only on the commands
 up to it, so the judge shapes a run's whole command schedule and cuts it to the steps flown:
 a run that ends early reuses the schedule's result.
 
@@ -89,13 +91,36 @@ def _shape(cmd: np.ndarray, omega: float, dt_us: int) -> np.ndarray:
     w = np.float32(omega)
     w_sq, two_w = w * w, np.float32(2.0) * w
     dt = step_dt_s(dt_us)
-    x = cmd[0].copy()
-    v = np.zeros(3, dtype=np.float32)
-    for k in range(cmd.shape[0]):
+    for i in range(cmd.shape[1]):
+        out[:, i] = _shape_axis(np.ascontiguousarray(cmd[:, i]), w_sq, two_w, dt)
+    return out
+
+
+def _shape_axis(cmd: np.ndarray, w_sq: np.float32, two_w: np.float32, dt: np.float32) -> np.ndarray:
+    """One axis in float32 scalars (the axes never mix: each element of the core's vector
+    arithmetic is this scalar arithmetic, and scalars cost a fraction of 3-vectors a step)."""
+    n = cmd.shape[0]
+    out = np.empty(n, dtype=np.float64)
+    # The steps at which the command changes, then n: a held command lasts to the next of them.
+    held_until = [*(np.flatnonzero(cmd[1:] != cmd[:-1]) + 1).tolist(), n]
+    hold = 0
+    x, v = cmd[0], np.float32(0.0)
+    k = 0
+    while k < n:
         acc = (cmd[k] - x) * w_sq - v * two_w
         out[k] = x
-        v = v + acc * dt
-        x = x + v * dt
+        v_next = v + acc * dt
+        x_next = x + v_next * dt
+        if x_next == x and v_next == v and x_next.tobytes() == x.tobytes() and v_next.tobytes() == v.tobytes():
+            # A state the step maps to itself, bit for bit, stays while the command holds: every
+            # step up to the next change gives the same x (most of a run between manoeuvres).
+            while held_until[hold] <= k:
+                hold += 1
+            out[k + 1:held_until[hold]] = x
+            k = held_until[hold]
+            continue
+        v, x = v_next, x_next
+        k += 1
     return out
 
 
