@@ -184,7 +184,7 @@ def test_a_killed_worker_loses_only_its_run(build: Path, tmp_path: Path) -> None
                 if len(seen) in (1, 3):
                     os.kill(w, signal.SIGKILL)
                     killed.append(w)
-            time.sleep(0.05)
+            time.sleep(0.01)
         out, err = p.communicate(timeout=60)
     finally:
         if p.poll() is None:
@@ -206,7 +206,7 @@ def test_ctrl_c_leaves_a_store_that_resume_completes(build: Path, tmp_path: Path
     p = _start(path, out, build, "--workers", "2")
     deadline = time.monotonic() + 300
     while p.poll() is None and time.monotonic() < deadline and not list((out / "results").glob("*.parquet")):
-        time.sleep(0.05)
+        time.sleep(0.01)
     workers = children(p.pid)
     os.killpg(p.pid, signal.SIGINT)          # what Ctrl-C sends: the whole foreground process group
     _, err = p.communicate(timeout=60)
