@@ -223,11 +223,11 @@ def _progress(enabled: bool, name: str, initial: int, total: int) -> Any:
                 dynamic_ncols=True, smoothing=0.1)
 
 
-def _load_report_when_a_worker_idles(engine: Engine) -> None:
-    """Import the report (matplotlib: about half a second of CPU) once a worker has nothing left to
-    fly: then it takes a CPU no run needs, where at the start it would hold up the workers' own
-    start-up, and at the end it would add to the campaign's wall time."""
-    if engine.spare_workers > 0 and REPORT_MODULE not in sys.modules:
+def _load_report_with_the_last_runs(engine: Engine) -> None:
+    """Import the report (matplotlib: about 0.4 s of CPU) once every run is with a worker: beside
+    the last runs it takes a share of the CPUs (or one a finished worker left idle), after them
+    it would add its whole time to the campaign's."""
+    if engine.waiting == 0 and REPORT_MODULE not in sys.modules:
         importlib.import_module(REPORT_MODULE)
 
 
@@ -251,7 +251,7 @@ def _fly(flight: _Flight, grid: list[PlannedRun], searches: _Searches, progress:
         flight.bar.total = max(flight.tally.done + len(flight.in_flight) + searches.remaining(), flight.tally.done)
         flight.bar.set_postfix(failed=flight.tally.failed, not_run=flight.tally.not_run, refresh=False)
         flight.bar.update(1 + replayed)
-        _load_report_when_a_worker_idles(flight.engine)
+        _load_report_with_the_last_runs(flight.engine)
     flight.bar.close()
 
 

@@ -42,8 +42,8 @@ class Engine(Protocol):
     def pending(self) -> int: ...
 
     @property
-    def spare_workers(self) -> int:
-        """Workers with nothing to fly and nothing queued for them."""
+    def waiting(self) -> int:
+        """Runs submitted that no worker has taken yet."""
         ...
 
     def build_hash(self, build_dir: Path | None) -> str: ...
@@ -174,8 +174,8 @@ class LocalEngine:
         return len(self._queue) + len(self._done) + sum(s.task is not None for s in self._slots)
 
     @property
-    def spare_workers(self) -> int:
-        return 0 if self._queue else sum(s.task is None for s in self._slots)
+    def waiting(self) -> int:
+        return len(self._queue)
 
     def _dispatch(self) -> None:
         for i, slot in enumerate(self._slots):
@@ -310,8 +310,8 @@ class DaskEngine:
         return len(self._tasks)
 
     @property
-    def spare_workers(self) -> int:
-        return max(0, self._workers - len(self._tasks))
+    def waiting(self) -> int:
+        return max(0, len(self._tasks) - self._workers)
 
     def next_done(self) -> RunOutcome:
         if not self._tasks:
