@@ -29,6 +29,7 @@ from ftc_hil import paths
 PX4_BUILD = os.environ.get("FTPPC_PX4_BUILD", "")
 FTC_HIL = Path(sys.executable).with_name("ftc-hil")
 PAPER = str(paths.SCENARIO_DIR / "paper.toml")
+BANKS = str(paths.SCENARIO_DIR / "bank_manoeuvres_faults.toml")
 FW_AIRSPD_MAX_MPS = 32.0      # airframes/22100_ftc_aerosonde
 ALTITUDE_BAND_M = 10.0        # around the 300 m start, through the hand-over and the faults
 
@@ -45,13 +46,21 @@ def _columns(out_dir: Path) -> dict[str, np.ndarray]:
     return {name: data[:, i] for i, name in enumerate(rows[0])}
 
 
+def _run(scenario: str, out: Path) -> tuple[subprocess.CompletedProcess, Path]:
+    p = subprocess.run([str(FTC_HIL), "run", scenario, "--autopilot", "px4", "--px4-build", PX4_BUILD,
+                        "--out", str(out), "--no-progress", "--no-figures"], capture_output=True, text=True,
+                       timeout=1800, cwd=paths.REPO_ROOT, env={**os.environ, "MAVLINK20": "1"}, check=False)
+    return p, out
+
+
 @pytest.fixture(scope="module")
 def paper(tmp_path_factory: pytest.TempPathFactory) -> tuple[subprocess.CompletedProcess, Path]:
-    out = tmp_path_factory.mktemp("px4_paper")
-    p = subprocess.run([str(FTC_HIL), "run", PAPER, "--autopilot", "px4", "--px4-build", PX4_BUILD, "--out", str(out),
-                        "--no-progress", "--no-figures"], capture_output=True, text=True, timeout=1800,
-                       cwd=paths.REPO_ROOT, env={**os.environ, "MAVLINK20": "1"}, check=False)
-    return p, out
+    return _run(PAPER, tmp_path_factory.mktemp("px4_paper"))
+
+
+@pytest.fixture(scope="module")
+def banks(tmp_path_factory: pytest.TempPathFactory) -> tuple[subprocess.CompletedProcess, Path]:
+    return _run(BANKS, tmp_path_factory.mktemp("px4_banks"))
 
 
 def test_paper_through_px4_holds_every_criterion_of_a_scenario_run(paper: tuple) -> None:
@@ -121,3 +130,27 @@ def test_the_plant_applies_the_surfaces_the_module_computed_for_the_same_step(pa
         rms_deg = {lag: float(np.degrees(np.sqrt(np.mean((module[logged] - applied[logged + lag]) ** 2))))
                    for lag in (-1, 0, 1)}
         assert rms_deg[0] < 0.03 and rms_deg[0] < 0.5 * min(rms_deg[-1], rms_deg[1]), (surface, rms_deg)
+
+
+def test_ekf2_finds_the_gnss_position_moving_at_the_gnss_velocity(paper: tuple) -> None:
+    """The paper's flight heads north: EKF2's GNSS position innovation along the track stays at
+    centimetres. PX4's LatLonAlt without px4_module/patches/0002-lat-lon-alt-meridian-radius.patch
+    has 0.36 % too many metres per degree of latitude here, and EKF2 sits 0.3 m behind the GNSS
+    position; a hold on a sphere (0.13 %) leaves a like offset from before the release."""
+    _, out = paper
+    innov = json.loads((out / "summary.json").read_text())["px4_estimator_error"]
+    assert abs(innov["gnss_pos_innov_along_m"]["median"]) < 0.1, innov
+    assert innov["gnss_pos_innov_across_m"]["p99_abs"] < 0.2, innov
+
+
+def test_the_banks_through_px4_hold_every_criterion(banks: tuple) -> None:
+    """Rolling into and out of 20 deg banks: EKF2's heading stays within a tenth of a degree or
+    two of the plant's, and the module holds the late sideslip bound (+-0.17 deg). A GNSS track
+    ahead of EKF2's in time (a GPS delay the simulator does not have, a GPS sample stamped a
+    step early) or one that moves at another speed than its velocity (the meridian radius)
+    each showed as a heading error after every roll-in, flown as sideslip."""
+    p, out = banks
+    s = json.loads((out / "summary.json").read_text())
+    assert p.returncode == 0, (p.stdout, p.stderr, [c for c in s["criteria"] if not c["passed"]])
+    ekf2 = s["px4_estimator_error"]
+    assert ekf2["yaw_deg"]["p99_abs"] < 0.25 and abs(ekf2["gnss_pos_innov_along_m"]["median"]) < 0.1, ekf2

@@ -101,7 +101,7 @@ def test_the_summary_splits_the_sideslip_error_into_ekf2s_yaw_and_wind(run_log: 
     assert est["attitude_us"].size > 100 and est["wind_us"].size > 10
     steps_us = summary["px4_release_time_us"] + np.arange(run_log["time_s"].size, dtype=np.int64) * DT_US
     errors = px4_ulog.estimator_errors(est, steps_us, run_log)
-    for name in ("yaw_deg", "wind_lateral_mps", "beta_deg"):
+    for name in ("yaw_deg", "wind_lateral_mps", "beta_deg", "gnss_pos_innov_along_m", "gnss_pos_innov_across_m"):
         for stat in ("median", "p99_abs"):
             assert errors[name][stat] == pytest.approx(summary["px4_estimator_error"][name][stat], abs=1e-9)
     module = angle_errors_deg(run_log)

@@ -55,7 +55,8 @@ LOGGED_TOPICS = (("ftppc_status", 0), ("vehicle_command", 0), ("vehicle_command_
                  ("wind", 100), ("airspeed_validated", 50), ("vehicle_status", 200),
                  ("vehicle_control_mode", 200), ("estimator_status", 200), ("actuator_servos", 20),
                  ("estimator_states", 100), ("estimator_sensor_bias", 100), ("estimator_innovations", 100),
-                 ("sensor_combined", 0), ("vehicle_magnetometer", 100), ("vehicle_gps_position", 100))
+                 ("sensor_combined", 0), ("vehicle_magnetometer", 100), ("vehicle_gps_position", 100),
+                 ("estimator_aid_src_gnss_pos", 0), ("estimator_aid_src_gnss_vel", 0), ("estimator_status_flags", 0))
 
 MAV_CMD_DO_SET_MODE = 176
 MAV_CMD_COMPONENT_ARM_DISARM = 400

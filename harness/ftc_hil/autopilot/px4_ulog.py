@@ -18,6 +18,7 @@ from pyulog import ULog
 
 TOPIC = "ftppc_status"
 ATTITUDE_TOPIC, WIND_TOPIC = "vehicle_attitude", "wind"
+GNSS_POS_TOPIC = "estimator_aid_src_gnss_pos"
 # status column -> (ftppc_status field, width)
 FIELDS = {
     "x1_rad": ("x1", 3), "x1d_rad": ("x1_ref", 3), "error_rad": ("error", 3),
@@ -89,22 +90,27 @@ def engaged_from_us(samples: dict[str, np.ndarray]) -> int | None:
 
 
 def read_estimator(path: Path) -> dict[str, np.ndarray]:
-    """EKF2's heading and horizontal wind as PX4 logged them: 'attitude_us', 'yaw_rad',
-    'wind_us', 'wind_ne_mps' (n x 2)."""
+    """EKF2's heading, horizontal wind and GNSS position innovation (its position minus the
+    GNSS position, north and east) as PX4 logged them: 'attitude_us', 'yaw_rad', 'wind_us',
+    'wind_ne_mps' (n x 2), 'gnss_pos_us', 'gnss_pos_innov_ne_m' (n x 2)."""
+    topics = (ATTITUDE_TOPIC, WIND_TOPIC, GNSS_POS_TOPIC)
     try:
-        log = ULog(str(path), message_name_filter_list=[ATTITUDE_TOPIC, WIND_TOPIC])
+        log = ULog(str(path), message_name_filter_list=list(topics))
     except (OSError, ValueError, IndexError) as err:
         raise UlogError(f"{path}: cannot read the ULog: {err}") from None
     sets = {d.name: d.data for d in log.data_list if d.multi_id == 0}
-    missing = [t for t in (ATTITUDE_TOPIC, WIND_TOPIC) if t not in sets]
+    missing = [t for t in topics if t not in sets]
     if missing:
         raise UlogError(f"{path}: no {', '.join(missing)} samples (are they in logger_topics.txt?)")
-    att, wind = sets[ATTITUDE_TOPIC], sets[WIND_TOPIC]
+    att, wind, gnss = sets[ATTITUDE_TOPIC], sets[WIND_TOPIC], sets[GNSS_POS_TOPIC]
     return {"attitude_us": att["timestamp_sample"].astype(np.int64),
             "yaw_rad": _yaw_rad(*(att[f"q[{i}]"].astype(float) for i in range(4))),
             "wind_us": wind["timestamp_sample"].astype(np.int64),
             "wind_ne_mps": np.column_stack([wind["windspeed_north"].astype(float),
-                                            wind["windspeed_east"].astype(float)])}
+                                            wind["windspeed_east"].astype(float)]),
+            "gnss_pos_us": gnss["timestamp_sample"].astype(np.int64),
+            "gnss_pos_innov_ne_m": np.column_stack([gnss["innovation[0]"].astype(float),
+                                                    gnss["innovation[1]"].astype(float)])}
 
 
 def _yaw_rad(qw: np.ndarray, qx: np.ndarray, qy: np.ndarray, qz: np.ndarray) -> np.ndarray:
@@ -130,8 +136,11 @@ def estimator_errors(est: dict[str, np.ndarray], step_time_us: np.ndarray,
     """EKF2 against the plant at each step (its latest sample at or before the step): the yaw
     error [deg], the wind error across the plant's air velocity [m/s, positive to the right],
     and the sideslip error the two make for a controller that takes its sideslip from them,
-    -(yaw error + lateral wind error / airspeed) [deg]. Median and 99th percentile of |.|;
-    a diagnostic of the estimator, never judged."""
+    -(yaw error + lateral wind error / airspeed) [deg]; and EKF2's GNSS position innovation
+    along and across the plant's ground track [m]: with GNSS data that agree with themselves it
+    stays at centimetres, and an offset along the track is a position that EKF2 finds moving
+    at another speed than the velocity (a wrong radius of curvature, a timing lead). Median
+    and 99th percentile of |.|; a diagnostic of the estimator, never judged."""
     steps = np.asarray(step_time_us, dtype=np.int64)
     yaw_true = _yaw_rad(columns["qw"], columns["qx"], columns["qy"], columns["qz"])
     yaw_err = (_latest(est["attitude_us"], est["yaw_rad"], steps) - yaw_true + np.pi) % (2.0 * np.pi) - np.pi
@@ -140,5 +149,10 @@ def estimator_errors(est: dict[str, np.ndarray], step_time_us: np.ndarray,
     chi = np.arctan2(columns["ve_mps"] - wind_true[:, 1], columns["vn_mps"] - wind_true[:, 0])
     lateral_mps = -wind_err[:, 0] * np.sin(chi) + wind_err[:, 1] * np.cos(chi)
     beta_err = -(yaw_err + lateral_mps / columns["airspeed_mps"])
+    innov = _latest(est["gnss_pos_us"], est["gnss_pos_innov_ne_m"], steps)
+    track = np.arctan2(columns["ve_mps"], columns["vn_mps"])
+    along_m = innov[:, 0] * np.cos(track) + innov[:, 1] * np.sin(track)
+    across_m = -innov[:, 0] * np.sin(track) + innov[:, 1] * np.cos(track)
     return {"yaw_deg": _spread(np.degrees(yaw_err)), "wind_lateral_mps": _spread(lateral_mps),
-            "beta_deg": _spread(np.degrees(beta_err))}
+            "beta_deg": _spread(np.degrees(beta_err)), "gnss_pos_innov_along_m": _spread(along_m),
+            "gnss_pos_innov_across_m": _spread(across_m)}
