@@ -12,6 +12,7 @@ import re
 import reprlib
 import stat
 import tomllib
+from collections import OrderedDict
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -674,12 +675,31 @@ def _smooth01(x: float) -> float:
     return x * x * x * (10.0 + x * (-15.0 + 6.0 * x))
 
 
+COMMANDS_KEPT = 4          # command schedules a process keeps (a campaign's runs mostly share one)
+_commands_kept: OrderedDict[str, tuple[Command, ...]] = OrderedDict()
+
+
 def reference_commands(scenario: Scenario, trim_alpha_rad: float) -> list[Command]:
     """(mu_rad, alpha_rad, beta_rad, airspeed_mps) commanded at each controller step.
 
     Before the first point (or with none) the command is wings level, trim alpha, zero sideslip
-    and the initial airspeed: the paper's "desired attitude" for straight flight.
+    and the initial airspeed: the paper's "desired attitude" for straight flight. A process keeps
+    the last few schedules, keyed by everything they are made of (repr tells -0.0 from 0.0), and
+    hands out copies: building one is a Python loop over every step.
     """
+    key = repr((scenario.reference, scenario.run.controller_rate_hz, scenario.n_steps,
+                scenario.initial.airspeed_mps, trim_alpha_rad))
+    kept = _commands_kept.get(key)
+    if kept is None:
+        kept = _commands_kept[key] = tuple(_schedule(scenario, trim_alpha_rad))
+        while len(_commands_kept) > COMMANDS_KEPT:
+            _commands_kept.popitem(last=False)
+    else:
+        _commands_kept.move_to_end(key)
+    return list(kept)
+
+
+def _schedule(scenario: Scenario, trim_alpha_rad: float) -> list[Command]:
     dt_s = 1.0 / scenario.run.controller_rate_hz
     start = (0.0, trim_alpha_rad, 0.0, scenario.initial.airspeed_mps)
     targets = []
