@@ -128,7 +128,7 @@ experiments: cpp
 bench: cpp
 	$(PY) -m ftc_hil.bench --build $(CPPDIR)
 
-# The campaign goal as the issue states it: 1,000 sixty-second runs, 2 local workers (about 15 min).
+# The campaign goal: 1,000 sixty-second runs with 2 local workers (a few minutes here; see README Speed).
 bench-campaign-long: cpp
 	$(PY) -m ftc_hil.bench --build $(CPPDIR) --only campaign_long
 

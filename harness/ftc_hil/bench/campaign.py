@@ -2,7 +2,7 @@
 
 campaign_runs_per_min: a 40-run campaign of 60 s paper runs (the paper's faults, fault[0]'s
 effectiveness swept so every run is its own) with 2 local workers, from the command's start to
-its end (worker start-up, runs, store, report). The scaling figures fly one smaller campaign
+its end (worker start-up, runs, store, report). The scaling figures fly one 32-run campaign
 three ways in the same bench run and give ratios of runs per minute: 2 local workers over 1,
 and Dask (a real scheduler and 2 worker processes on this machine) over 2 local workers.
 Each figure comes with the 1-minute load average at its end (`*_loadavg_1min`): the machine is
@@ -10,7 +10,7 @@ shared, and a campaign's own 2 workers and their autopilots count about 2 of it.
 Run alone: `.venv/bin/python -m ftc_hil.bench --only campaign`.
 
 The issue's own yardstick, 1,000 sixty-second runs with 2 local workers, is its own part,
-`campaign_long` (`make bench-campaign-long`, about a quarter of an hour here), outside `make bench`.
+`campaign_long` (`make bench-campaign-long`, a few minutes here), outside `make bench`.
 """
 from __future__ import annotations
 
@@ -27,7 +27,9 @@ from ftc_hil.campaign.cluster import dask_processes
 from ftc_hil.campaign.driver import CampaignOptions, run_campaign
 
 RUNS = 40
-SCALING_RUNS = 12
+# Enough runs that the workers' own start-up (about a second) does not set the ratio: a paper run
+# flies in about half a second.
+SCALING_RUNS = 32
 LONG_RUNS = 1000
 TARGET_RUNS_PER_MIN = 100.0
 
