@@ -14,7 +14,7 @@ import ctypes
 import functools
 from pathlib import Path
 
-from ftc_hil import paths
+from ftc_hil import native, paths
 from ftc_hil.autopilot.process import AutopilotError, free_udp_port
 from ftc_hil.link.sim_link import LinkError, LinkSilent
 
@@ -24,19 +24,13 @@ _ERROR_BYTES = 256
 
 
 def find_library(build_dir: Path = paths.CPP_BUILD_DIR) -> Path:
-    library = build_dir / LIBRARY_NAME
-    if not library.is_file():
-        raise AutopilotError(f"{LIBRARY_NAME} not found in {build_dir} (run `make cpp`)")
-    return library
+    return native.find_library(build_dir, LIBRARY_NAME, AutopilotError)
 
 
 @functools.lru_cache(maxsize=4)
 def _load(library: str) -> ctypes.CDLL:
     """The library with its C signatures, loaded once per path and process (a warm worker's runs share it)."""
-    try:
-        lib = ctypes.CDLL(library)
-    except OSError as err:
-        raise AutopilotError(f"cannot load {library}: {err}") from None
+    lib = native.load_library(library, AutopilotError)
     handle = ctypes.c_void_p
     lib.ftppc_sitl_embedded_open.argtypes = [ctypes.c_int, ctypes.POINTER(ctypes.c_char_p), ctypes.c_char_p,
                                              ctypes.c_size_t]

@@ -25,7 +25,7 @@ from pathlib import Path
 import jsbsim
 import numpy as np
 
-from ftc_hil import paths
+from ftc_hil import native, paths
 from ftc_hil.plant import units
 from ftc_hil.plant.airframe import STANDARD_GRAVITY_MPS2
 from ftc_hil.plant.jsbsim_plant import JsbsimPlant
@@ -71,19 +71,13 @@ class _Config(ctypes.Structure):
 
 
 def find_library(build_dir: Path = paths.CPP_BUILD_DIR) -> Path:
-    library = build_dir / LIBRARY_NAME
-    if not library.is_file():
-        raise PlantError(f"{LIBRARY_NAME} not found in {build_dir} (run `make cpp`)")
-    return library
+    return native.find_library(build_dir, LIBRARY_NAME, PlantError)
 
 
 @functools.lru_cache(maxsize=4)
 def _load(library: str) -> ctypes.CDLL:
     """The library with its C signatures, loaded once per path and process."""
-    try:
-        lib = ctypes.CDLL(library)
-    except OSError as err:
-        raise PlantError(f"cannot load {library}: {err}") from None
+    lib = native.load_library(library, PlantError)
     h, size, dbl_p, u8_p = ctypes.c_void_p, ctypes.c_size_t, ctypes.c_void_p, ctypes.c_void_p
     lib.ftc_stepper_open.argtypes = [ctypes.POINTER(_Config), ctypes.c_char_p, size]
     lib.ftc_stepper_open.restype = h
