@@ -13,10 +13,7 @@ import math
 import pytest
 
 from ftc_hil.plant.jsbsim_plant import InitialCondition, JsbsimPlant, PlantConfig
-from ftc_hil.run.px4_runner import HeldPlant
-
-WGS84_A_M = 6378137.0
-WGS84_E2 = 6.69437999014e-3
+from ftc_hil.run.px4_runner import WGS84_A_M, WGS84_E2, HeldPlant
 
 
 def _ecef_m(lat_deg: float, lon_deg: float, alt_m: float) -> tuple[float, float, float]:
