@@ -13,6 +13,7 @@ add_library(ftc_plant_stepper SHARED ${FTC_STEPPER_DIR}/plant_stepper.cpp)
 add_dependencies(ftc_plant_stepper ftppc_mavlink_c)
 target_include_directories(ftc_plant_stepper SYSTEM PRIVATE ${FTPPC_MAVLINK_C_DIR})
 target_include_directories(ftc_plant_stepper PUBLIC ${FTC_STEPPER_DIR})
+target_include_directories(ftc_plant_stepper PRIVATE ${CMAKE_CURRENT_LIST_DIR}/../sitl)   # ftppc_sitl::MavlinkFramer
 target_compile_options(ftc_plant_stepper PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Werror -ffp-contract=off
                        -fno-fast-math)
 target_link_libraries(ftc_plant_stepper PRIVATE ${CMAKE_DL_LIBS})

@@ -47,6 +47,8 @@
 
 #include <ftppc/mavlink.h>
 
+#include "links.hpp"
+
 namespace
 {
 
@@ -305,7 +307,7 @@ struct ftc_plant_stepper {
 	uint64_t sent_steps{0};
 	uint8_t seq{0};
 	size_t rows{0};
-	uint64_t crc_errors{0};
+	ftppc_sitl::MavlinkFramer framer;
 	double last_state[FTC_STEPPER_STATE_SIZE] {};
 	uint8_t frames[kStepFramesCapacity] {};
 	uint8_t answer[kAnswerCapacity] {};
@@ -583,70 +585,29 @@ struct ftc_plant_stepper {
 		return at - out;
 	}
 
-	// The frames of an answer this step needs (FTPPC_STATUS, HIL_ACTUATOR_CONTROLS), CRC-checked,
-	// zero-extended to their full length (MAVLink 2 trims trailing zeros); others are skipped.
+	// The frames of an answer this step needs (FTPPC_STATUS, HIL_ACTUATOR_CONTROLS), framed and
+	// CRC-checked by the MAVLink library as ftppc_sitl's own links do (payloads zero-extended to
+	// their full length); others are skipped.
 	bool decode(const uint8_t *buf, size_t n)
 	{
-		size_t i = 0;
-
-		while (i < n) {
-			if (buf[i] == MAVLINK_STX) {
-				if (n - i < kHeaderLen) {
-					break;
-				}
-
-				const size_t plen = buf[i + 1];
-				const size_t total = kHeaderLen + plen + kCrcLen + ((buf[i + 2] & MAVLINK_IFLAG_SIGNED) ? kSignatureLen : 0);
-
-				if (n - i < total) {
-					break;
-				}
-
-				const uint32_t msg_id = buf[i + 7] | (buf[i + 8] << 8) | (static_cast<uint32_t>(buf[i + 9]) << 16);
-				uint8_t crc_extra = 0, full_len = 0;
-
-				if (msg_id == MAVLINK_MSG_ID_FTPPC_STATUS) {
-					crc_extra = MAVLINK_MSG_ID_FTPPC_STATUS_CRC;
-					full_len = MAVLINK_MSG_ID_FTPPC_STATUS_LEN;
-
-				} else if (msg_id == MAVLINK_MSG_ID_HIL_ACTUATOR_CONTROLS) {
-					crc_extra = MAVLINK_MSG_ID_HIL_ACTUATOR_CONTROLS_CRC;
-					full_len = MAVLINK_MSG_ID_HIL_ACTUATOR_CONTROLS_LEN;
-				}
-
-				if (full_len != 0) {
-					const size_t end = i + kHeaderLen + plen;
-					uint16_t crc = crc_calculate(buf + i + 1, static_cast<uint16_t>(kHeaderLen - 1 + plen));
-					crc_accumulate(crc_extra, &crc);
-
-					if (crc != (buf[end] | (buf[end + 1] << 8))) {
-						++crc_errors;
-						++i;   // resynchronise on the next magic byte
-						continue;
-					}
-
-					if (pending_first + pending_count == kMaxPending) {
-						return false;
-					}
-
-					Decoded &d = pending[pending_first + pending_count++];
-					d.msg_id = msg_id;
-					std::memset(d.payload, 0, sizeof(d.payload));
-					std::memcpy(d.payload, buf + i + kHeaderLen, plen < full_len ? plen : full_len);
-				}
-
-				i += total;
-
-			} else if (buf[i] == MAVLINK_STX_MAVLINK1) {   // not part of the simulator protocol: skipped
-				if (n - i < 2) {
-					break;
-				}
-
-				i += 8 + static_cast<size_t>(buf[i + 1]);
-
-			} else {
-				++i;
+		for (size_t i = 0; i < n; ++i) {
+			if (!framer.feed(buf[i])) {
+				continue;
 			}
+
+			const mavlink_message_t &msg = framer.message();
+
+			if (msg.msgid != MAVLINK_MSG_ID_FTPPC_STATUS && msg.msgid != MAVLINK_MSG_ID_HIL_ACTUATOR_CONTROLS) {
+				continue;
+			}
+
+			if (pending_first + pending_count == kMaxPending) {
+				return false;
+			}
+
+			Decoded &d = pending[pending_first + pending_count++];
+			d.msg_id = msg.msgid;
+			std::memcpy(d.payload, _MAV_PAYLOAD(&msg), sizeof(d.payload));
 		}
 
 		return true;
@@ -922,7 +883,7 @@ extern "C" {
 
 	uint64_t ftc_stepper_crc_errors(const ftc_plant_stepper *stepper)
 	{
-		return stepper->crc_errors;
+		return stepper->framer.badCrcs();
 	}
 
 }  // extern "C"

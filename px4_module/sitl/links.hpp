@@ -70,8 +70,12 @@ public:
 	// Feeds one byte; true when it completed a message with a good CRC (then message()).
 	bool feed(uint8_t byte)
 	{
-		return mavlink_frame_char_buffer(&_rx, &_status, byte, &_msg, &_msg_status) == MAVLINK_FRAMING_OK;
+		const uint8_t result = mavlink_frame_char_buffer(&_rx, &_status, byte, &_msg, &_msg_status);
+		_bad_crcs += result == MAVLINK_FRAMING_BAD_CRC;
+		return result == MAVLINK_FRAMING_OK;
 	}
+	// Frames dropped for a bad CRC so far.
+	uint64_t badCrcs() const { return _bad_crcs; }
 	// From now on a message is complete only if signed with `signing`'s key, or unsigned and
 	// let through by its accept_unsigned_callback.
 	void requireSignature(mavlink_signing_t *signing, mavlink_signing_streams_t *streams)
@@ -86,6 +90,7 @@ private:
 	mavlink_status_t _status{};
 	mavlink_message_t _msg{};
 	mavlink_status_t _msg_status{};
+	uint64_t _bad_crcs{0};
 };
 
 enum class LinkEvent { None, Connected, Data, Closed, Error };
